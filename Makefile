@@ -1,0 +1,59 @@
+# Knockabout: build, play, test, bench. `make help` lists the targets.
+SHELL := bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := help
+.NOTPARALLEL:
+MAKEFLAGS += --no-print-directory
+
+# cargo/rustup from PATH, else from rustup's default home.
+export PATH := $(PATH):$(HOME)/.cargo/bin
+CARGO ?= cargo
+
+WASM_BINDGEN := .tools/bin/wasm-bindgen
+WASM := target/wasm32-unknown-unknown/release/knockabout.wasm
+PORT ?= 8000
+# Bench runs as FIGHTERS:SECONDS of simulated time; override with e.g. make bench BENCH="100:10".
+BENCH ?= 2:20 100:5 1000:1
+
+# The suites `make test` runs, in this order (each is also a target of its own).
+TEST_STEPS := test-native test-determinism
+
+.PHONY: help tools build build-native build-wasm play test $(TEST_STEPS) bless bench clean
+
+help: ## List the targets
+	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
+	@sed -n 's/^\([a-z-]*\):.*## \(.*\)/  \1\t\2/p' $(MAKEFILE_LIST) | expand -t 20
+
+tools: ## Install the wasm32 target and wasm-bindgen-cli (pinned in Cargo.toml) into .tools/; no-op when present
+	@bash scripts/tools.sh
+
+build: build-native build-wasm ## Build the native runner and the wasm package (pkg/)
+
+build-native: ## Build target/release/knockabout
+	$(CARGO) build --release
+
+build-wasm: tools ## Build the wasm library and run wasm-bindgen into pkg/
+	$(CARGO) build --release --target wasm32-unknown-unknown --lib
+	$(WASM_BINDGEN) --target web --out-dir pkg $(WASM)
+
+play: build ## Build, then serve the repo root on http://127.0.0.1:PORT/
+	python3 scripts/serve.py $(PORT)
+
+test: build $(TEST_STEPS) ## Build, then run every test suite (TEST_STEPS)
+	@echo "make test: all passed ($(TEST_STEPS))"
+
+test-native: ## Native cargo tests
+	$(CARGO) test --release
+
+test-determinism: build ## Native vs wasm reports and golden hashes over tests/scenarios/
+	node tests/wasm/determinism.mjs
+
+bless: build-native ## Rewrite tests/golden/*.hash from the native runner (on purpose only)
+	bash scripts/bless.sh
+
+bench: build ## Native vs wasm (Node) step times for BENCH runs, with the ratio
+	bash scripts/bench.sh $(BENCH)
+
+clean: ## Remove build outputs (target/, pkg/, out/); keeps .tools/
+	$(CARGO) clean
+	rm -rf pkg out

@@ -1,0 +1,104 @@
+//! The fighters and the world they stand in, stepped together at 100 Hz:
+//! controllers set joint servos, then physics steps, then fighters observe.
+
+use crate::character::{Fighter, Proportions};
+use crate::math::Vec2;
+use crate::physics::{Terrain, World, WorldConfig};
+use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Arena {
+    world: World,
+    fighters: Vec<Fighter>,
+}
+
+/// Where a fighter starts: hips above `x`, facing +1 (towards +x) or −1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Spawn {
+    pub x: f32,
+    pub facing: f32,
+}
+
+impl Arena {
+    pub fn new(terrain: Terrain, spawns: &[Spawn], proportions: &Proportions) -> Arena {
+        let mut world = World::new(WorldConfig::default(), terrain);
+        let fighters = spawns
+            .iter()
+            .enumerate()
+            .map(|(i, s)| Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1))
+            .collect();
+        Arena { world, fighters }
+    }
+
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    pub fn fighters(&self) -> &[Fighter] {
+        &self.fighters
+    }
+
+    pub fn steps(&self) -> u64 {
+        self.world.steps()
+    }
+
+    pub fn step(&mut self) {
+        for f in &mut self.fighters {
+            f.control(&mut self.world);
+        }
+        self.world.step();
+        for f in &mut self.fighters {
+            f.observe(&self.world);
+        }
+    }
+
+    /// An instantaneous push on a link's centre of mass.
+    pub fn push(&mut self, fighter: usize, link: usize, impulse: Vec2) {
+        let body = self.fighters[fighter].body(link);
+        let at = self.world.body(body).position();
+        self.world.apply_impulse(body, impulse, at);
+    }
+
+    /// A force on a link's centre of mass for the coming step.
+    pub fn force(&mut self, fighter: usize, link: usize, force: Vec2) {
+        let body = self.fighters[fighter].body(link);
+        let at = self.world.body(body).position();
+        self.world.apply_force(body, force, at);
+    }
+
+    pub fn snapshot(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.bytes(b"KNKA1");
+        self.world.write(&mut w);
+        w.len(self.fighters.len());
+        for f in &self.fighters {
+            f.write(&mut w);
+        }
+        w.into_bytes()
+    }
+
+    pub fn hash(&self) -> u64 {
+        fnv1a64(&self.snapshot())
+    }
+
+    /// Restores a snapshot taken from an arena built from the same scenario.
+    /// On error nothing changes.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        let mut r = Reader::new(bytes);
+        if r.bytes()? != b"KNKA1" {
+            return Err(SnapshotError("not a Knockabout arena (version 1)".into()));
+        }
+        let world = World::read(&mut r)?;
+        if r.len(1)? != self.fighters.len() {
+            return Err(SnapshotError("the snapshot has a different number of fighters".into()));
+        }
+        let mut fighters = self.fighters.clone();
+        for f in &mut fighters {
+            f.read(&mut r)?;
+        }
+        r.finish()?;
+        self.world = world;
+        self.fighters = fighters;
+        Ok(())
+    }
+}

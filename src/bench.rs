@@ -1,0 +1,48 @@
+//! The crowd workload: N fighters standing under control along flat
+//! ground. The clock is passed in, so the core never reads one.
+
+use crate::arena::{Arena, Spawn};
+use crate::character::Proportions;
+use crate::physics::Terrain;
+use serde::Serialize;
+
+/// Fighters stand this far apart: close, but out of each other's reach.
+const SPACING: f32 = 1.5;
+/// Steps timed together; the median block is reported.
+const BLOCK: u64 = 10;
+
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct BenchReport {
+    pub fighters: usize,
+    pub steps: u64,
+    /// Median over blocks of ten steps, microseconds per step.
+    pub us_per_step: f64,
+    pub us_per_step_mean: f64,
+}
+
+pub fn crowd(fighters: usize) -> Arena {
+    let half = 0.5 * SPACING * fighters as f32;
+    let spawns: Vec<Spawn> =
+        (0..fighters).map(|i| Spawn { x: -half + SPACING * (i as f32 + 0.5), facing: 1.0 }).collect();
+    Arena::new(Terrain::flat(half + 5.0), &spawns, &Proportions::default())
+}
+
+/// Steps the crowd for `seconds` of game time; `now_ms` reads a clock.
+pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> BenchReport {
+    let mut arena = crowd(fighters);
+    let steps = ((seconds / 0.01).round() as u64).max(BLOCK);
+    let mut blocks = Vec::new();
+    let mut done = 0;
+    while done < steps {
+        let n = BLOCK.min(steps - done);
+        let start = now_ms();
+        for _ in 0..n {
+            arena.step();
+        }
+        blocks.push((now_ms() - start) * 1000.0 / n as f64);
+        done += n;
+    }
+    let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
+    blocks.sort_by(f64::total_cmp);
+    BenchReport { fighters, steps, us_per_step: blocks[blocks.len() / 2], us_per_step_mean: mean }
+}

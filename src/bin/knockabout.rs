@@ -1,0 +1,134 @@
+//! The native runner: `knockabout run FILE.json|-`,
+//! `knockabout render FILE.json --out DIR` and
+//! `knockabout bench --fighters N --seconds S`.
+
+use std::io::Read;
+use std::path::Path;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use knockabout::render::{contact_sheet, rasterize, Scene};
+use knockabout::scenario::{Run, Scenario};
+use tiny_skia::Pixmap;
+
+const USAGE: &str = "usage:
+  knockabout run FILE.json|-             play a scenario headless, print its report
+  knockabout render FILE.json|- --out DIR [--every N] [--size WxH]
+                                         play it, writing DIR/frame_STEP.png every N steps
+                                         (default 10; also the last) and DIR/contact_sheet.png
+  knockabout bench --fighters N --seconds S   time N standing fighters";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("run") => run(&args[1..]),
+        Some("render") => render(&args[1..]),
+        Some("bench") => bench(&args[1..]),
+        _ => Err(USAGE.to_string()),
+    };
+    match result {
+        Ok(out) => {
+            println!("{out}");
+            ExitCode::SUCCESS
+        }
+        Err(message) => {
+            eprintln!("knockabout: {message}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn read_input(path: &str) -> Result<String, String> {
+    let limit = knockabout::scenario::MAX_SCENARIO_BYTES as u64 + 1;
+    let mut text = String::new();
+    let read = if path == "-" {
+        std::io::stdin().take(limit).read_to_string(&mut text)
+    } else {
+        std::fs::File::open(path).and_then(|f| f.take(limit).read_to_string(&mut text))
+    };
+    read.map_err(|e| format!("{path}: {e}"))?;
+    Ok(text)
+}
+
+fn run(args: &[String]) -> Result<String, String> {
+    let [path] = args else { return Err(USAGE.to_string()) };
+    let text = read_input(path)?;
+    knockabout::run_json(&text).map_err(|e| format!("{path}: {e}"))
+}
+
+/// The contact sheet shows at most this many frames, evenly spread.
+const SHEET_FRAMES: usize = 64;
+const SHEET_COLUMNS: u32 = 8;
+
+fn parse_size(text: &str) -> Option<(u32, u32)> {
+    let (w, h) = text.split_once('x')?;
+    let in_range = |n: &str| n.parse().ok().filter(|n| (16..=4096).contains(n));
+    Some((in_range(w)?, in_range(h)?))
+}
+
+fn render(args: &[String]) -> Result<String, String> {
+    let (mut path, mut out, mut every, mut size) = (None, None, 10u64, (640, 400));
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        if !arg.starts_with("--") || arg == "-" {
+            if path.replace(arg).is_some() {
+                return Err(USAGE.to_string());
+            }
+            continue;
+        }
+        let value = it.next().ok_or_else(|| format!("{arg} needs a value"))?;
+        match arg.as_str() {
+            "--out" => out = Some(value),
+            "--every" => {
+                every = value.parse().ok().filter(|&n| n >= 1).ok_or("--every: a whole number of steps, at least 1")?
+            }
+            "--size" => size = parse_size(value).ok_or("--size: WxH, each 16 to 4096")?,
+            _ => return Err(USAGE.to_string()),
+        }
+    }
+    let (Some(path), Some(out)) = (path, out) else { return Err(USAGE.to_string()) };
+    let scenario = Scenario::parse(&read_input(path)?).map_err(|e| format!("{path}: {e}"))?;
+    std::fs::create_dir_all(out).map_err(|e| format!("{out}: {e}"))?;
+
+    // Every N-th step from 0, plus the last; the sheet keeps an even spread.
+    let last = scenario.steps;
+    let shots: Vec<u64> = (0..=last).filter(|s| s % every == 0 || *s == last).collect();
+    let stride = shots.len().div_ceil(SHEET_FRAMES);
+    let on_sheet = |k: usize| k.is_multiple_of(stride) || k + 1 == shots.len();
+    let mut sheet: Vec<Pixmap> = Vec::new();
+    let mut run = Run::new(scenario);
+    for (k, &shot) in shots.iter().enumerate() {
+        while run.arena.steps() < shot {
+            run.step();
+        }
+        let frame = rasterize(&Scene::of(&run.arena), size.0, size.1);
+        let file = Path::new(out).join(format!("frame_{shot:05}.png"));
+        frame.save_png(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+        if on_sheet(k) {
+            sheet.push(frame);
+        }
+    }
+    let file = Path::new(out).join("contact_sheet.png");
+    contact_sheet(&sheet, SHEET_COLUMNS).save_png(&file).map_err(|e| format!("{}: {e}", file.display()))?;
+    Ok(serde_json::json!({ "frames": shots.len(), "out": out }).to_string())
+}
+
+fn bench(args: &[String]) -> Result<String, String> {
+    let (mut fighters, mut seconds) = (2usize, 10.0f64);
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        let value = it.next().ok_or_else(|| format!("{flag} needs a value"))?;
+        match flag.as_str() {
+            "--fighters" => {
+                fighters = value.parse().ok().filter(|n| (1..=10_000).contains(n)).ok_or("--fighters: 1 to 10000")?
+            }
+            "--seconds" => {
+                seconds = value.parse().ok().filter(|s: &f64| *s > 0.0 && *s <= 600.0).ok_or("--seconds: (0, 600]")?
+            }
+            _ => return Err(USAGE.to_string()),
+        }
+    }
+    let start = Instant::now();
+    let report = knockabout::bench::run(fighters, seconds, &mut || start.elapsed().as_secs_f64() * 1000.0);
+    Ok(serde_json::to_string(&report).expect("a report always serialises"))
+}

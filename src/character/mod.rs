@@ -1,0 +1,13 @@
+//! The fighter: skeleton as data, poses and forward kinematics, and the
+//! joint servos that hold a pose.
+
+mod fighter;
+mod pose;
+mod skeleton;
+
+pub use fighter::Fighter;
+pub use pose::{forward_kinematics, world_angles, Pose};
+pub use skeleton::{
+    link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES,
+    LINK_COUNT, LINK_NAMES,
+};

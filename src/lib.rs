@@ -1,0 +1,20 @@
+//! Knockabout: a physics-based fighting game. Two articulated capsule
+//! fighters move only through joint torques; everything else is physics.
+//!
+//! Data flows one way: scenario/inputs → arena (controllers → physics) →
+//! report or draw list. The core has no platform code; `web` is the thin
+//! wasm-bindgen surface.
+
+pub mod arena;
+pub mod bench;
+pub mod character;
+pub mod math;
+pub mod physics;
+pub mod render;
+pub mod rng;
+pub mod scenario;
+pub mod snapshot;
+mod web;
+
+pub use arena::{Arena, Spawn};
+pub use scenario::{run_json, Report, Scenario, ScenarioError};

@@ -1,0 +1,150 @@
+//! The one place the simulation gets its math.
+//!
+//! `std`'s transcendental functions may differ by an ulp between native and
+//! wasm32, so every sin/cos/atan2/exp in the core goes through `libm` here.
+//! `+ - * /` and `sqrt` are IEEE-754 exact on every target and stay as they are.
+
+pub use glam::Vec2;
+
+pub const PI: f32 = core::f32::consts::PI;
+
+#[inline]
+pub fn sin(x: f32) -> f32 {
+    libm::sinf(x)
+}
+
+#[inline]
+pub fn cos(x: f32) -> f32 {
+    libm::cosf(x)
+}
+
+#[inline]
+pub fn atan2(y: f32, x: f32) -> f32 {
+    libm::atan2f(y, x)
+}
+
+#[inline]
+pub fn exp(x: f32) -> f32 {
+    libm::expf(x)
+}
+
+/// 2D cross product of two vectors (the z of their 3D cross product).
+#[inline]
+pub fn cross(a: Vec2, b: Vec2) -> f32 {
+    a.x * b.y - a.y * b.x
+}
+
+/// Cross product of a scalar (an angular velocity) and a vector: ω × r.
+#[inline]
+pub fn cross_sv(s: f32, v: Vec2) -> Vec2 {
+    Vec2::new(-s * v.y, s * v.x)
+}
+
+/// Wraps an angle into [-π, π).
+#[inline]
+pub fn wrap_angle(a: f32) -> f32 {
+    let two_pi = 2.0 * PI;
+    a - two_pi * libm::floorf((a + PI) / two_pi)
+}
+
+/// A rotation stored as its cosine and sine, as in Box2D v3: composing and
+/// integrating it needs no trigonometry at all.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rot {
+    pub c: f32,
+    pub s: f32,
+}
+
+impl Rot {
+    pub const IDENTITY: Rot = Rot { c: 1.0, s: 0.0 };
+
+    pub fn from_angle(angle: f32) -> Rot {
+        Rot { c: cos(angle), s: sin(angle) }
+    }
+
+    pub fn angle(self) -> f32 {
+        atan2(self.s, self.c)
+    }
+
+    #[inline]
+    pub fn rotate(self, v: Vec2) -> Vec2 {
+        Vec2::new(self.c * v.x - self.s * v.y, self.s * v.x + self.c * v.y)
+    }
+
+    #[inline]
+    pub fn inv_rotate(self, v: Vec2) -> Vec2 {
+        Vec2::new(self.c * v.x + self.s * v.y, -self.s * v.x + self.c * v.y)
+    }
+
+    /// The rotation `self` followed by `other`.
+    #[inline]
+    pub fn then(self, other: Rot) -> Rot {
+        Rot {
+            c: other.c * self.c - other.s * self.s,
+            s: other.s * self.c + other.c * self.s,
+        }
+    }
+
+    /// The angle that takes `self` to `other`, in [-π, π].
+    #[inline]
+    pub fn angle_to(self, other: Rot) -> f32 {
+        let s = self.c * other.s - self.s * other.c;
+        let c = self.c * other.c + self.s * other.s;
+        atan2(s, c)
+    }
+
+    /// Advances the rotation by a small angle and renormalises (Box2D's
+    /// `b2IntegrateRotation`): exact IEEE arithmetic, no trigonometry.
+    #[inline]
+    pub fn integrate(self, delta_angle: f32) -> Rot {
+        let c = self.c - delta_angle * self.s;
+        let s = self.s + delta_angle * self.c;
+        let mag = (c * c + s * s).sqrt();
+        let inv = if mag > 0.0 { 1.0 / mag } else { 0.0 };
+        Rot { c: c * inv, s: s * inv }
+    }
+}
+
+/// A rigid transform: rotate, then translate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transform {
+    pub p: Vec2,
+    pub q: Rot,
+}
+
+impl Transform {
+    pub const IDENTITY: Transform = Transform { p: Vec2::ZERO, q: Rot::IDENTITY };
+
+    #[inline]
+    pub fn apply(self, v: Vec2) -> Vec2 {
+        self.p + self.q.rotate(v)
+    }
+
+    #[inline]
+    pub fn inv_apply(self, v: Vec2) -> Vec2 {
+        self.q.inv_rotate(v - self.p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotation_round_trips_and_composes() {
+        let a = Rot::from_angle(0.7);
+        let b = Rot::from_angle(-1.9);
+        assert!((a.then(b).angle() - (0.7 - 1.9)).abs() < 1e-6);
+        assert!((a.angle_to(b) - (-2.6)).abs() < 1e-6);
+        let v = Vec2::new(0.3, -2.0);
+        assert!((a.inv_rotate(a.rotate(v)) - v).length() < 1e-6);
+    }
+
+    #[test]
+    fn wrap_angle_stays_in_range() {
+        for k in -20..20 {
+            let a = wrap_angle(k as f32 * 0.9);
+            assert!((-PI..PI).contains(&a), "{a}");
+        }
+    }
+}

@@ -1,0 +1,617 @@
+//! The world and its step: collide → prepare → substeps of
+//! (integrate velocities, warm start, solve, integrate positions, relax).
+
+use crate::math::{cross, Vec2};
+use crate::physics::body::{Body, BodyDef, BodyId};
+use crate::physics::collide::{collide_ground, collide_shapes};
+use crate::physics::contact::Contact;
+use crate::physics::joint::{Joint, JointDef, JointId, JointMotor, MotorModel};
+use crate::physics::shape::{Aabb, Shape};
+use crate::physics::soft::Softness;
+use crate::physics::terrain::Terrain;
+use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
+
+/// At most this many symmetric sweeps of the joint position pass per step;
+/// joints closer than the tolerance (m) are left alone, and the sweeps stop
+/// once all are.
+const JOINT_POSITION_ITERATIONS: usize = 6;
+const JOINT_POSITION_TOLERANCE: f32 = 5e-5;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorldConfig {
+    pub gravity: Vec2,
+    /// The fixed step, seconds (the seed's 0.01 s).
+    pub dt: f32,
+    pub substeps: u32,
+    /// Box2D v3 defaults: contacts 30 Hz / ζ 10, joints twice the contact rate / ζ 2.
+    pub contact_hertz: f32,
+    pub contact_damping_ratio: f32,
+    pub joint_damping_ratio: f32,
+    /// Cap on the speed at which overlap is pushed out, m/s.
+    pub max_push_out_speed: f32,
+    /// Contacts are made this far ahead of touching (speculative margin), m.
+    pub contact_margin: f32,
+    /// Last-resort velocity clamps so nothing explodes (seed §10).
+    pub max_linear_speed: f32,
+    pub max_angular_speed: f32,
+    /// Per-body clamps on the force and torque accumulated for one step (seed §9).
+    pub max_force: f32,
+    pub max_torque: f32,
+}
+
+impl Default for WorldConfig {
+    fn default() -> WorldConfig {
+        WorldConfig {
+            gravity: Vec2::new(0.0, -9.81),
+            dt: 0.01,
+            substeps: 4,
+            contact_hertz: 60.0,
+            contact_damping_ratio: 10.0,
+            joint_damping_ratio: 2.0,
+            max_push_out_speed: 3.0,
+            contact_margin: 0.02,
+            max_linear_speed: 50.0,
+            max_angular_speed: 100.0,
+            max_force: 20_000.0,
+            max_torque: 2_000.0,
+        }
+    }
+}
+
+/// Everything a step derives from the config once (Box2D's `b2StepContext`).
+pub struct StepContext {
+    pub h: f32,
+    pub inv_h: f32,
+    pub contact_soft: Softness,
+    pub joint_soft: Softness,
+    pub max_push_out_speed: f32,
+}
+
+impl StepContext {
+    fn new(config: &WorldConfig) -> StepContext {
+        let substeps = config.substeps.max(1);
+        let h = config.dt / substeps as f32;
+        // Keep springs at or below a quarter of the substep rate.
+        let contact_hertz = config.contact_hertz.min(0.25 / h);
+        StepContext {
+            h,
+            inv_h: 1.0 / h,
+            contact_soft: Softness::new(contact_hertz, config.contact_damping_ratio, h),
+            joint_soft: Softness::new(2.0 * contact_hertz, config.joint_damping_ratio, h),
+            max_push_out_speed: config.max_push_out_speed,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct World {
+    config: WorldConfig,
+    terrain: Terrain,
+    bodies: Vec<Body>,
+    joints: Vec<Joint>,
+    /// Pairs of bodies joined by a joint, (low, high), sorted: they never collide.
+    jointed: Vec<(u32, u32)>,
+    /// Current contacts sorted by (a, b); ground contacts have a = GROUND.
+    contacts: Vec<Contact>,
+    steps: u64,
+}
+
+impl World {
+    pub const GROUND: BodyId = BodyId(0);
+
+    pub fn new(config: WorldConfig, terrain: Terrain) -> World {
+        let ground = Body::from_def(&BodyDef::new(Shape::Circle { radius: 0.0 }, 0.0, Vec2::ZERO, 0.0));
+        World {
+            config,
+            terrain,
+            bodies: vec![ground],
+            joints: Vec::new(),
+            jointed: Vec::new(),
+            contacts: Vec::new(),
+            steps: 0,
+        }
+    }
+
+    pub fn config(&self) -> &WorldConfig {
+        &self.config
+    }
+    pub fn terrain(&self) -> &Terrain {
+        &self.terrain
+    }
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    pub fn time(&self) -> f32 {
+        self.steps as f32 * self.config.dt
+    }
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+    pub fn body(&self, id: BodyId) -> &Body {
+        &self.bodies[id.0 as usize]
+    }
+    pub fn joint(&self, id: JointId) -> &Joint {
+        &self.joints[id.0 as usize]
+    }
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+
+    pub fn add_body(&mut self, def: &BodyDef) -> BodyId {
+        self.bodies.push(Body::from_def(def));
+        BodyId(self.bodies.len() as u32 - 1)
+    }
+
+    pub fn add_joint(&mut self, def: JointDef) -> JointId {
+        let (a, b) = (def.body_a.0.min(def.body_b.0), def.body_a.0.max(def.body_b.0));
+        if let Err(at) = self.jointed.binary_search(&(a, b)) {
+            self.jointed.insert(at, (a, b));
+        }
+        self.joints.push(Joint::new(def));
+        JointId(self.joints.len() as u32 - 1)
+    }
+
+    pub fn set_motor(&mut self, id: JointId, motor: JointMotor) {
+        self.joints[id.0 as usize].motor = motor;
+    }
+
+    /// Adds a force at a world point for the coming step.
+    pub fn apply_force(&mut self, id: BodyId, force: Vec2, point: Vec2) {
+        let body = &mut self.bodies[id.0 as usize];
+        body.force += force;
+        body.torque += cross(point - body.p, force);
+    }
+
+    /// An instantaneous change of momentum at a world point.
+    pub fn apply_impulse(&mut self, id: BodyId, impulse: Vec2, point: Vec2) {
+        let body = &mut self.bodies[id.0 as usize];
+        body.v += body.inv_mass * impulse;
+        body.w += body.inv_inertia * cross(point - body.p, impulse);
+    }
+
+    /// Is any contact point between this body and the ground closer than `tolerance`?
+    pub fn touches_ground(&self, id: BodyId, tolerance: f32) -> bool {
+        self.contacts
+            .binary_search_by(|c| (c.a, c.b).cmp(&(World::GROUND, id)))
+            .ok()
+            .map(|i| &self.contacts[i])
+            .is_some_and(|c| c.points().iter().any(|p| c.current_separation(p, &self.bodies) <= tolerance))
+    }
+
+    /// World-space contact points and normals, for drawing and debugging.
+    pub fn contact_points(&self) -> impl Iterator<Item = (Vec2, Vec2)> + '_ {
+        self.contacts.iter().flat_map(move |c| {
+            let b = &self.bodies[c.b.0 as usize];
+            c.points().iter().map(move |p| (b.p + p.rb, p.normal))
+        })
+    }
+
+    pub fn step(&mut self) {
+        let ctx = StepContext::new(&self.config);
+        self.update_contacts();
+        let (forces, torques) = self.clamped_loads();
+        // Joint angles cost an atan2 each: computed once per pose.
+        let mut angles: Vec<f32> = self.joints.iter().map(|j| j.angle(&self.bodies)).collect();
+        for _ in 0..self.config.substeps.max(1) {
+            self.integrate_velocities(&ctx, &forces, &torques, &angles);
+            for joint in &self.joints {
+                joint.warm_start(&mut self.bodies);
+            }
+            for contact in &self.contacts {
+                contact.warm_start(&mut self.bodies);
+            }
+            self.solve(&ctx, &angles, true);
+            self.integrate_positions(&ctx);
+            for (angle, joint) in angles.iter_mut().zip(&self.joints) {
+                *angle = joint.angle(&self.bodies);
+            }
+            self.solve(&ctx, &angles, false);
+        }
+        self.project_joints();
+        for body in &mut self.bodies {
+            body.force = Vec2::ZERO;
+            body.torque = 0.0;
+        }
+        self.steps += 1;
+    }
+
+    /// Symmetric Gauss-Seidel sweeps (down each chain, then back up) of the
+    /// joint position pass, until the largest separation is negligible.
+    fn project_joints(&mut self) {
+        for _ in 0..JOINT_POSITION_ITERATIONS {
+            let mut largest: f32 = 0.0;
+            for joint in self.joints.iter().chain(self.joints.iter().rev()) {
+                largest = largest.max(joint.project_positions(&mut self.bodies, JOINT_POSITION_TOLERANCE));
+            }
+            if largest < JOINT_POSITION_TOLERANCE {
+                break;
+            }
+        }
+    }
+
+    fn solve(&mut self, ctx: &StepContext, angles: &[f32], use_bias: bool) {
+        for (joint, &angle) in self.joints.iter_mut().zip(angles) {
+            joint.solve(&mut self.bodies, ctx, angle, use_bias);
+        }
+        for contact in &mut self.contacts {
+            contact.solve(&mut self.bodies, ctx, use_bias);
+        }
+    }
+
+    /// This step's external loads per body, clamped to the configured limits.
+    fn clamped_loads(&self) -> (Vec<Vec2>, Vec<f32>) {
+        let forces = self.bodies.iter().map(|b| b.force.clamp_length_max(self.config.max_force)).collect();
+        let torques = self.bodies.iter().map(|b| b.torque.clamp(-self.config.max_torque, self.config.max_torque)).collect();
+        (forces, torques)
+    }
+
+    fn integrate_velocities(&mut self, ctx: &StepContext, forces: &[Vec2], torques: &[f32], angles: &[f32]) {
+        let h = ctx.h;
+        for (joint, &angle) in self.joints.iter().zip(angles) {
+            joint.apply_motor(&mut self.bodies, angle, h);
+        }
+        let gravity = self.config.gravity;
+        let (max_v, max_w) = (self.config.max_linear_speed, self.config.max_angular_speed);
+        for ((body, &force), &torque) in self.bodies.iter_mut().zip(forces).zip(torques) {
+            if body.inv_mass == 0.0 {
+                continue;
+            }
+            let v = body.v + h * (gravity + body.inv_mass * force);
+            let w = body.w + h * body.inv_inertia * torque;
+            // Last resort: a non-finite velocity is dropped rather than spread.
+            body.v = if v.is_finite() { v.clamp_length_max(max_v) } else { Vec2::ZERO };
+            body.w = if w.is_finite() { w.clamp(-max_w, max_w) } else { 0.0 };
+        }
+    }
+
+    fn integrate_positions(&mut self, ctx: &StepContext) {
+        for body in &mut self.bodies {
+            if body.inv_mass == 0.0 {
+                continue;
+            }
+            body.p += ctx.h * body.v;
+            body.q = body.q.integrate(ctx.h * body.w);
+        }
+    }
+
+    /// Broad phase (sort and sweep on x), narrow phase, and warm-start
+    /// matching against the previous contacts by (pair, feature id).
+    fn update_contacts(&mut self) {
+        // Each body reaches ahead by what it can travel this step, so fast
+        // bodies get their (speculative) contacts before they arrive.
+        let dt = self.config.dt;
+        let reach: Vec<f32> = self
+            .bodies
+            .iter()
+            .map(|b| 0.5 * self.config.contact_margin + dt * (b.v.length() + b.w.abs() * b.shape.extent()))
+            .collect();
+        let aabbs: Vec<Aabb> = self
+            .bodies
+            .iter()
+            .zip(&reach)
+            .map(|(b, &r)| b.shape.aabb(b.transform()).grow(r))
+            .collect();
+
+        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        for (i, body) in self.bodies.iter().enumerate().skip(1) {
+            if body.inv_mass > 0.0 {
+                pairs.push((World::GROUND.0, i as u32));
+            }
+        }
+        let mut order: Vec<u32> = (1..self.bodies.len() as u32).collect();
+        order.sort_unstable_by(|&i, &j| aabbs[i as usize].min.x.total_cmp(&aabbs[j as usize].min.x).then(i.cmp(&j)));
+        for (k, &i) in order.iter().enumerate() {
+            let box_i = &aabbs[i as usize];
+            for &j in &order[k + 1..] {
+                let box_j = &aabbs[j as usize];
+                if box_j.min.x > box_i.max.x {
+                    break;
+                }
+                if box_i.overlaps(box_j) && self.may_collide(i, j) {
+                    pairs.push((i.min(j), i.max(j)));
+                }
+            }
+        }
+        pairs.sort_unstable();
+
+        let previous = std::mem::take(&mut self.contacts);
+        let mut old = previous.iter().peekable();
+        for (a, b) in pairs {
+            let (ba, bb) = (&self.bodies[a as usize], &self.bodies[b as usize]);
+            let margin = reach[a as usize] + reach[b as usize];
+            let manifold = if a == World::GROUND.0 {
+                collide_ground(&self.terrain, &bb.shape, bb.transform(), margin)
+            } else {
+                collide_shapes(&ba.shape, ba.transform(), &bb.shape, bb.transform(), margin)
+            };
+            if manifold.count == 0 {
+                continue;
+            }
+            let (ida, idb) = (BodyId(a), BodyId(b));
+            while old.peek().is_some_and(|c| (c.a, c.b) < (ida, idb)) {
+                old.next();
+            }
+            let matched = old.peek().filter(|c| (c.a, c.b) == (ida, idb)).copied();
+            self.contacts.push(Contact::new(ida, idb, &manifold, &self.bodies, matched));
+        }
+    }
+
+    fn may_collide(&self, i: u32, j: u32) -> bool {
+        let (bi, bj) = (&self.bodies[i as usize], &self.bodies[j as usize]);
+        if bi.inv_mass == 0.0 && bj.inv_mass == 0.0 {
+            return false;
+        }
+        if bi.group != 0 && bi.group == bj.group {
+            return false;
+        }
+        self.jointed.binary_search(&(i.min(j), i.max(j))).is_err()
+    }
+
+    pub fn total_kinetic_energy(&self) -> f32 {
+        self.bodies.iter().map(Body::kinetic_energy).sum()
+    }
+
+    /// Every bit that influences the future: config, terrain, bodies, joints
+    /// (with their servos and accumulated impulses), contacts' warm-start
+    /// impulses and the step count.
+    pub fn snapshot(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        self.write(&mut w);
+        w.into_bytes()
+    }
+
+    pub fn hash(&self) -> u64 {
+        fnv1a64(&self.snapshot())
+    }
+
+    /// Replaces this world with the one a snapshot describes; on error the
+    /// world is left as it was.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        let mut r = Reader::new(bytes);
+        let world = World::read(&mut r)?;
+        r.finish()?;
+        *self = world;
+        Ok(())
+    }
+
+    pub(crate) fn write(&self, w: &mut Writer) {
+        w.bytes(b"KNKW1");
+        let c = &self.config;
+        w.vec2(c.gravity);
+        w.f32(c.dt);
+        w.u32(c.substeps);
+        for v in [
+            c.contact_hertz,
+            c.contact_damping_ratio,
+            c.joint_damping_ratio,
+            c.max_push_out_speed,
+            c.contact_margin,
+            c.max_linear_speed,
+            c.max_angular_speed,
+            c.max_force,
+            c.max_torque,
+        ] {
+            w.f32(v);
+        }
+        w.len(self.terrain.points().len());
+        for &p in self.terrain.points() {
+            w.vec2(p);
+        }
+        w.len(self.bodies.len());
+        for b in &self.bodies {
+            write_shape(w, &b.shape);
+            w.f32(b.mass);
+            w.f32(b.inv_mass);
+            w.f32(b.inv_inertia);
+            w.f32(b.friction);
+            w.u32(b.group);
+            w.vec2(b.p);
+            w.rot(b.q);
+            w.vec2(b.v);
+            w.f32(b.w);
+            w.vec2(b.force);
+            w.f32(b.torque);
+        }
+        w.len(self.joints.len());
+        for j in &self.joints {
+            let d = &j.def;
+            w.u32(d.body_a.0);
+            w.u32(d.body_b.0);
+            w.vec2(d.local_anchor_a);
+            w.vec2(d.local_anchor_b);
+            w.f32(d.reference_angle);
+            w.bool(d.limits.is_some());
+            let (lo, hi) = d.limits.unwrap_or((0.0, 0.0));
+            w.f32(lo);
+            w.f32(hi);
+            let m = &j.motor;
+            for v in [m.target_angle, m.kp, m.kd, m.max_torque] {
+                w.f32(v);
+            }
+            w.bool(m.model == MotorModel::Implicit);
+            w.vec2(j.linear_impulse);
+            w.f32(j.lower_impulse);
+            w.f32(j.upper_impulse);
+        }
+        // Contacts are rebuilt each step, but queries between steps and the
+        // warm start read them, so they are saved whole.
+        w.len(self.contacts.len());
+        for c in &self.contacts {
+            w.u32(c.a.0);
+            w.u32(c.b.0);
+            w.f32(c.friction);
+            w.len(c.count);
+            for p in c.points() {
+                w.u32(p.id);
+                for v in [p.normal, p.ra, p.rb, p.local_a, p.local_b] {
+                    w.vec2(v);
+                }
+                for v in [p.adjusted_separation, p.normal_mass, p.tangent_mass, p.normal_impulse, p.tangent_impulse] {
+                    w.f32(v);
+                }
+            }
+        }
+        w.u64(self.steps);
+    }
+
+    pub(crate) fn read(r: &mut Reader) -> Result<World, SnapshotError> {
+        if r.bytes()? != b"KNKW1" {
+            return Err(SnapshotError("not a Knockabout world (version 1)".into()));
+        }
+        let gravity = r.vec2()?;
+        let dt = r.f32()?;
+        let substeps = r.u32()?;
+        let mut f = [0.0f32; 9];
+        for v in &mut f {
+            *v = r.f32()?;
+        }
+        let config = WorldConfig {
+            gravity,
+            dt,
+            substeps,
+            contact_hertz: f[0],
+            contact_damping_ratio: f[1],
+            joint_damping_ratio: f[2],
+            max_push_out_speed: f[3],
+            contact_margin: f[4],
+            max_linear_speed: f[5],
+            max_angular_speed: f[6],
+            max_force: f[7],
+            max_torque: f[8],
+        };
+        if !(dt > 0.0) || substeps == 0 || substeps > 64 {
+            return Err(SnapshotError("bad step settings".into()));
+        }
+        let n = r.len(8)?;
+        let mut points = Vec::with_capacity(n);
+        for _ in 0..n {
+            points.push(r.vec2()?);
+        }
+        let terrain = Terrain::from_points(points).map_err(SnapshotError)?;
+        let mut world = World::new(config, terrain);
+        world.bodies.clear();
+        let n = r.len(60)?;
+        for _ in 0..n {
+            let shape = read_shape(r)?;
+            let body = Body {
+                mass: r.f32()?,
+                inv_mass: r.f32()?,
+                inv_inertia: r.f32()?,
+                friction: r.f32()?,
+                group: r.u32()?,
+                p: r.vec2()?,
+                q: r.rot()?,
+                v: r.vec2()?,
+                w: r.f32()?,
+                force: r.vec2()?,
+                torque: r.f32()?,
+                shape,
+            };
+            world.bodies.push(body);
+        }
+        if world.bodies.first().is_none_or(|g| g.inv_mass != 0.0) {
+            return Err(SnapshotError("body 0 must be the static ground".into()));
+        }
+        let body_id = |id: u32| {
+            if (id as usize) < n {
+                Ok(BodyId(id))
+            } else {
+                Err(SnapshotError(format!("body {id} out of range")))
+            }
+        };
+        let joints = r.len(60)?;
+        for _ in 0..joints {
+            let body_a = body_id(r.u32()?)?;
+            let body_b = body_id(r.u32()?)?;
+            let local_anchor_a = r.vec2()?;
+            let local_anchor_b = r.vec2()?;
+            let reference_angle = r.f32()?;
+            let has_limits = r.bool()?;
+            let limits = (r.f32()?, r.f32()?);
+            let id = world.add_joint(JointDef {
+                body_a,
+                body_b,
+                local_anchor_a,
+                local_anchor_b,
+                reference_angle,
+                limits: has_limits.then_some(limits),
+            });
+            let joint = &mut world.joints[id.0 as usize];
+            joint.motor = JointMotor {
+                target_angle: r.f32()?,
+                kp: r.f32()?,
+                kd: r.f32()?,
+                max_torque: r.f32()?,
+                model: if r.bool()? { MotorModel::Implicit } else { MotorModel::Explicit },
+            };
+            joint.linear_impulse = r.vec2()?;
+            joint.lower_impulse = r.f32()?;
+            joint.upper_impulse = r.f32()?;
+        }
+        let contacts = r.len(12)?;
+        let mut list = Vec::with_capacity(contacts);
+        for _ in 0..contacts {
+            let a = body_id(r.u32()?)?;
+            let b = body_id(r.u32()?)?;
+            let friction = r.f32()?;
+            let count = r.len(64)?;
+            if count > crate::physics::collide::MAX_MANIFOLD_POINTS {
+                return Err(SnapshotError("too many contact points".into()));
+            }
+            let mut contact = Contact { a, b, friction, count, points: Default::default() };
+            for p in &mut contact.points[..count] {
+                p.id = r.u32()?;
+                p.normal = r.vec2()?;
+                p.ra = r.vec2()?;
+                p.rb = r.vec2()?;
+                p.local_a = r.vec2()?;
+                p.local_b = r.vec2()?;
+                p.adjusted_separation = r.f32()?;
+                p.normal_mass = r.f32()?;
+                p.tangent_mass = r.f32()?;
+                p.normal_impulse = r.f32()?;
+                p.tangent_impulse = r.f32()?;
+            }
+            list.push(contact);
+        }
+        if list.windows(2).any(|w| (w[0].a, w[0].b) >= (w[1].a, w[1].b)) {
+            return Err(SnapshotError("contacts out of order".into()));
+        }
+        world.contacts = list;
+        world.steps = r.u64()?;
+        Ok(world)
+    }
+}
+
+fn write_shape(w: &mut Writer, shape: &Shape) {
+    match *shape {
+        Shape::Circle { radius } => {
+            w.u8(0);
+            w.f32(radius);
+            w.f32(0.0);
+        }
+        Shape::Capsule { half_length, radius } => {
+            w.u8(1);
+            w.f32(half_length);
+            w.f32(radius);
+        }
+        Shape::Box { half_extents } => {
+            w.u8(2);
+            w.vec2(half_extents);
+        }
+    }
+}
+
+fn read_shape(r: &mut Reader) -> Result<Shape, SnapshotError> {
+    let kind = r.u8()?;
+    let (x, y) = (r.f32()?, r.f32()?);
+    if x < 0.0 || y < 0.0 {
+        return Err(SnapshotError("negative shape size".into()));
+    }
+    match kind {
+        0 => Ok(Shape::Circle { radius: x }),
+        1 => Ok(Shape::Capsule { half_length: x, radius: y }),
+        2 => Ok(Shape::Box { half_extents: Vec2::new(x, y) }),
+        k => Err(SnapshotError(format!("unknown shape kind {k}"))),
+    }
+}

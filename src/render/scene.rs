@@ -1,0 +1,266 @@
+//! The draw list: what to draw, in world metres and painter's order, copied
+//! out of the arena so that a renderer never touches the world.
+
+use crate::arena::Arena;
+use crate::character::{Fighter, LINK_COUNT, LINK_NAMES};
+use crate::math::{Transform, Vec2};
+use crate::physics::{Shape, Terrain, World};
+
+/// Outlines lie outside each shape, this thick (m): about 2 px at the
+/// default framing of a 400 px tall frame.
+pub const OUTLINE_WIDTH: f32 = 0.012;
+
+/// The least the camera shows above and below its centre (m): a standing
+/// fighter with headroom.
+const MIN_HALF_HEIGHT: f32 = 1.2;
+/// Kept clear around the fighters' bodies (m).
+const MARGIN: f32 = 0.3;
+/// The fighters' horizontal spread is fitted for outputs at least this wide
+/// for their height (4:3 and wider); narrower ones may crop it.
+const FIT_ASPECT: f32 = 4.0 / 3.0;
+/// The ground reaches this many half-heights either side of the centre,
+/// enough to fill outputs up to 4:1.
+const GROUND_REACH: f32 = 4.0;
+/// The camera never shows more ground than this band (m) at the bottom of
+/// the least framing, so fallen fighters are not drawn over a wall of earth.
+const GROUND_BAND: f32 = 0.25;
+/// Where an empty arena's camera looks, above the ground at x = 0 (m): about
+/// a standing fighter's centre of mass.
+const EMPTY_CENTER_HEIGHT: f32 = 1.0;
+/// Half the size of the centre-of-mass cross (m) and its stroke width.
+const MARKER_SIZE: f32 = 0.04;
+const MARKER_WIDTH: f32 = 0.012;
+
+const SKY: Color = Color::hex(0xcfe6f5);
+const GROUND: Color = Color::hex(0x8c7b5e);
+const GRASS: Color = Color::hex(0x4f7d3a);
+const MARKER: Color = Color::hex(0xffd84a);
+const MARKER_OUTLINE: Color = Color::hex(0x202020);
+/// Fighter `i` wears `PALETTE[i % len]`.
+const PALETTE: [Color; 2] = [Color::hex(0xd6453d), Color::hex(0x3d7bd6)];
+/// Far-side limbs are this much darker, so the side view reads in depth.
+const FAR_SHADE: f32 = 0.78;
+/// Outlines are the fill this much darker.
+const OUTLINE_SHADE: f32 = 0.55;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Color {
+    pub r: u8,
+    pub g: u8,
+    pub b: u8,
+    pub a: u8,
+}
+
+impl Color {
+    /// An opaque colour from 0xRRGGBB.
+    pub const fn hex(rgb: u32) -> Color {
+        Color { r: (rgb >> 16) as u8, g: (rgb >> 8) as u8, b: rgb as u8, a: 255 }
+    }
+
+    /// Each colour channel times `f` (clamped to 0..=1); alpha kept.
+    pub fn shaded(self, f: f32) -> Color {
+        let f = f.clamp(0.0, 1.0);
+        let s = |c: u8| (c as f32 * f).round() as u8;
+        Color { r: s(self.r), g: s(self.g), b: s(self.b), a: self.a }
+    }
+}
+
+/// What the view shows: `half_height` metres above and below `center`, and
+/// as far sideways as the output's aspect ratio makes room for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    pub center: Vec2,
+    pub half_height: f32,
+}
+
+/// A shape in world coordinates (metres, y up).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Primitive {
+    /// The segment a–b swept by `radius`: round ends.
+    Capsule { a: Vec2, b: Vec2, radius: f32 },
+    Circle { center: Vec2, radius: f32 },
+    /// A straight stroke `width` wide with square-cut ends.
+    Line { a: Vec2, b: Vec2, width: f32 },
+    /// Closed and filled.
+    Polygon { points: Vec<Vec2> },
+}
+
+/// A primitive filled with `fill` (a line's stroke colour), outlined
+/// `OUTLINE_WIDTH` thick outside its edge when `outline` is set.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Item {
+    pub primitive: Primitive,
+    pub fill: Color,
+    pub outline: Option<Color>,
+}
+
+/// A frame to draw: background, camera and items, back to front.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub background: Color,
+    pub camera: Camera,
+    pub items: Vec<Item>,
+}
+
+impl Scene {
+    /// The arena as seen now: the ground, each fighter's links (far side
+    /// first), then a cross at each fighter's centre of mass.
+    pub fn of(arena: &Arena) -> Scene {
+        let world = arena.world();
+        let fighters = arena.fighters();
+        let camera = framing(world, fighters);
+        let mut items = vec![ground(world.terrain(), &camera)];
+        for (i, fighter) in fighters.iter().enumerate() {
+            push_fighter(&mut items, world, fighter, PALETTE[i % PALETTE.len()]);
+        }
+        for fighter in fighters {
+            push_marker(&mut items, fighter.center_of_mass(world));
+        }
+        Scene { background: SKY, camera, items }
+    }
+}
+
+/// Centred between the fighters' centres of mass (raised to keep at most
+/// `GROUND_BAND` of ground in view), tall and wide enough for every one of
+/// their bodies plus a margin.
+fn framing(world: &World, fighters: &[Fighter]) -> Camera {
+    let terrain = world.terrain();
+    if fighters.is_empty() {
+        let center = Vec2::new(0.0, terrain.height_at(0.0) + EMPTY_CENTER_HEIGHT);
+        return Camera { center, half_height: MIN_HALF_HEIGHT };
+    }
+    let mut center = fighters.iter().map(|f| f.center_of_mass(world)).sum::<Vec2>() / fighters.len() as f32;
+    center.y = center.y.max(terrain.height_at(center.x) + MIN_HALF_HEIGHT - GROUND_BAND);
+    let reach = fighters
+        .iter()
+        .flat_map(|f| f.bodies().iter())
+        .map(|&id| {
+            let body = world.body(id);
+            let aabb = body.shape().aabb(body.transform());
+            (aabb.min - center).abs().max((aabb.max - center).abs())
+        })
+        .fold(Vec2::ZERO, Vec2::max);
+    let half_height = MIN_HALF_HEIGHT.max(reach.y + MARGIN).max((reach.x + MARGIN) / FIT_ASPECT);
+    Camera { center, half_height }
+}
+
+/// The solid below the terrain line across the reachable view, its surface
+/// outlined as a grass edge. It extends past every edge of the view so the
+/// outline shows only along the surface.
+fn ground(terrain: &Terrain, camera: &Camera) -> Item {
+    let reach = GROUND_REACH * camera.half_height;
+    let (x0, x1) = (camera.center.x - reach, camera.center.x + reach);
+    let points = terrain.points();
+    let lo = points.partition_point(|p| p.x <= x0);
+    let hi = points.partition_point(|p| p.x < x1).max(lo);
+    let mut surface = vec![Vec2::new(x0, terrain.height_at(x0))];
+    surface.extend_from_slice(&points[lo..hi]);
+    surface.push(Vec2::new(x1, terrain.height_at(x1)));
+    let lowest = surface.iter().map(|p| p.y).fold(camera.center.y, f32::min);
+    let bottom = lowest - 2.0 * camera.half_height;
+    surface.push(Vec2::new(x1, bottom));
+    surface.push(Vec2::new(x0, bottom));
+    Item { primitive: Primitive::Polygon { points: surface }, fill: GROUND, outline: Some(GRASS) }
+}
+
+/// Far limbs behind the body, near arms in front of it.
+fn depth(name: &str) -> u8 {
+    if name.ends_with("_r") {
+        0
+    } else if name.contains("arm") {
+        2
+    } else {
+        1
+    }
+}
+
+fn push_fighter(items: &mut Vec<Item>, world: &World, fighter: &Fighter, color: Color) {
+    let mut order: [usize; LINK_COUNT] = std::array::from_fn(|i| i);
+    order.sort_by_key(|&i| depth(LINK_NAMES[i]));
+    for link in order {
+        let body = world.body(fighter.body(link));
+        let fill = if depth(LINK_NAMES[link]) == 0 { color.shaded(FAR_SHADE) } else { color };
+        items.push(Item {
+            primitive: primitive(body.shape(), body.transform()),
+            fill,
+            outline: Some(fill.shaded(OUTLINE_SHADE)),
+        });
+    }
+}
+
+fn primitive(shape: &Shape, xf: Transform) -> Primitive {
+    match *shape {
+        Shape::Circle { radius } => Primitive::Circle { center: xf.p, radius },
+        Shape::Capsule { half_length, radius } => Primitive::Capsule {
+            a: xf.apply(Vec2::new(-half_length, 0.0)),
+            b: xf.apply(Vec2::new(half_length, 0.0)),
+            radius,
+        },
+        Shape::Box { half_extents: e } => Primitive::Polygon {
+            points: [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                .iter()
+                .map(|&(sx, sy)| xf.apply(Vec2::new(sx * e.x, sy * e.y)))
+                .collect(),
+        },
+    }
+}
+
+fn push_marker(items: &mut Vec<Item>, com: Vec2) {
+    for d in [Vec2::X, Vec2::Y] {
+        items.push(Item {
+            primitive: Primitive::Line { a: com - MARKER_SIZE * d, b: com + MARKER_SIZE * d, width: MARKER_WIDTH },
+            fill: MARKER,
+            outline: Some(MARKER_OUTLINE),
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::arena::Spawn;
+    use crate::character::Proportions;
+
+    fn two_fighters() -> Arena {
+        let spawns = [Spawn { x: -0.8, facing: 1.0 }, Spawn { x: 0.8, facing: -1.0 }];
+        Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default())
+    }
+
+    fn fighter_colors(i: usize) -> [Color; 2] {
+        [PALETTE[i], PALETTE[i].shaded(FAR_SHADE)]
+    }
+
+    #[test]
+    fn two_fighters_give_24_links_framed_with_both_centres_of_mass() {
+        let arena = two_fighters();
+        let scene = Scene::of(&arena);
+        for i in 0..2 {
+            let links: Vec<&Item> = scene.items.iter().filter(|it| fighter_colors(i).contains(&it.fill)).collect();
+            assert_eq!(links.len(), 12, "fighter {i}");
+            let heads = links.iter().filter(|it| matches!(it.primitive, Primitive::Circle { .. })).count();
+            assert_eq!(heads, 1, "fighter {i}");
+        }
+        let is_link = |it: &&Item| matches!(it.primitive, Primitive::Capsule { .. } | Primitive::Circle { .. });
+        assert_eq!(scene.items.iter().filter(is_link).count(), 24);
+
+        let cam = scene.camera;
+        assert!(cam.half_height >= MIN_HALF_HEIGHT);
+        for f in arena.fighters() {
+            let d = (f.center_of_mass(arena.world()) - cam.center).abs();
+            assert!(d.y < cam.half_height && d.x < cam.half_height * FIT_ASPECT, "{d} vs {}", cam.half_height);
+        }
+    }
+
+    #[test]
+    fn far_limbs_come_before_the_body_and_far_apart_fighters_widen_the_view() {
+        let scene = Scene::of(&two_fighters());
+        let far = PALETTE[0].shaded(FAR_SHADE);
+        let first_near = scene.items.iter().position(|it| it.fill == PALETTE[0]).unwrap();
+        let last_far = scene.items.iter().rposition(|it| it.fill == far).unwrap();
+        assert!(last_far < first_near);
+
+        let spawns = [Spawn { x: -6.0, facing: 1.0 }, Spawn { x: 6.0, facing: -1.0 }];
+        let wide = Scene::of(&Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default()));
+        assert!(wide.camera.half_height * FIT_ASPECT > 6.0 + MARGIN);
+    }
+}

@@ -1,0 +1,304 @@
+//! Scenario JSON → report JSON: the headless runner shared by the CLI and
+//! wasm. Scenarios arrive from files and URLs, so parsing is strict: unknown
+//! fields, wrong types and out-of-range numbers are errors naming the field.
+
+use crate::arena::{Arena, Spawn};
+use crate::character::{link, link_index, Proportions, LINK_NAMES};
+use crate::math::Vec2;
+use crate::physics::Terrain;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Scenarios larger than this are refused before parsing.
+pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
+pub const MAX_SECONDS: f64 = 600.0;
+pub const MAX_EVENTS: usize = 1000;
+/// Fighters stand within this distance of the origin; the ground spans twice it.
+pub const ARENA_HALF_WIDTH: f64 = 20.0;
+const TERRAIN_HALF_WIDTH: f32 = 2.0 * ARENA_HALF_WIDTH as f32;
+pub const DT: f64 = 0.01;
+
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ScenarioError(pub String);
+
+impl fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ScenarioError {}
+
+fn err<T>(field: impl fmt::Display, message: impl fmt::Display) -> Result<T, ScenarioError> {
+    Err(ScenarioError(format!("{field}: {message}")))
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScenarioJson {
+    seconds: f64,
+    #[serde(default)]
+    terrain: Option<TerrainJson>,
+    fighters: Vec<FighterJson>,
+    #[serde(default)]
+    events: Vec<EventJson>,
+}
+
+#[derive(Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum TerrainJson {
+    Flat,
+    Slope { degrees: f64 },
+    Bumps { height: f64, seed: u64 },
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FighterJson {
+    x: f64,
+    facing: i32,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct EventJson {
+    t: f64,
+    fighter: usize,
+    #[serde(default)]
+    push: Option<PushJson>,
+    #[serde(default)]
+    force: Option<ForceJson>,
+    #[serde(default)]
+    action: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PushJson {
+    link: String,
+    impulse: [f64; 2],
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ForceJson {
+    link: String,
+    force: [f64; 2],
+    duration: f64,
+}
+
+/// A validated scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    pub steps: u64,
+    pub terrain: TerrainKind,
+    pub spawns: Vec<Spawn>,
+    /// Sorted by start step; equal steps keep file order.
+    pub events: Vec<Event>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TerrainKind {
+    Flat,
+    Slope { degrees: f32 },
+    Bumps { height: f32, seed: u64 },
+}
+
+impl TerrainKind {
+    pub fn build(&self) -> Terrain {
+        match *self {
+            TerrainKind::Flat => Terrain::flat(TERRAIN_HALF_WIDTH),
+            TerrainKind::Slope { degrees } => Terrain::slope(degrees, TERRAIN_HALF_WIDTH),
+            TerrainKind::Bumps { height, seed } => Terrain::bumps(height, seed, TERRAIN_HALF_WIDTH),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Event {
+    pub step: u64,
+    pub fighter: usize,
+    pub link: usize,
+    pub kind: EventKind,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum EventKind {
+    Push { impulse: Vec2 },
+    /// Applied for `steps` consecutive steps.
+    Force { force: Vec2, steps: u64 },
+}
+
+fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<f32, ScenarioError> {
+    if v.is_finite() && (lo..=hi).contains(&v) {
+        Ok(v as f32)
+    } else {
+        err(field, format!("must be between {lo} and {hi}, got {v}"))
+    }
+}
+
+fn vector(field: &str, v: [f64; 2], max: f64) -> Result<Vec2, ScenarioError> {
+    Ok(Vec2::new(
+        in_range(&format!("{field}[0]"), v[0], -max, max)?,
+        in_range(&format!("{field}[1]"), v[1], -max, max)?,
+    ))
+}
+
+fn link_named(field: &str, name: &str) -> Result<usize, ScenarioError> {
+    link_index(name)
+        .ok_or_else(|| ScenarioError(format!("{field}: unknown link {name:?}; links are {}", LINK_NAMES.join(", "))))
+}
+
+/// The step at which something at time `t` happens.
+fn step_at(t: f64) -> u64 {
+    (t / DT).round() as u64
+}
+
+impl Scenario {
+    pub fn parse(text: &str) -> Result<Scenario, ScenarioError> {
+        if text.len() > MAX_SCENARIO_BYTES {
+            return err("scenario", format!("larger than {MAX_SCENARIO_BYTES} bytes"));
+        }
+        let json: ScenarioJson =
+            serde_json::from_str(text).map_err(|e| ScenarioError(format!("scenario: {e}")))?;
+        let seconds = in_range("seconds", json.seconds, 0.0, MAX_SECONDS)?;
+        let terrain = match json.terrain.unwrap_or(TerrainJson::Flat) {
+            TerrainJson::Flat => TerrainKind::Flat,
+            TerrainJson::Slope { degrees } => TerrainKind::Slope { degrees: in_range("terrain.degrees", degrees, -30.0, 30.0)? },
+            TerrainJson::Bumps { height, seed } => {
+                TerrainKind::Bumps { height: in_range("terrain.height", height, 0.0, 0.3)?, seed }
+            }
+        };
+        if json.fighters.is_empty() || json.fighters.len() > 2 {
+            return err("fighters", format!("one or two fighters, got {}", json.fighters.len()));
+        }
+        let mut spawns = Vec::new();
+        for (i, f) in json.fighters.iter().enumerate() {
+            let x = in_range(&format!("fighters[{i}].x"), f.x, -ARENA_HALF_WIDTH, ARENA_HALF_WIDTH)?;
+            if f.facing != 1 && f.facing != -1 {
+                return err(format!("fighters[{i}].facing"), format!("must be 1 or -1, got {}", f.facing));
+            }
+            spawns.push(Spawn { x, facing: f.facing as f32 });
+        }
+        if json.events.len() > MAX_EVENTS {
+            return err("events", format!("at most {MAX_EVENTS}, got {}", json.events.len()));
+        }
+        let mut events = Vec::new();
+        for (i, e) in json.events.iter().enumerate() {
+            let at = format!("events[{i}]");
+            let t = in_range(&format!("{at}.t"), e.t, 0.0, json.seconds)?;
+            if e.fighter >= spawns.len() {
+                return err(format!("{at}.fighter"), format!("no fighter {} (there are {})", e.fighter, spawns.len()));
+            }
+            let (link, kind) = match (&e.push, &e.force, &e.action) {
+                (Some(p), None, None) => (
+                    link_named(&format!("{at}.push.link"), &p.link)?,
+                    EventKind::Push { impulse: vector(&format!("{at}.push.impulse"), p.impulse, 1000.0)? },
+                ),
+                (None, Some(f), None) => {
+                    let duration = in_range(&format!("{at}.force.duration"), f.duration, DT, 10.0)?;
+                    (
+                        link_named(&format!("{at}.force.link"), &f.link)?,
+                        EventKind::Force {
+                            force: vector(&format!("{at}.force.force"), f.force, 20_000.0)?,
+                            steps: step_at(duration as f64).max(1),
+                        },
+                    )
+                }
+                (None, None, Some(a)) => {
+                    return err(format!("{at}.action"), format!("action {a:?} is not implemented yet"))
+                }
+                _ => return err(&at, "needs exactly one of push, force, action"),
+            };
+            events.push(Event { step: step_at(t as f64), fighter: e.fighter, link, kind });
+        }
+        events.sort_by_key(|e| e.step);
+        Ok(Scenario { steps: step_at(seconds as f64), terrain, spawns, events })
+    }
+
+    pub fn arena(&self) -> Arena {
+        Arena::new(self.terrain.build(), &self.spawns, &Proportions::default())
+    }
+}
+
+/// Plays a scenario: the arena plus the scenario's inputs, step by step.
+pub struct Run {
+    pub scenario: Scenario,
+    pub arena: Arena,
+}
+
+impl Run {
+    pub fn new(scenario: Scenario) -> Run {
+        let arena = scenario.arena();
+        Run { scenario, arena }
+    }
+
+    pub fn done(&self) -> bool {
+        self.arena.steps() >= self.scenario.steps
+    }
+
+    /// Applies the inputs due this step, then steps the arena. Inputs are a
+    /// pure function of the step number, so a restored arena continues alike.
+    pub fn step(&mut self) {
+        let now = self.arena.steps();
+        for e in &self.scenario.events {
+            match e.kind {
+                EventKind::Push { impulse } if e.step == now => self.arena.push(e.fighter, e.link, impulse),
+                EventKind::Force { force, steps } if (e.step..e.step + steps).contains(&now) => {
+                    self.arena.force(e.fighter, e.link, force)
+                }
+                _ => {}
+            }
+        }
+        self.arena.step();
+    }
+
+    pub fn finish(&mut self) -> Report {
+        while !self.done() {
+            self.step();
+        }
+        Report::of(&self.arena)
+    }
+}
+
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct Report {
+    pub steps: u64,
+    pub hash: String,
+    pub fighters: Vec<FighterReport>,
+}
+
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct FighterReport {
+    pub fallen: bool,
+    pub falls: u32,
+    pub com: [f32; 2],
+    pub head: [f32; 2],
+    /// Stays 100 until hits land (the match-rules issue).
+    pub health: f32,
+}
+
+impl Report {
+    pub fn of(arena: &Arena) -> Report {
+        let world = arena.world();
+        let fighters = arena
+            .fighters()
+            .iter()
+            .map(|f| {
+                let com = f.center_of_mass(world);
+                let head = world.body(f.body(link::HEAD)).position();
+                FighterReport { fallen: f.fallen(), falls: f.falls(), com: com.into(), head: head.into(), health: 100.0 }
+            })
+            .collect();
+        Report { steps: arena.steps(), hash: format!("{:016x}", arena.hash()), fighters }
+    }
+
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("a report always serialises")
+    }
+}
+
+/// Parses and plays a scenario, returning the report as one line of JSON.
+pub fn run_json(text: &str) -> Result<String, ScenarioError> {
+    Ok(Run::new(Scenario::parse(text)?).finish().to_json())
+}

@@ -1,0 +1,84 @@
+//! Same inputs, same bits: repeat runs, snapshot/restore, golden hashes.
+
+use knockabout::scenario::{Run, Scenario};
+use std::path::Path;
+
+fn scenario(name: &str) -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenarios").join(name);
+    Scenario::parse(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn two_runs_of_one_scenario_give_one_hash() {
+    let s = scenario("two_fighters.json");
+    let a = Run::new(s.clone()).finish();
+    let b = Run::new(s).finish();
+    assert_eq!(a, b);
+}
+
+#[test]
+fn restoring_a_snapshot_continues_bit_for_bit() {
+    let s = scenario("two_fighters.json");
+    let k = 150; // mid-push: contacts, forces and servos all live
+    let mut straight = Run::new(s.clone());
+    for _ in 0..k {
+        straight.step();
+    }
+    let snap = straight.arena.snapshot();
+    for _ in 0..k {
+        straight.step();
+    }
+
+    let mut resumed = Run::new(s);
+    resumed.arena.restore(&snap).unwrap();
+    assert_eq!(resumed.arena.snapshot(), snap, "restore then snapshot must give the same bytes");
+    for _ in 0..k {
+        resumed.step();
+    }
+    assert_eq!(resumed.arena.steps(), 2 * k);
+    assert_eq!(resumed.arena.hash(), straight.arena.hash());
+}
+
+#[test]
+fn damaged_snapshots_are_refused_and_change_nothing() {
+    let s = scenario("stand.json");
+    let mut run = Run::new(s);
+    run.step();
+    let snap = run.arena.snapshot();
+    let before = run.arena.hash();
+    for cut in [0, 7, snap.len() / 2, snap.len() - 1] {
+        assert!(run.arena.restore(&snap[..cut]).is_err(), "truncated at {cut}");
+    }
+    let mut nan = snap.clone();
+    let at = nan.len() - 40;
+    nan[at..at + 4].copy_from_slice(&f32::NAN.to_bits().to_le_bytes());
+    assert!(run.arena.restore(&nan).is_err() || run.arena.hash() != before);
+    let mut clean = Run::new(scenario("stand.json"));
+    clean.step();
+    assert!(run.arena.restore(&snap).is_ok());
+    assert_eq!(run.arena.hash(), clean.arena.hash());
+}
+
+#[test]
+fn every_corpus_scenario_matches_its_golden_hash() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests");
+    let mut names: Vec<_> = std::fs::read_dir(dir.join("scenarios"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 6, "the corpus needs at least six scenarios");
+    let mut wrong = Vec::new();
+    for path in names {
+        let stem = path.file_stem().unwrap().to_string_lossy().to_string();
+        let report = Run::new(Scenario::parse(&std::fs::read_to_string(&path).unwrap()).unwrap()).finish();
+        let golden = std::fs::read_to_string(dir.join("golden").join(format!("{stem}.hash")))
+            .map(|s| s.trim().to_string())
+            .unwrap_or_else(|_| "(missing: run `make bless`)".into());
+        if golden != report.hash {
+            wrong.push(format!("{stem}: golden {golden}, got {}", report.hash));
+        }
+    }
+    assert!(wrong.is_empty(), "hashes changed:\n{}", wrong.join("\n"));
+}

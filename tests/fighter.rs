@@ -1,0 +1,42 @@
+//! The fighter's body and its standing behaviour.
+
+use knockabout::arena::{Arena, Spawn};
+use knockabout::character::{link, BodyPlan, Proportions};
+use knockabout::physics::Terrain;
+
+#[test]
+fn default_fighter_weighs_sixty_kilograms_in_the_world() {
+    let arena = Arena::new(Terrain::flat(5.0), &[Spawn { x: 0.0, facing: 1.0 }], &Proportions::default());
+    let mass = arena.fighters()[0].total_mass(arena.world());
+    assert!((mass - 60.0).abs() <= 1.0, "{mass} kg");
+    assert_eq!(BodyPlan::new(&Proportions::default()).links.len(), 12);
+}
+
+fn stands_for(seconds: u32, facing: f32) {
+    let mut arena = Arena::new(Terrain::flat(5.0), &[Spawn { x: 0.3, facing }], &Proportions::default());
+    let start = arena.fighters()[0].center_of_mass(arena.world());
+    let head_start = arena.world().body(arena.fighters()[0].body(link::HEAD)).position();
+    let mut lowest_head = f32::MAX;
+    for _ in 0..seconds * 100 {
+        arena.step();
+        let f = &arena.fighters()[0];
+        assert!(!f.fallen(), "fell at step {}", arena.steps());
+        lowest_head = lowest_head.min(arena.world().body(f.body(link::HEAD)).position().y);
+    }
+    let f = &arena.fighters()[0];
+    let com = f.center_of_mass(arena.world());
+    assert_eq!(f.falls(), 0);
+    assert!((com.x - start.x).abs() < 0.05, "drifted {} m", com.x - start.x);
+    assert!(lowest_head > head_start.y - 0.1, "sagged: head from {} down to {lowest_head}", head_start.y);
+    assert!(f.center_of_mass_velocity(arena.world()).length() < 0.05, "still moving");
+}
+
+#[test]
+fn fighter_holding_the_stand_pose_stands_ten_seconds() {
+    stands_for(10, 1.0);
+}
+
+#[test]
+fn mirrored_fighter_stands_too() {
+    stands_for(10, -1.0);
+}

@@ -1,0 +1,217 @@
+//! Physical behaviour of the engine alone: resting contact, energy,
+//! joint drift, collision filtering.
+
+use knockabout::math::{Vec2, PI};
+use knockabout::character::{BodyPlan, Fighter, Proportions};
+use knockabout::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World, WorldConfig};
+use knockabout::rng::Rng;
+
+fn flat_world() -> World {
+    World::new(WorldConfig::default(), Terrain::flat(20.0))
+}
+
+/// Lowest point of a body's shape, world y.
+fn lowest_point(world: &World, id: BodyId) -> f32 {
+    let b = world.body(id);
+    b.shape().aabb(b.transform()).min.y
+}
+
+fn settles(shape: Shape, angle: f32) {
+    let mut world = flat_world();
+    let id = world.add_body(&BodyDef::new(shape, 2.0, Vec2::new(0.0, 1.0), angle));
+    let mut deepest = f32::MAX;
+    for _ in 0..300 {
+        world.step();
+        deepest = deepest.min(lowest_point(&world, id));
+    }
+    assert!(deepest > -0.01, "{shape:?} sank {deepest} m into the ground");
+    let rest = world.body(id).position();
+    let mut wander: f32 = 0.0;
+    for _ in 0..100 {
+        world.step();
+        wander = wander.max((world.body(id).position() - rest).length());
+    }
+    let b = world.body(id);
+    assert!(wander < 1e-3, "{shape:?} jitters: moved {wander} m at rest");
+    assert!(b.velocity().length() < 1e-2 && b.angular_velocity().abs() < 1e-1, "{shape:?} still moving");
+    assert!(lowest_point(&world, id).abs() < 0.01, "{shape:?} rests at {}", lowest_point(&world, id));
+}
+
+#[test]
+fn dropped_capsule_comes_to_rest_on_the_ground() {
+    settles(Shape::Capsule { half_length: 0.2, radius: 0.05 }, 0.3);
+}
+
+#[test]
+fn dropped_box_comes_to_rest_on_the_ground() {
+    settles(Shape::Box { half_extents: Vec2::new(0.2, 0.1) }, 0.4);
+}
+
+#[test]
+fn dropped_circle_comes_to_rest_on_the_ground() {
+    settles(Shape::Circle { radius: 0.1 }, 0.0);
+}
+
+#[test]
+fn capsule_comes_to_rest_on_a_box() {
+    let mut world = flat_world();
+    let base = world.add_body(&BodyDef::new(Shape::Box { half_extents: Vec2::new(0.4, 0.2) }, 20.0, Vec2::new(0.0, 0.2), 0.0));
+    let cap = world.add_body(&BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.05 }, 1.0, Vec2::new(0.0, 0.8), 0.2));
+    for _ in 0..400 {
+        world.step();
+    }
+    let top_of_box = world.body(base).position().y + 0.2;
+    let gap = lowest_point(&world, cap) - top_of_box;
+    assert!(gap.abs() < 0.01, "capsule rests {gap} m off the box top");
+    assert!(world.body(cap).velocity().length() < 1e-2);
+}
+
+/// A chain of `n` capsules hanging from a static anchor by revolute joints.
+fn chain(world: &mut World, n: usize, start_angle: f32) -> Vec<BodyId> {
+    let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 3.0), 0.0));
+    let (half, mut parent, mut tip) = (0.15, anchor, Vec2::new(0.0, 3.0));
+    let dir = Vec2::new(knockabout::math::cos(start_angle), knockabout::math::sin(start_angle));
+    let mut ids = Vec::new();
+    for i in 0..n {
+        let center = tip + half * dir;
+        let id = world.add_body(&BodyDef::new(Shape::Capsule { half_length: half, radius: 0.03 }, 1.0, center, start_angle));
+        world.add_joint(JointDef {
+            body_a: parent,
+            body_b: id,
+            local_anchor_a: if i == 0 { Vec2::ZERO } else { Vec2::new(half, 0.0) },
+            local_anchor_b: Vec2::new(-half, 0.0),
+            reference_angle: if i == 0 { start_angle } else { 0.0 },
+            limits: None,
+        });
+        ids.push(id);
+        parent = id;
+        tip += 2.0 * half * dir;
+    }
+    ids
+}
+
+fn energy(world: &World, ids: &[BodyId]) -> f32 {
+    ids.iter()
+        .map(|&id| {
+            let b = world.body(id);
+            b.kinetic_energy() + b.mass() * 9.81 * b.position().y
+        })
+        .sum()
+}
+
+#[test]
+fn undriven_pendulum_chain_does_not_gain_energy_in_a_minute() {
+    let mut world = flat_world();
+    let ids = chain(&mut world, 4, 0.0); // released horizontal: a violent swing
+    let e0 = energy(&world, &ids);
+    let mut highest = e0;
+    for _ in 0..6000 {
+        world.step();
+        highest = highest.max(energy(&world, &ids));
+    }
+    // Drop from horizontal releases ~2·m·g·L per link; 1 % of the total swing energy.
+    let scale = ids.len() as f32 * 9.81 * 1.2;
+    assert!(highest - e0 < 0.01 * scale, "energy grew from {e0} to {highest}");
+    let e_end = energy(&world, &ids);
+    assert!(e_end < e0, "a real pendulum loses energy: {e0} → {e_end}");
+}
+
+#[test]
+fn joints_hold_together_under_violent_motion() {
+    // A fighter thrown about: every 0.2 s each servo slams to a random
+    // target at full strength and a random limb takes a kick of up to
+    // 40 N·s (a forearm leaves at 20 m/s); it tumbles onto the ground.
+    let mut world = flat_world();
+    let fighter = Fighter::spawn(&mut world, &Proportions::default(), 0.0, 1.0, 1);
+    let plan = BodyPlan::new(&Proportions::default());
+    let mut rng = Rng::new(11);
+    let (mut worst, mut fastest): (f32, f32) = (0.0, 0.0);
+    for step in 0..1000 {
+        if step % 20 == 0 {
+            for (j, spec) in plan.joints.iter().enumerate() {
+                let (lo, hi) = spec.tuning.limits_deg;
+                let motor = JointMotor {
+                    target_angle: rng.range(lo, hi).to_radians(),
+                    kp: spec.tuning.kp,
+                    kd: spec.tuning.kd,
+                    max_torque: spec.tuning.max_torque,
+                    model: MotorModel::Implicit,
+                };
+                world.set_motor(JointId(j as u32), motor);
+            }
+            let id = fighter.body((rng.next_u64() % 12) as usize);
+            let p = world.body(id).position();
+            world.apply_impulse(id, Vec2::new(rng.range(-40.0, 40.0), rng.range(-40.0, 40.0)), p);
+        }
+        world.step();
+        for j in world.joints() {
+            worst = worst.max(j.separation(world.bodies()));
+        }
+        for &id in fighter.bodies() {
+            fastest = fastest.max(world.body(id).velocity().length());
+        }
+    }
+    assert!(fastest > 10.0, "the motion must actually be violent ({fastest} m/s)");
+    assert!(worst < 1e-3, "joint drift reached {worst} m");
+}
+
+#[test]
+fn implicit_servo_is_stable_where_explicit_explodes() {
+    // A light link (1 kg, I ≈ 0.009 kg·m²) pinned at its centre to a static
+    // anchor, on a stiff, strongly damped servo: kd·h/I ≫ 2, past the
+    // explicit law's stability limit.
+    let run = |model| {
+        let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
+        let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
+        let link = world.add_body(&BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0), 0.0));
+        let joint = world.add_joint(JointDef {
+            body_a: anchor,
+            body_b: link,
+            local_anchor_a: Vec2::ZERO,
+            local_anchor_b: Vec2::ZERO,
+            reference_angle: 0.0,
+            limits: None,
+        });
+        world.set_motor(joint, JointMotor { target_angle: 1.0, kp: 3000.0, kd: 200.0, max_torque: 1e4, model });
+        let mut fastest: f32 = 0.0;
+        for _ in 0..200 {
+            world.step();
+            fastest = fastest.max(world.body(link).angular_velocity().abs());
+        }
+        (fastest, world.joint(joint).angle(world.bodies()))
+    };
+    let (explicit_speed, _) = run(MotorModel::Explicit);
+    let (implicit_speed, implicit_angle) = run(MotorModel::Implicit);
+    assert!(explicit_speed > 50.0, "explicit PD should blow up here ({explicit_speed} rad/s)");
+    assert!(implicit_speed < 20.0, "implicit PD spun at {implicit_speed} rad/s");
+    assert!((implicit_angle - 1.0).abs() < 0.02, "implicit PD settled at {implicit_angle}");
+}
+
+#[test]
+fn jointed_and_grouped_bodies_do_not_collide_but_strangers_do() {
+    let overlapping = |group_a, group_b, jointed| {
+        let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
+        let mut def = BodyDef::new(Shape::Circle { radius: 0.2 }, 1.0, Vec2::new(0.0, 2.0), 0.0);
+        def.group = group_a;
+        let a = world.add_body(&def);
+        def.position.x = 0.1;
+        def.group = group_b;
+        let b = world.add_body(&def);
+        if jointed {
+            world.add_joint(JointDef {
+                body_a: a,
+                body_b: b,
+                local_anchor_a: Vec2::new(0.05, 0.0),
+                local_anchor_b: Vec2::new(-0.05, 0.0),
+                reference_angle: 0.0,
+                limits: None,
+            });
+        }
+        world.step();
+        (world.body(b).position().x - world.body(a).position().x).abs()
+    };
+    assert!(overlapping(0, 0, false) > 0.1, "strangers must be pushed apart");
+    assert!(overlapping(1, 2, false) > 0.1, "different groups collide");
+    assert!((overlapping(0, 0, true) - 0.1).abs() < 1e-4, "joint neighbours must not collide");
+    assert!((overlapping(3, 3, false) - 0.1).abs() < 1e-4, "one group does not collide with itself");
+}
