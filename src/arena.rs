@@ -1,7 +1,7 @@
 //! The fighters and the world they stand in, stepped together at 100 Hz:
 //! controllers set joint servos, then physics steps, then fighters observe.
 
-use crate::character::{Fighter, Proportions};
+use crate::character::{Action, Fighter, Proportions};
 use crate::math::Vec2;
 use crate::physics::{Terrain, World, WorldConfig};
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
@@ -50,6 +50,11 @@ impl Arena {
         for f in &mut self.fighters {
             f.observe(&self.world);
         }
+    }
+
+    /// Tells a fighter what to do next; it starts on the coming step.
+    pub fn act(&mut self, fighter: usize, action: Action) {
+        self.fighters[fighter].act(action);
     }
 
     /// An instantaneous push on a link's centre of mass.

@@ -1,6 +1,7 @@
 //! A fighter in the world: its bodies and joints, the PD servos that hold
 //! the target pose, and what it knows about itself (centre of mass, fallen).
 
+use crate::character::action::Action;
 use crate::character::pose::{forward_kinematics, Pose};
 use crate::character::skeleton::{link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};
@@ -18,6 +19,7 @@ pub struct Fighter {
     bodies: [BodyId; LINK_COUNT],
     joints: [JointId; JOINT_COUNT],
     target: Pose,
+    action: Action,
     fallen: bool,
     falls: u32,
 }
@@ -71,7 +73,7 @@ impl Fighter {
                 limits: Some(if facing > 0.0 { (lo, hi) } else { (-hi, -lo) }),
             });
         }
-        let mut fighter = Fighter { plan, facing, bodies, joints, target: pose, fallen: false, falls: 0 };
+        let mut fighter = Fighter { plan, facing, bodies, joints, target: pose, action: Action::Stand, fallen: false, falls: 0 };
         fighter.control(world);
         fighter
     }
@@ -94,6 +96,15 @@ impl Fighter {
 
     pub fn target(&self) -> &Pose {
         &self.target
+    }
+
+    /// The action under way (`Stand` when idle in guard).
+    pub fn action(&self) -> Action {
+        self.action
+    }
+
+    pub(crate) fn act(&mut self, action: Action) {
+        self.action = action;
     }
 
     pub fn fallen(&self) -> bool {
@@ -172,6 +183,7 @@ impl Fighter {
         for &q in &self.target.joints {
             w.f32(q);
         }
+        w.u8(self.action.index());
         w.bool(self.fallen);
         w.u32(self.falls);
     }
@@ -193,6 +205,7 @@ impl Fighter {
         for q in &mut self.target.joints {
             *q = r.f32()?;
         }
+        self.action = Action::from_index(r.u8()?).ok_or_else(|| SnapshotError("unknown action".into()))?;
         self.fallen = r.bool()?;
         self.falls = r.u32()?;
         Ok(())

@@ -1,10 +1,12 @@
 //! The fighter: skeleton as data, poses and forward kinematics, and the
 //! joint servos that hold a pose.
 
+mod action;
 mod fighter;
 mod pose;
 mod skeleton;
 
+pub use action::Action;
 pub use fighter::Fighter;
 pub use pose::{forward_kinematics, world_angles, Pose};
 pub use skeleton::{
