@@ -10,15 +10,16 @@ export PATH := $(PATH):$(HOME)/.cargo/bin
 CARGO ?= cargo
 
 WASM_BINDGEN := .tools/bin/wasm-bindgen
-WASM := target/wasm32-unknown-unknown/release/knockabout.wasm
+# The wasm build uses its own profile (Cargo.toml: small, LTO, one codegen unit).
+WASM := target/wasm32-unknown-unknown/wasm/knockabout.wasm
 PORT ?= 8000
 # Bench runs as FIGHTERS:SECONDS of simulated time; override with e.g. make bench BENCH="100:10".
 BENCH ?= 2:20 100:5 1000:1
 
 # The suites `make test` runs, in this order (each is also a target of its own).
-TEST_STEPS := test-native test-determinism
+TEST_STEPS := test-native test-determinism test-js test-browser
 
-.PHONY: help tools build build-native build-wasm play test $(TEST_STEPS) bless bench clean
+.PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) bless bench bench-web clean
 
 help: ## List the targets
 	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
@@ -27,14 +28,18 @@ help: ## List the targets
 tools: ## Install the wasm32 target and wasm-bindgen-cli (pinned in Cargo.toml) into .tools/; no-op when present
 	@bash scripts/tools.sh
 
+test-deps: ## Install what the tests need when missing: chromium, Mesa's lavapipe (apt), playwright-core (npm ci)
+	@bash scripts/test-deps.sh
+
 build: build-native build-wasm ## Build the native runner and the wasm package (pkg/)
 
 build-native: ## Build target/release/knockabout
 	$(CARGO) build --release
 
+# cdylib alone: with the rlib crate type beside it, cargo skips LTO.
 build-wasm: tools ## Build the wasm library and run wasm-bindgen into pkg/
-	$(CARGO) build --release --target wasm32-unknown-unknown --lib
-	$(WASM_BINDGEN) --target web --out-dir pkg $(WASM)
+	$(CARGO) rustc --profile wasm --target wasm32-unknown-unknown --lib --crate-type cdylib
+	$(WASM_BINDGEN) --target web --remove-name-section --remove-producers-section --out-dir pkg $(WASM)
 
 play: build ## Build, then serve the repo root on http://127.0.0.1:PORT/
 	python3 scripts/serve.py $(PORT)
@@ -42,17 +47,26 @@ play: build ## Build, then serve the repo root on http://127.0.0.1:PORT/
 test: build $(TEST_STEPS) ## Build, then run every test suite (TEST_STEPS)
 	@echo "make test: all passed ($(TEST_STEPS))"
 
-test-native: ## Native cargo tests
+test-native: test-deps ## Native cargo tests (the wgpu one on lavapipe)
 	$(CARGO) test --release
 
 test-determinism: build ## Native vs wasm reports and golden hashes over tests/scenarios/
 	node tests/wasm/determinism.mjs
+
+test-js: ## The page's own JS modules (node --test)
+	node --test web/
+
+test-browser: build test-deps ## The page in headless Chromium: WebGPU, WebGL2 and CPU renderers; figures and screenshots in out/browser/
+	node tests/browser/run.mjs
 
 bless: build-native ## Rewrite tests/golden/*.hash from the native runner (on purpose only)
 	bash scripts/bless.sh
 
 bench: build ## Native vs wasm (Node) step times for BENCH runs, with the ratio
 	bash scripts/bench.sh $(BENCH)
+
+bench-web: build test-deps ## Browser figures: page weight, time to first frame, per-frame simulation and drawing cost
+	node tests/browser/run.mjs --figures
 
 clean: ## Remove build outputs (target/, pkg/, out/); keeps .tools/
 	$(CARGO) clean

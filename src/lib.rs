@@ -10,10 +10,12 @@ pub mod bench;
 pub mod character;
 pub mod math;
 pub mod physics;
+pub mod play;
 pub mod render;
 pub mod rng;
 pub mod scenario;
 pub mod snapshot;
+#[cfg(target_arch = "wasm32")]
 mod web;
 
 pub use arena::{Arena, Spawn};

@@ -1,13 +1,24 @@
-//! The wasm-bindgen surface, kept thin: JSON in, JSON or numbers out.
+//! The wasm-bindgen surface, kept thin: scenarios and the benchmark as JSON
+//! in and out, and `Game` — a `Play` session plus the canvas it draws on.
 
-use crate::physics::Shape;
-use crate::scenario::{run_json, Run, Scenario};
+use crate::play::{Play, BUTTON_NAMES};
+use crate::render::{rasterize, Gpu};
+use crate::scenario::run_json;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::Clamped;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
 
 #[wasm_bindgen]
 extern "C" {
     #[wasm_bindgen(js_namespace = performance, js_name = now)]
     fn performance_now() -> f64;
+}
+
+/// A wasm panic reaches the console with its message; the page turns the
+/// exception that follows into its banner.
+#[wasm_bindgen(start)]
+fn start() {
+    console_error_panic_hook::set_once();
 }
 
 /// Plays a scenario headless; the same report, byte for byte, as
@@ -24,51 +35,168 @@ pub fn bench(fighters: usize, seconds: f64) -> String {
     serde_json::to_string(&report).expect("a report always serialises")
 }
 
-/// A scenario played live for the page: one `tick` is one 0.01 s step.
+/// The button names in bit order: bit `i` of a `tick` mask is `names[i]`.
 #[wasm_bindgen]
-pub struct Sandbox {
-    run: Run,
+pub fn button_names() -> Vec<String> {
+    BUTTON_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+enum Renderer {
+    Cpu(CanvasRenderingContext2d),
+    Gpu { gpu: Gpu, surface: wgpu::Surface<'static>, config: wgpu::SurfaceConfiguration, name: &'static str },
 }
 
 #[wasm_bindgen]
-impl Sandbox {
-    #[wasm_bindgen(constructor)]
-    pub fn new(json: &str) -> Result<Sandbox, JsError> {
-        let scenario = Scenario::parse(json).map_err(|e| JsError::new(&e.0))?;
-        Ok(Sandbox { run: Run::new(scenario) })
-    }
+pub struct Game {
+    play: Play,
+    canvas: HtmlCanvasElement,
+    renderer: Renderer,
+}
 
-    pub fn tick(&mut self) {
-        self.run.step();
-    }
-
-    pub fn steps(&self) -> f64 {
-        self.run.arena.steps() as f64
-    }
-
-    /// Seven numbers per fighter body: fighter index, shape kind (0 circle,
-    /// 1 capsule, 2 box), x, y, angle, and the shape's two sizes (capsule:
-    /// half length, radius; box: half extents; circle: radius, 0).
-    pub fn bodies(&self) -> Vec<f32> {
-        let arena = &self.run.arena;
-        let mut out = Vec::new();
-        for (i, fighter) in arena.fighters().iter().enumerate() {
-            for &id in fighter.bodies() {
-                let body = arena.world().body(id);
-                let (kind, a, b) = match *body.shape() {
-                    Shape::Circle { radius } => (0.0, radius, 0.0),
-                    Shape::Capsule { half_length, radius } => (1.0, half_length, radius),
-                    Shape::Box { half_extents } => (2.0, half_extents.x, half_extents.y),
-                };
-                let p = body.position();
-                out.extend_from_slice(&[i as f32, kind, p.x, p.y, body.angle(), a, b]);
+#[wasm_bindgen]
+impl Game {
+    /// A new session drawing on `canvas`: through wgpu (WebGPU, else WebGL2)
+    /// unless `renderer` is "cpu" or no adapter can be had, then tiny-skia.
+    /// A failed GPU start leaves the canvas bound to its context, so the CPU
+    /// path then draws on a fresh copy that takes its place (see `canvas`).
+    pub async fn create(canvas: HtmlCanvasElement, renderer: String, training: bool) -> Result<Game, JsError> {
+        let mut canvas = canvas;
+        let mut gpu = None;
+        if renderer != "cpu" {
+            match start_gpu(&canvas).await {
+                Ok(r) => gpu = Some(r),
+                Err(why) => {
+                    web_sys::console::warn_1(&format!("Knockabout: no GPU renderer ({why}); drawing on the CPU").into());
+                    let fresh: HtmlCanvasElement = canvas.clone_node().map_err(js_error)?.unchecked_into();
+                    canvas.replace_with_with_node_1(&fresh).map_err(js_error)?;
+                    canvas = fresh;
+                }
             }
         }
-        out
+        let renderer = match gpu {
+            Some(r) => r,
+            None => Renderer::Cpu(
+                canvas
+                    .get_context("2d")
+                    .map_err(js_error)?
+                    .ok_or_else(|| JsError::new("the canvas has no 2d context"))?
+                    .unchecked_into(),
+            ),
+        };
+        Ok(Game { play: Play::new(training), canvas, renderer })
     }
 
-    /// The ground polyline as x, y pairs.
-    pub fn terrain(&self) -> Vec<f32> {
-        self.run.arena.world().terrain().points().iter().flat_map(|p| [p.x, p.y]).collect()
+    /// The canvas being drawn on (a fresh one after a failed GPU start).
+    pub fn canvas(&self) -> HtmlCanvasElement {
+        self.canvas.clone()
     }
+
+    /// "webgpu", "webgl2" or "cpu".
+    pub fn renderer(&self) -> String {
+        match &self.renderer {
+            Renderer::Cpu(_) => "cpu",
+            Renderer::Gpu { name, .. } => name,
+        }
+        .into()
+    }
+
+    /// Starts over with both fighters back at their marks.
+    pub fn restart(&mut self, training: bool) {
+        self.play = Play::new(training);
+    }
+
+    /// Exactly one 0.01 s step with the players' held buttons.
+    pub fn tick(&mut self, p1: u32, p2: u32) {
+        self.play.tick([p1, p2]);
+    }
+
+    pub fn set_debug(&mut self, on: bool) {
+        self.play.set_debug(on);
+    }
+
+    /// Draws the moment `alpha` (0–1) of the way from the previous step to
+    /// the last, at the canvas's current pixel size.
+    pub fn draw(&mut self, alpha: f32) -> Result<(), JsError> {
+        let (w, h) = (self.canvas.width().max(1), self.canvas.height().max(1));
+        let scene = self.play.scene(alpha);
+        match &mut self.renderer {
+            Renderer::Cpu(ctx) => {
+                // The background is opaque, so tiny-skia's premultiplied
+                // pixels are already the straight RGBA ImageData wants.
+                let pixmap = rasterize(&scene, w, h);
+                let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(pixmap.data()), w, h).map_err(js_error)?;
+                ctx.put_image_data(&image, 0.0, 0.0).map_err(js_error)?;
+            }
+            Renderer::Gpu { gpu, surface, config, .. } => {
+                if (config.width, config.height) != (w, h) {
+                    config.width = w;
+                    config.height = h;
+                    surface.configure(&gpu.device, config);
+                }
+                let frame = match surface.get_current_texture() {
+                    wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+                    // Lost, outdated or not ready: set it up again and draw next frame.
+                    _ => {
+                        surface.configure(&gpu.device, config);
+                        return Ok(());
+                    }
+                };
+                gpu.draw(&scene, &frame.texture.create_view(&Default::default()), w, h);
+                gpu.queue.present(frame);
+            }
+        }
+        Ok(())
+    }
+
+    /// For the page's HUD and tests: `{tick, renderer, fighters: [{action,
+    /// fallen, health, com}]}` as JSON.
+    pub fn state(&self) -> String {
+        let arena = self.play.arena();
+        let fighters: Vec<_> = arena
+            .fighters()
+            .iter()
+            .map(|f| {
+                let com = f.center_of_mass(arena.world());
+                // Health stays full until hits exist.
+                serde_json::json!({"action": f.action().name(), "fallen": f.fallen(), "health": 100.0, "com": [com.x, com.y]})
+            })
+            .collect();
+        serde_json::json!({"tick": arena.steps(), "renderer": self.renderer(), "fighters": fighters}).to_string()
+    }
+}
+
+fn js_error(e: JsValue) -> JsError {
+    JsError::new(&format!("{e:?}"))
+}
+
+/// wgpu on one surface for the canvas: WebGPU where the browser has an
+/// adapter for it, else WebGL2, with the adapter's own limits (SwiftShader's
+/// WebGL2 has fewer colour attachments than wgpu's WebGL2 defaults ask for).
+async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
+    let instance = wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor::new_without_display_handle()).await;
+    let surface = instance.create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone())).map_err(|e| e.to_string())?;
+    let adapter = instance
+        .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })
+        .await
+        .map_err(|e| e.to_string())?;
+    let (device, queue) = adapter
+        .request_device(&wgpu::DeviceDescriptor { required_limits: adapter.limits(), ..Default::default() })
+        .await
+        .map_err(|e| e.to_string())?;
+    let (w, h) = (canvas.width().max(1), canvas.height().max(1));
+    let mut config = surface.get_default_config(&adapter, w, h).ok_or("the surface does not fit the adapter")?;
+    let caps = surface.get_capabilities(&adapter);
+    // Colours are sRGB-encoded already; a plain format keeps them as they are.
+    if let Some(&plain) = caps.formats.iter().find(|f| !f.is_srgb()) {
+        config.format = plain;
+    }
+    if caps.alpha_modes.contains(&wgpu::CompositeAlphaMode::Opaque) {
+        config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
+    }
+    surface.configure(&device, &config);
+    let name = match adapter.get_info().backend {
+        wgpu::Backend::BrowserWebGpu => "webgpu",
+        _ => "webgl2",
+    };
+    Ok(Renderer::Gpu { gpu: Gpu::new(device, queue, config.format), surface, config, name })
 }

@@ -1,86 +1,195 @@
-// The page: loads the wasm core, steps it at a fixed 100 Hz inside
-// requestAnimationFrame, and draws the fighters' capsules on a 2D canvas.
-import init, { Sandbox } from '../pkg/knockabout.js';
+// The page: starts the wasm core, runs the 100 Hz loop inside
+// requestAnimationFrame, and owns the screens, the HUD and input. The game
+// itself (buttons → actions → physics → scene → pixels) is all in Rust.
+import init, { Game, button_names } from '../pkg/knockabout.js';
+import { FixedStep } from './loop.js';
+import { Input, KEYS, keyLabel } from './input.js';
 
-const DT_MS = 10;            // one simulation tick
-const MAX_BACKLOG_MS = 250;  // a long stall drops time instead of spiralling
-const COLORS = ['#d6453d', '#3d7bd6'];
+const MATCH_SECONDS = 60;
+const TICKS_PER_SECOND = 100;
+const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
+const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (tiny-skia)' };
 
-const canvas = document.getElementById('view');
-const ctx = canvas.getContext('2d');
-const banner = document.getElementById('banner');
+const $ = (id) => document.getElementById(id);
+const params = new URLSearchParams(location.search);
+let stopped = false;
 
 function fail(message) {
-  banner.textContent = `Knockabout could not start: ${message}`;
-  banner.hidden = false;
+  stopped = true;
+  $('banner').textContent = `Knockabout stopped: ${message}\nReload the page to try again.`;
+  $('banner').hidden = false;
 }
+window.addEventListener('error', (e) => fail(e.message));
+window.addEventListener('unhandledrejection', (e) => fail(e.reason?.message ?? String(e.reason)));
 
-const scenario = JSON.stringify({
-  seconds: 600,
-  terrain: { kind: 'flat' },
-  fighters: [{ x: -0.8, facing: 1 }, { x: 0.8, facing: -1 }],
-});
-
-function resize() {
+let canvas = $('view');
+function fitCanvas() {
   const dpr = window.devicePixelRatio || 1;
-  canvas.width = Math.round(canvas.clientWidth * dpr);
-  canvas.height = Math.round(canvas.clientHeight * dpr);
+  canvas.width = Math.max(1, Math.round(canvas.clientWidth * dpr));
+  canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
 }
 
-function draw(sandbox, ground) {
-  const { width, height } = canvas;
-  const scale = height / 2.6; // pixels per metre: 2.6 m of height in view
-  const toScreen = (x, y) => [width / 2 + x * scale, height * 0.85 - y * scale];
-  ctx.fillStyle = '#cfe3f1';
-  ctx.fillRect(0, 0, width, height);
-  ctx.fillStyle = '#6b8f4e';
-  ctx.beginPath();
-  ctx.moveTo(...toScreen(ground[0], -10));
-  for (let i = 0; i < ground.length; i += 2) ctx.lineTo(...toScreen(ground[i], ground[i + 1]));
-  ctx.lineTo(...toScreen(ground[ground.length - 2], -10));
-  ctx.fill();
+const step = new FixedStep();
+let game, input;
+let screen = 'title';
+let mode = 'training';
+let debug = false;
+// Cumulative since the match started, for the HUD-free figures in stats().
+const stats = { frames: 0, ticks: 0, simMs: 0, drawMs: 0, firstFrameMs: null };
 
-  const bodies = sandbox.bodies();
-  ctx.lineCap = 'round';
-  for (let i = 0; i < bodies.length; i += 7) {
-    const [fighter, kind, x, y, angle, a, b] = bodies.subarray(i, i + 7);
-    ctx.fillStyle = ctx.strokeStyle = COLORS[fighter] ?? '#888';
-    if (kind === 0) {
-      const [cx, cy] = toScreen(x, y);
-      ctx.beginPath();
-      ctx.arc(cx, cy, a * scale, 0, 2 * Math.PI);
-      ctx.fill();
-    } else if (kind === 1) {
-      const dx = Math.cos(angle) * a, dy = Math.sin(angle) * a;
-      ctx.lineWidth = 2 * b * scale;
-      ctx.beginPath();
-      ctx.moveTo(...toScreen(x - dx, y - dy));
-      ctx.lineTo(...toScreen(x + dx, y + dy));
-      ctx.stroke();
+function show(name) {
+  screen = name;
+  for (const id of ['title', 'pause', 'results']) $(id).hidden = id !== name;
+  $('hud').hidden = name === 'title';
+  input.release();
+  step.pause();
+}
+
+function startMatch(m) {
+  mode = m;
+  game.restart(mode === 'training');
+  Object.assign(stats, { frames: 0, ticks: 0, simMs: 0, drawMs: 0 });
+  $('mode').textContent = MODES[mode];
+  show('match');
+}
+
+function togglePause() {
+  if (screen === 'match') show('pause');
+  else if (screen === 'pause') show('match');
+}
+
+function toggleHelp() {
+  $('help').hidden = !$('help').hidden;
+}
+
+function toggleDebug() {
+  debug = !debug;
+  game.set_debug(debug);
+  $('debug-button').classList.toggle('on', debug);
+}
+
+function state() {
+  return JSON.parse(game.state());
+}
+
+// Until the match-rules issue lands: a fall loses, the clock running out draws.
+function checkEnd(s) {
+  if (mode === 'training') return;
+  const fell = s.fighters.map((f) => f.fallen);
+  const timeUp = s.tick >= MATCH_SECONDS * TICKS_PER_SECOND;
+  if (!fell.includes(true) && !timeUp) return;
+  let text = 'Draw';
+  if (fell[0] !== fell[1]) text = `Player ${fell[0] ? 2 : 1} wins — player ${fell[0] ? 1 : 2} went down`;
+  else if (timeUp) text = 'Time — a draw';
+  $('result-text').textContent = text;
+  show('results');
+}
+
+function updateHud(s) {
+  s.fighters.forEach((f, i) => {
+    $(`health${i + 1}`).style.width = `${f.health}%`;
+  });
+  $('clock').textContent = mode === 'training'
+    ? `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`
+    : String(Math.max(0, Math.ceil(MATCH_SECONDS - s.tick / TICKS_PER_SECOND)));
+}
+
+let padStartWas = false;
+function frame(now) {
+  if (stopped) return;
+  try {
+    if (input.padStart() && !padStartWas) togglePause();
+    padStartWas = input.padStart();
+    if (screen === 'match') {
+      const ticks = step.advance(now);
+      const [p1, p2] = input.masks();
+      const t0 = performance.now();
+      for (let i = 0; i < ticks; i++) game.tick(p1, mode === 'cpu' ? 0 : p2);
+      const t1 = performance.now();
+      game.draw(step.alpha);
+      const t2 = performance.now();
+      stats.frames += 1;
+      stats.ticks += ticks;
+      stats.simMs += t1 - t0;
+      stats.drawMs += t2 - t1;
+      const s = state();
+      updateHud(s);
+      checkEnd(s);
+    } else {
+      game.draw(1);
     }
+    stats.firstFrameMs ??= performance.now();
+  } catch (e) {
+    fail(e?.message ?? String(e));
+    return;
+  }
+  requestAnimationFrame(frame);
+}
+
+function helpTable() {
+  const rows = Object.keys(KEYS[0]).map((name) =>
+    `<tr><th>${name}</th>${KEYS.map((k) => `<td>${k[name].map(keyLabel).join(' ')}</td>`).join('')}</tr>`);
+  $('keys').innerHTML = `<tr><th></th><th>Player 1</th><th>Player 2</th></tr>${rows.join('')}`;
+}
+
+function wire() {
+  window.addEventListener('keydown', (e) => {
+    if (e.key === '?') return toggleHelp();
+    if (e.code === 'Escape' || e.code === 'KeyP') return togglePause();
+    if (e.code === 'Backquote') return toggleDebug();
+    if (screen === 'title' && MODES[['cpu', 'versus', 'training'][Number(e.key) - 1]]) {
+      return startMatch(['cpu', 'versus', 'training'][Number(e.key) - 1]);
+    }
+    if (screen === 'results' && e.code === 'Enter') return startMatch(mode);
+    if (screen === 'match' && mode === 'training' && e.code === 'KeyR') return game.restart(true);
+    if (screen === 'match' && input.keyDown(e.code)) e.preventDefault();
+  });
+  window.addEventListener('keyup', (e) => input.keyUp(e.code));
+  // Hidden or unfocused: pause, and let go of every key (their keyup events
+  // may never arrive).
+  document.addEventListener('visibilitychange', () => document.hidden && screen === 'match' && show('pause'));
+  window.addEventListener('blur', () => (screen === 'match' ? show('pause') : input.release()));
+  window.addEventListener('resize', fitCanvas);
+
+  for (const b of document.querySelectorAll('[data-mode]')) b.onclick = () => startMatch(b.dataset.mode);
+  $('resume').onclick = togglePause;
+  for (const b of document.querySelectorAll('.to-title')) b.onclick = () => show('title');
+  $('rematch').onclick = () => startMatch(mode);
+  $('help-button').onclick = toggleHelp;
+  $('help-close').onclick = toggleHelp;
+  $('debug-button').onclick = toggleDebug;
+  $('pause-button').onclick = togglePause;
+
+  if (window.matchMedia('(pointer: coarse)').matches) $('touch').hidden = false;
+  for (const b of document.querySelectorAll('#touch [data-button]')) {
+    const set = (down) => (e) => {
+      e.preventDefault();
+      input.setTouch(b.dataset.button, down);
+    };
+    b.addEventListener('pointerdown', set(true));
+    for (const ev of ['pointerup', 'pointercancel', 'pointerleave']) b.addEventListener(ev, set(false));
   }
 }
 
 async function start() {
   await init();
-  const sandbox = new Sandbox(scenario);
-  const ground = sandbox.terrain();
-  resize();
-  window.addEventListener('resize', resize);
-  let last = performance.now();
-  let backlog = 0;
-  function frame(now) {
-    backlog = Math.min(backlog + (now - last), MAX_BACKLOG_MS);
-    last = now;
-    while (backlog >= DT_MS) {
-      sandbox.tick();
-      backlog -= DT_MS;
-    }
-    draw(sandbox, ground);
-    requestAnimationFrame(frame);
-  }
+  input = new Input(button_names());
+  fitCanvas();
+  const want = params.get('renderer') === 'cpu' ? 'cpu' : 'auto';
+  game = await Game.create(canvas, want, true);
+  canvas = game.canvas();
+  $('renderer').textContent = RENDERER_LABELS[game.renderer()];
+  helpTable();
+  wire();
+  window.knockabout = {
+    state,
+    stats: () => ({ ...stats, screen }),
+    start: startMatch,
+  };
+  const m = params.get('mode');
+  if (MODES[m]) startMatch(m);
+  else show('title');
   requestAnimationFrame(frame);
-  window.knockabout = { state: () => ({ tick: sandbox.steps() }) };
 }
 
 start().catch((e) => fail(e?.message ?? String(e)));

@@ -2,8 +2,8 @@
 //! out of the arena so that a renderer never touches the world.
 
 use crate::arena::Arena;
-use crate::character::{Fighter, LINK_COUNT, LINK_NAMES};
-use crate::math::{Transform, Vec2};
+use crate::character::{forward_kinematics, Fighter, LINK_COUNT, LINK_NAMES};
+use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{Shape, Terrain, World};
 
 /// Outlines lie outside each shape, this thick (m): about 2 px at the
@@ -36,6 +36,12 @@ const GROUND: Color = Color::hex(0x8c7b5e);
 const GRASS: Color = Color::hex(0x4f7d3a);
 const MARKER: Color = Color::hex(0xffd84a);
 const MARKER_OUTLINE: Color = Color::hex(0x202020);
+/// The debug overlay: the desired pose as a translucent ghost, contact
+/// points as dots with their normals.
+const GHOST: Color = Color { r: 255, g: 255, b: 255, a: 110 };
+const CONTACT: Color = Color::hex(0xff2bd6);
+const CONTACT_RADIUS: f32 = 0.018;
+const NORMAL_LENGTH: f32 = 0.08;
 /// Fighter `i` wears `PALETTE[i % len]`.
 const PALETTE: [Color; 2] = [Color::hex(0xd6453d), Color::hex(0x3d7bd6)];
 /// Far-side limbs are this much darker, so the side view reads in depth.
@@ -117,6 +123,67 @@ impl Scene {
             push_marker(&mut items, fighter.center_of_mass(world));
         }
         Scene { background: SKY, camera, items }
+    }
+
+    /// Adds the debug overlay on top: each fighter's target pose drawn as a
+    /// ghost at its torso (seed Figure 9-1), then every contact point with
+    /// its normal.
+    pub fn with_debug(mut self, arena: &Arena) -> Scene {
+        let world = arena.world();
+        for fighter in arena.fighters() {
+            let torso = world.body(fighter.body(0)).position();
+            let facing = fighter.facing();
+            let plan = fighter.plan();
+            for (link, local) in forward_kinematics(plan, fighter.target(), Vec2::ZERO).into_iter().enumerate() {
+                // The facing frame to the world, mirrored as at spawn.
+                let q = if facing > 0.0 { local.q } else { Rot { c: -local.q.c, s: local.q.s } };
+                let xf = Transform { p: torso + Vec2::new(facing * local.p.x, local.p.y), q };
+                self.items.push(Item { primitive: primitive(&plan.links[link].shape, xf), fill: GHOST, outline: None });
+            }
+        }
+        for (point, normal) in world.contact_points() {
+            let line = Primitive::Line { a: point, b: point + NORMAL_LENGTH * normal, width: MARKER_WIDTH };
+            self.items.push(Item { primitive: line, fill: CONTACT, outline: None });
+            let dot = Primitive::Circle { center: point, radius: CONTACT_RADIUS };
+            self.items.push(Item { primitive: dot, fill: CONTACT, outline: Some(MARKER_OUTLINE) });
+        }
+        self
+    }
+
+    /// `alpha` of the way from `prev` to `self` (0 gives `prev`), for drawing
+    /// between two simulation steps. Items pair up by index; where a pair
+    /// differs in kind or point count (the ground's extent, contacts that
+    /// came or went) the current item is drawn as it is.
+    pub fn lerp_from(&self, prev: &Scene, alpha: f32) -> Scene {
+        let mix = |a: Vec2, b: Vec2| a.lerp(b, alpha);
+        let camera = Camera {
+            center: mix(prev.camera.center, self.camera.center),
+            half_height: prev.camera.half_height + (self.camera.half_height - prev.camera.half_height) * alpha,
+        };
+        let items = self
+            .items
+            .iter()
+            .enumerate()
+            .map(|(i, item)| {
+                let primitive = match (prev.items.get(i).map(|p| &p.primitive), &item.primitive) {
+                    (Some(Primitive::Capsule { a: a0, b: b0, .. }), &Primitive::Capsule { a, b, radius }) => {
+                        Primitive::Capsule { a: mix(*a0, a), b: mix(*b0, b), radius }
+                    }
+                    (Some(Primitive::Circle { center: c0, .. }), &Primitive::Circle { center, radius }) => {
+                        Primitive::Circle { center: mix(*c0, center), radius }
+                    }
+                    (Some(Primitive::Line { a: a0, b: b0, .. }), &Primitive::Line { a, b, width }) => {
+                        Primitive::Line { a: mix(*a0, a), b: mix(*b0, b), width }
+                    }
+                    (Some(Primitive::Polygon { points: p0 }), Primitive::Polygon { points }) if p0.len() == points.len() => {
+                        Primitive::Polygon { points: p0.iter().zip(points).map(|(&a, &b)| mix(a, b)).collect() }
+                    }
+                    (_, other) => other.clone(),
+                };
+                Item { primitive, ..item.clone() }
+            })
+            .collect();
+        Scene { background: self.background, camera, items }
     }
 }
 
@@ -262,5 +329,42 @@ mod tests {
         let spawns = [Spawn { x: -6.0, facing: 1.0 }, Spawn { x: 6.0, facing: -1.0 }];
         let wide = Scene::of(&Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default()));
         assert!(wide.camera.half_height * FIT_ASPECT > 6.0 + MARGIN);
+    }
+
+    #[test]
+    fn lerp_goes_from_the_previous_scene_to_the_current_one() {
+        let mut arena = two_fighters();
+        let before = Scene::of(&arena);
+        for _ in 0..20 {
+            arena.push(0, 0, Vec2::new(30.0, 0.0));
+            arena.step();
+        }
+        let after = Scene::of(&arena);
+        assert_eq!(after.lerp_from(&before, 0.0), before);
+        assert_eq!(after.lerp_from(&before, 1.0), after);
+        let half = after.lerp_from(&before, 0.5);
+        let centers = |s: &Scene| match s.items.iter().find(|it| matches!(it.primitive, Primitive::Circle { .. })).unwrap().primitive {
+            Primitive::Circle { center, .. } => center,
+            _ => unreachable!(),
+        };
+        assert!((centers(&half) - 0.5 * (centers(&before) + centers(&after))).length() < 1e-5);
+    }
+
+    #[test]
+    fn the_debug_overlay_adds_a_ghost_per_link_and_the_contacts() {
+        let arena = two_fighters();
+        let plain = Scene::of(&arena);
+        let debug = Scene::of(&arena).with_debug(&arena);
+        let ghosts = debug.items.iter().filter(|it| it.fill == GHOST).count();
+        assert_eq!(ghosts, 2 * LINK_COUNT);
+        assert_eq!(debug.items[..plain.items.len()], plain.items[..]);
+        // Just spawned in its target pose, fighter 0's ghost torso lies on its torso.
+        let ends = |p: &Primitive| match *p {
+            Primitive::Capsule { a, b, .. } => (a, b),
+            _ => panic!("the torso is a capsule"),
+        };
+        let torso = ends(&plain.items.iter().find(|it| it.fill == PALETTE[0]).unwrap().primitive);
+        let ghost = ends(&debug.items.iter().find(|it| it.fill == GHOST).unwrap().primitive);
+        assert!((torso.0 - ghost.0).length() < 1e-3 && (torso.1 - ghost.1).length() < 1e-3, "{torso:?} vs {ghost:?}");
     }
 }

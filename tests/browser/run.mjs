@@ -1,0 +1,201 @@
+// The page in headless Chromium (Debian's /usr/bin/chromium through
+// playwright-core), once per renderer: WebGPU and WebGL2 on SwiftShader, and
+// the tiny-skia fallback forced by ?renderer=cpu. For each: the page loads
+// with no console error, reports the expected renderer, draws both fighters'
+// colours, P1's jab key changes P1's action, and about 100 ticks pass per
+// second. Screenshots go to out/screens/, figures (page weight, time to
+// first frame, per-frame costs) to out/browser/figures.json and stdout.
+// With --figures the per-frame costs are averaged over a longer run.
+// Prints "N passed, M failed"; exits 1 on any failure. Needs `make build`.
+import fs from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { spawn } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const figuresOnly = process.argv.includes('--figures');
+const MEASURE_MS = figuresOnly ? 10_000 : 3_000;
+
+// Exactly the issue's launch line; Playwright's own defaults are left out.
+const BASE_FLAGS = ['--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
+  '--disable-sync', '--no-first-run'];
+const MODES = [
+  // Without the Vulkan flags, or with --disable-gpu, WebGPU draws but the
+  // headless screenshots come out black.
+  { name: 'webgpu', query: '', flags: ['--enable-unsafe-webgpu', '--use-webgpu-adapter=swiftshader',
+    '--enable-unsafe-swiftshader', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--use-angle=swiftshader'] },
+  { name: 'webgl2', query: '', flags: ['--disable-gpu'] },
+  { name: 'cpu', query: '&renderer=cpu', flags: [] },
+];
+const FIGHTER_COLORS = [[0xd6, 0x45, 0x3d], [0x3d, 0x7b, 0xd6]];
+// The debug overlay's contact points.
+const CONTACT_COLOR = [0xff, 0x2b, 0xd6];
+
+let passed = 0;
+let failed = 0;
+function check(label, ok, detail = '') {
+  if (ok) passed += 1;
+  else failed += 1;
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${label}${detail ? ` (${detail})` : ''}`);
+}
+
+async function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = net.createServer().listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+    s.on('error', reject);
+  });
+}
+
+async function serve() {
+  const port = await freePort();
+  // Its request log goes to a file, to read when something fails.
+  const log = fs.openSync(path.join(root, 'out/browser/serve.log'), 'w');
+  const server = spawn('python3', [path.join(root, 'scripts/serve.py'), String(port)], { stdio: ['ignore', log, log] });
+  const url = `http://127.0.0.1:${port}/`;
+  for (let i = 0; i < 100; i++) {
+    try {
+      if ((await fetch(url)).ok) return { server, url };
+    } catch { /* not up yet */ }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  server.kill();
+  throw new Error(`scripts/serve.py did not answer on ${url}`);
+}
+
+// Counts screenshot pixels near each fighter's colour (lit or shaded), and
+// the share of the most common colour, in the page itself; the top 15 % (the
+// HUD, whose health bars wear the same colours) is left out.
+async function analyse(page, png, colors = FIGHTER_COLORS) {
+  return page.evaluate(async ({ b64, colors }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const top = Math.round(img.height * 0.15);
+    const { data } = ctx.getImageData(0, top, img.width, img.height - top);
+    const counts = colors.map(() => 0);
+    const histogram = new Map();
+    for (let i = 0; i < data.length; i += 4) {
+      const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+      const key = (r << 16) | (g << 8) | b;
+      histogram.set(key, (histogram.get(key) ?? 0) + 1);
+      colors.forEach(([cr, cg, cb], k) => {
+        for (const f of [1, 0.78]) {
+          if (Math.abs(r - cr * f) + Math.abs(g - cg * f) + Math.abs(b - cb * f) < 40) counts[k] += 1;
+        }
+      });
+    }
+    return { counts, topShare: Math.max(...histogram.values()) / (data.length / 4) };
+  }, { b64: png.toString('base64'), colors });
+}
+
+async function runMode(mode, url, figures) {
+  const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'knockabout-chromium-'));
+  const browser = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    ignoreDefaultArgs: true,
+    args: [...BASE_FLAGS, ...mode.flags, `--user-data-dir=${userDataDir}`, '--remote-debugging-pipe', '--no-startup-window'],
+  });
+  try {
+    figures.chromium ||= browser.version();
+    const page = await browser.newPage({ viewport: { width: 960, height: 540 } });
+    const errors = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(String(e)));
+    const tag = `[${mode.name}]`;
+
+    await page.goto(`${url}?mode=training${mode.query}`);
+    await page.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null, null, { timeout: 30_000 });
+    const s0 = await page.evaluate(() => window.knockabout.state());
+    check(`${tag} loads; renderer ${s0.renderer}`, s0.renderer === mode.name, `expected ${mode.name}`);
+    check(`${tag} no failure banner`, await page.locator('#banner').isHidden());
+    const label = await page.locator('#renderer').textContent();
+    check(`${tag} renderer label shown`, label.length > 0, label);
+
+    // Rate over page time, measured inside the page.
+    const t0 = await page.evaluate(() => [performance.now(), window.knockabout.state().tick, window.knockabout.stats()]);
+    await page.waitForTimeout(MEASURE_MS);
+    const t1 = await page.evaluate(() => [performance.now(), window.knockabout.state().tick, window.knockabout.stats()]);
+    const rate = ((t1[1] - t0[1]) * 1000) / (t1[0] - t0[0]);
+    check(`${tag} ticks per second`, Math.abs(rate - 100) <= 10, rate.toFixed(1));
+    const frames = t1[2].frames - t0[2].frames;
+    figures.renderers[mode.name] = {
+      firstFrameMs: Math.round(t1[2].firstFrameMs),
+      framesPerSecond: +((frames * 1000) / (t1[0] - t0[0])).toFixed(1),
+      simMsPerFrame: +((t1[2].simMs - t0[2].simMs) / frames).toFixed(3),
+      drawMsPerFrame: +((t1[2].drawMs - t0[2].drawMs) / frames).toFixed(3),
+    };
+
+    const before = (await page.evaluate(() => window.knockabout.state())).fighters[0].action;
+    await page.keyboard.down('KeyF');
+    const jabbed = await page.waitForFunction(() => window.knockabout.state().fighters[0].action === 'jab', null, { timeout: 2_000 })
+      .then(() => true, () => false);
+    check(`${tag} P1's jab key (F) changes P1's action`, before !== 'jab' && jabbed, `${before} → ${jabbed ? 'jab' : 'unchanged'}`);
+    await page.waitForTimeout(300);
+    const shot = await page.screenshot({ path: path.join(root, 'out/screens', `${mode.name}.png`) });
+    await page.keyboard.up('KeyF');
+
+    const { counts, topShare } = await analyse(page, shot);
+    check(`${tag} canvas not blank`, topShare < 0.95, `most common colour covers ${(topShare * 100).toFixed(1)} %`);
+    check(`${tag} both fighters' colours show`, counts.every((n) => n > 500), `pixels: ${counts.join(', ')}`);
+
+    await page.keyboard.press('Backquote');
+    await page.waitForTimeout(300);
+    const debugShot = await page.screenshot({ path: path.join(root, 'out/screens', `${mode.name}-debug.png`) });
+    const [contacts] = (await analyse(page, debugShot, [CONTACT_COLOR])).counts;
+    check(`${tag} debug overlay shows contact points`, contacts > 20, `${contacts} pixels`);
+    check(`${tag} no console error`, errors.length === 0, errors.join(' | '));
+  } finally {
+    await browser.close();
+    fs.rmSync(userDataDir, { recursive: true, force: true });
+  }
+}
+
+function pageWeight() {
+  const files = ['index.html', 'web/style.css', ...fs.readdirSync(path.join(root, 'web')).filter((f) => f.endsWith('.js')).map((f) => `web/${f}`),
+    'pkg/knockabout.js', 'pkg/knockabout_bg.wasm'];
+  const sizes = files.map((f) => {
+    const bytes = fs.readFileSync(path.join(root, f));
+    return { file: f, bytes: bytes.length, gzipped: zlib.gzipSync(bytes).length };
+  });
+  const total = (key) => sizes.reduce((sum, s) => sum + s[key], 0);
+  return { files: sizes, bytes: total('bytes'), gzipped: total('gzipped') };
+}
+
+async function main() {
+  fs.mkdirSync(path.join(root, 'out/screens'), { recursive: true });
+  fs.mkdirSync(path.join(root, 'out/browser'), { recursive: true });
+  const figures = { date: new Date().toISOString().slice(0, 10), chromium: '', pageWeight: pageWeight(), renderers: {} };
+  const { server, url } = await serve();
+  try {
+    for (const mode of MODES) {
+      try {
+        await runMode(mode, url, figures);
+      } catch (e) {
+        check(`[${mode.name}] ran`, false, e.message.split('\n')[0]);
+      }
+    }
+  } finally {
+    server.kill();
+  }
+  fs.writeFileSync(path.join(root, 'out/browser/figures.json'), `${JSON.stringify(figures, null, 2)}\n`);
+  const w = figures.pageWeight;
+  console.log(`\npage weight: ${(w.bytes / 1024).toFixed(0)} KiB, ${(w.gzipped / 1024).toFixed(0)} KiB gzipped (wasm + JS + HTML + CSS)`);
+  console.log('renderer  first frame  frames/s  sim ms/frame  draw ms/frame');
+  for (const [name, r] of Object.entries(figures.renderers)) {
+    console.log(`${name.padEnd(9)} ${`${r.firstFrameMs} ms`.padStart(11)} ${String(r.framesPerSecond).padStart(9)} ${String(r.simMsPerFrame).padStart(13)} ${String(r.drawMsPerFrame).padStart(14)}`);
+  }
+  console.log(`screenshots: out/screens/{${MODES.map((m) => m.name).join(',')}}{,-debug}.png\n${passed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+}
+
+main();
