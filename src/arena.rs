@@ -3,7 +3,7 @@
 
 use crate::character::{Action, Fighter, Proportions};
 use crate::math::Vec2;
-use crate::physics::{Terrain, World, WorldConfig};
+use crate::physics::{MotorModel, Terrain, World, WorldConfig};
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -12,11 +12,20 @@ pub struct Arena {
     fighters: Vec<Fighter>,
 }
 
-/// Where a fighter starts: hips above `x`, facing +1 (towards +x) or −1.
+/// Where a fighter starts: hips above `x`, facing +1 (towards +x) or −1,
+/// and how its joint servos compute torque.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Spawn {
     pub x: f32,
     pub facing: f32,
+    pub motor_model: MotorModel,
+}
+
+impl Spawn {
+    /// A fighter with the default (stable PD) servos.
+    pub const fn new(x: f32, facing: f32) -> Spawn {
+        Spawn { x, facing, motor_model: MotorModel::Implicit }
+    }
 }
 
 impl Arena {
@@ -25,7 +34,7 @@ impl Arena {
         let fighters = spawns
             .iter()
             .enumerate()
-            .map(|(i, s)| Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1))
+            .map(|(i, s)| Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1, s.motor_model))
             .collect();
         Arena { world, fighters }
     }
@@ -54,7 +63,8 @@ impl Arena {
 
     /// Tells a fighter what to do next; it starts on the coming step.
     pub fn act(&mut self, fighter: usize, action: Action) {
-        self.fighters[fighter].act(action);
+        let now = self.world.steps();
+        self.fighters[fighter].act(action, now);
     }
 
     /// An instantaneous push on a link's centre of mass.

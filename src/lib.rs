@@ -8,6 +8,7 @@
 pub mod arena;
 pub mod bench;
 pub mod character;
+pub mod eval;
 pub mod math;
 pub mod physics;
 pub mod play;

@@ -3,9 +3,9 @@
 //! fields, wrong types and out-of-range numbers are errors naming the field.
 
 use crate::arena::{Arena, Spawn};
-use crate::character::{link, link_index, Proportions, LINK_NAMES};
+use crate::character::{link, link_index, Action, Proportions, LINK_NAMES};
 use crate::math::Vec2;
-use crate::physics::Terrain;
+use crate::physics::{MotorModel, Terrain};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -57,6 +57,8 @@ enum TerrainJson {
 struct FighterJson {
     x: f64,
     facing: i32,
+    #[serde(default)]
+    controller: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -127,6 +129,7 @@ pub enum EventKind {
     Push { impulse: Vec2 },
     /// Applied for `steps` consecutive steps.
     Force { force: Vec2, steps: u64 },
+    Action(Action),
 }
 
 fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<f32, ScenarioError> {
@@ -178,7 +181,17 @@ impl Scenario {
             if f.facing != 1 && f.facing != -1 {
                 return err(format!("fighters[{i}].facing"), format!("must be 1 or -1, got {}", f.facing));
             }
-            spawns.push(Spawn { x, facing: f.facing as f32 });
+            let motor_model = match f.controller.as_deref() {
+                None | Some("stable_pd") => MotorModel::Implicit,
+                Some("explicit_pd") => MotorModel::Explicit,
+                Some(other) => {
+                    return err(
+                        format!("fighters[{i}].controller"),
+                        format!("unknown controller {other:?}; controllers are stable_pd, explicit_pd"),
+                    )
+                }
+            };
+            spawns.push(Spawn { x, facing: f.facing as f32, motor_model });
         }
         if json.events.len() > MAX_EVENTS {
             return err("events", format!("at most {MAX_EVENTS}, got {}", json.events.len()));
@@ -206,7 +219,11 @@ impl Scenario {
                     )
                 }
                 (None, None, Some(a)) => {
-                    return err(format!("{at}.action"), format!("action {a:?} is not implemented yet"))
+                    let names: Vec<&str> = Action::ALL.iter().map(|a| a.name()).collect();
+                    let action = Action::from_name(a).ok_or_else(|| {
+                        ScenarioError(format!("{at}.action: unknown action {a:?}; actions are {}", names.join(", ")))
+                    })?;
+                    (link::TORSO, EventKind::Action(action))
                 }
                 _ => return err(&at, "needs exactly one of push, force, action"),
             };
@@ -247,6 +264,7 @@ impl Run {
                 EventKind::Force { force, steps } if (e.step..e.step + steps).contains(&now) => {
                     self.arena.force(e.fighter, e.link, force)
                 }
+                EventKind::Action(action) if e.step == now => self.arena.act(e.fighter, action),
                 _ => {}
             }
         }
@@ -276,6 +294,12 @@ pub struct FighterReport {
     pub head: [f32; 2],
     /// Stays 100 until hits land (the match-rules issue).
     pub health: f32,
+    /// Corrective and deliberate steps completed.
+    pub steps_taken: u32,
+    /// RMS distance of the joints from their servo targets at the end, degrees.
+    pub pose_error_deg: f32,
+    /// The furthest a planted foot slid during the run, m.
+    pub max_foot_slip_m: f32,
 }
 
 impl Report {
@@ -287,7 +311,16 @@ impl Report {
             .map(|f| {
                 let com = f.center_of_mass(world);
                 let head = world.body(f.body(link::HEAD)).position();
-                FighterReport { fallen: f.fallen(), falls: f.falls(), com: com.into(), head: head.into(), health: 100.0 }
+                FighterReport {
+                    fallen: f.fallen(),
+                    falls: f.falls(),
+                    com: com.into(),
+                    head: head.into(),
+                    health: 100.0,
+                    steps_taken: f.steps_taken(),
+                    pose_error_deg: f.pose_error_deg(world),
+                    max_foot_slip_m: f.max_foot_slip(),
+                }
             })
             .collect();
         Report { steps: arena.steps(), hash: format!("{:016x}", arena.hash()), fighters }

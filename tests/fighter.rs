@@ -6,14 +6,14 @@ use knockabout::physics::Terrain;
 
 #[test]
 fn default_fighter_weighs_sixty_kilograms_in_the_world() {
-    let arena = Arena::new(Terrain::flat(5.0), &[Spawn { x: 0.0, facing: 1.0 }], &Proportions::default());
+    let arena = Arena::new(Terrain::flat(5.0), &[Spawn::new(0.0, 1.0)], &Proportions::default());
     let mass = arena.fighters()[0].total_mass(arena.world());
     assert!((mass - 60.0).abs() <= 1.0, "{mass} kg");
     assert_eq!(BodyPlan::new(&Proportions::default()).links.len(), 12);
 }
 
 fn stands_for(seconds: u32, facing: f32) {
-    let mut arena = Arena::new(Terrain::flat(5.0), &[Spawn { x: 0.3, facing }], &Proportions::default());
+    let mut arena = Arena::new(Terrain::flat(5.0), &[Spawn::new(0.3, facing)], &Proportions::default());
     let start = arena.fighters()[0].center_of_mass(arena.world());
     let head_start = arena.world().body(arena.fighters()[0].body(link::HEAD)).position();
     let mut lowest_head = f32::MAX;

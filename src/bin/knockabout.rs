@@ -16,7 +16,8 @@ const USAGE: &str = "usage:
   knockabout render FILE.json|- --out DIR [--every N] [--size WxH]
                                          play it, writing DIR/frame_STEP.png every N steps
                                          (default 10; also the last) and DIR/contact_sheet.png
-  knockabout bench --fighters N --seconds S   time N standing fighters";
+  knockabout bench --fighters N --seconds S   time N standing fighters
+  knockabout eval                        measure the default fighter: balance, pushes, poses";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -24,6 +25,7 @@ fn main() -> ExitCode {
         Some("run") => run(&args[1..]),
         Some("render") => render(&args[1..]),
         Some("bench") => bench(&args[1..]),
+        Some("eval") if args.len() == 1 => Ok(knockabout::eval::report().trim_end().to_string()),
         _ => Err(USAGE.to_string()),
     };
     match result {

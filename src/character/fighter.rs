@@ -2,60 +2,78 @@
 //! the target pose, and what it knows about itself (centre of mass, fallen).
 
 use crate::character::action::Action;
+use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry, Senses};
 use crate::character::pose::{forward_kinematics, Pose};
-use crate::character::skeleton::{link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
+use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};
-use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, World};
+use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, World};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
 /// How close (m) a link must be to the ground to count as touching it.
 const TOUCH_TOLERANCE: f32 = 0.01;
+/// Fighters are built this far above the ground, so nothing starts inside it.
+const SPAWN_CLEARANCE: f32 = 0.001;
+/// Ankle gains of a foot in the air, relative to a foot on the ground.
+const SWING_ANKLE_SCALE: f32 = 0.2;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fighter {
     plan: BodyPlan,
+    geometry: Geometry,
     /// +1 faces +x, −1 faces −x; the body is built mirrored for −1.
     facing: f32,
     bodies: [BodyId; LINK_COUNT],
     joints: [JointId; JOINT_COUNT],
+    motor_model: MotorModel,
+    controller: Controller,
+    /// The servo targets of the last tick (facing frame), for the debug ghost.
     target: Pose,
-    action: Action,
     fallen: bool,
     falls: u32,
 }
 
 impl Fighter {
-    /// Builds the fighter in `pose` with its hips above `x`, lowered until
+    /// Builds the fighter in its guard with its hips above `x`, lowered until
     /// the lower sole rests on the ground. `group` keeps its own links from
     /// colliding with each other.
-    pub fn spawn(world: &mut World, proportions: &Proportions, x: f32, facing: f32, group: u32) -> Fighter {
+    pub fn spawn(
+        world: &mut World,
+        proportions: &Proportions,
+        x: f32,
+        facing: f32,
+        group: u32,
+        motor_model: MotorModel,
+    ) -> Fighter {
         let plan = BodyPlan::new(proportions);
+        let geometry = Geometry::of(proportions, &plan);
         let facing = if facing < 0.0 { -1.0 } else { 1.0 };
-        let ground = facing * world.terrain().angle_at(x);
-        let pose = Pose::stand().with_flat_feet(&plan, ground);
-        let local = forward_kinematics(&plan, &pose, Vec2::ZERO);
-        let to_world = |t: Transform, lift: f32| Transform {
-            p: Vec2::new(x + facing * t.p.x, t.p.y + lift),
+        // The guard, with both feet put flat on the ground under them by IK
+        // (on a slope or bumps they stand at different heights).
+        let terrain = world.terrain();
+        let ground = |fx: f32| (terrain.height_at(x + facing * fx), facing * terrain.angle_at(x + facing * fx));
+        let mut pose = Pose::stand();
+        let flat = forward_kinematics(&plan, &pose.with_flat_feet(&plan, 0.0), Vec2::ZERO);
+        let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
+        let hip_flat = flat[link::TORSO].apply(hip_anchor);
+        let ankles = [link::FOOT_L, link::FOOT_R]
+            .map(|f| ground_ankle(&ground, &geometry, flat[f].apply(plan.links[f].joint_anchor).x - hip_flat.x));
+        let hip = Vec2::new(0.0, 0.5 * (ankles[0].y + ankles[1].y) + pose_hip_height(&pose, &geometry));
+        let torso = 0.5 * crate::math::PI + pose.root;
+        for (leg, [h, k, a]) in [(0, [5, 6, 7]), (1, [8, 9, 10])] {
+            let (_, slope) = ground(ankles[leg].x);
+            [pose.joints[h], pose.joints[k], pose.joints[a]] = leg_angles(hip, ankles[leg], torso, slope, &geometry);
+        }
+        let torso_frame = Rot::from_angle(torso);
+        let local = forward_kinematics(&plan, &pose, hip - torso_frame.rotate(hip_anchor));
+        let to_world = |t: Transform| Transform {
+            p: Vec2::new(x + facing * t.p.x, t.p.y + SPAWN_CLEARANCE),
             q: if facing > 0.0 { t.q } else { Rot { c: -t.q.c, s: t.q.s } },
         };
-        // Lift so that no sole is below the ground and the lowest touches it.
-        let sole_radius = match plan.links[link::FOOT_L].shape {
-            Shape::Capsule { radius, .. } => radius,
-            _ => 0.0,
-        };
-        let lift = [link::FOOT_L, link::FOOT_R]
-            .iter()
-            .map(|&f| {
-                let p = to_world(local[f], 0.0).p;
-                world.terrain().height_at(p.x) - (p.y - sole_radius)
-            })
-            .fold(f32::MIN, f32::max)
-            + 0.001;
 
         let mirror = |v: Vec2| Vec2::new(v.x, facing * v.y);
         let mut bodies = [BodyId(0); LINK_COUNT];
         for (i, spec) in plan.links.iter().enumerate() {
-            let frame = to_world(local[i], lift);
+            let frame = to_world(local[i]);
             let mut def = BodyDef::new(spec.shape, spec.mass, frame.p, frame.q.angle());
             def.group = group;
             bodies[i] = world.add_body(&def);
@@ -73,7 +91,19 @@ impl Fighter {
                 limits: Some(if facing > 0.0 { (lo, hi) } else { (-hi, -lo) }),
             });
         }
-        let mut fighter = Fighter { plan, facing, bodies, joints, target: pose, action: Action::Stand, fallen: false, falls: 0 };
+        let mut fighter = Fighter {
+            plan,
+            geometry,
+            facing,
+            bodies,
+            joints,
+            motor_model,
+            controller: Controller::new([Vec2::ZERO; 2]),
+            target: pose,
+            fallen: false,
+            falls: 0,
+        };
+        fighter.controller = Controller::new(fighter.senses(world).ankles);
         fighter.control(world);
         fighter
     }
@@ -90,6 +120,10 @@ impl Fighter {
         &self.bodies
     }
 
+    pub fn joints(&self) -> &[JointId; JOINT_COUNT] {
+        &self.joints
+    }
+
     pub fn plan(&self) -> &BodyPlan {
         &self.plan
     }
@@ -100,11 +134,39 @@ impl Fighter {
 
     /// The action under way (`Stand` when idle in guard).
     pub fn action(&self) -> Action {
-        self.action
+        self.controller.action
     }
 
-    pub(crate) fn act(&mut self, action: Action) {
-        self.action = action;
+    pub(crate) fn act(&mut self, action: Action, now: u64) {
+        self.controller.act(action, now);
+    }
+
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    /// Corrective and deliberate steps completed so far.
+    pub fn steps_taken(&self) -> u32 {
+        self.controller.steps_taken
+    }
+
+    /// The furthest a planted foot has slid since it was put down, m.
+    pub fn max_foot_slip(&self) -> f32 {
+        self.controller.max_foot_slip
+    }
+
+    /// RMS of (servo target − joint angle) over the joints and the torso's
+    /// tilt, degrees: how far the body is from the pose it is told to hold.
+    pub fn pose_error_deg(&self, world: &World) -> f32 {
+        let mut sum = 0.0;
+        for &id in &self.joints {
+            let joint = world.joint(id);
+            let e = crate::math::wrap_angle(joint.motor().target_angle - joint.angle(world.bodies()));
+            sum += e * e;
+        }
+        let tilt = self.senses(world).torso_angle - (0.5 * crate::math::PI + self.target.root);
+        sum += tilt * tilt;
+        (sum / (JOINT_COUNT + 1) as f32).sqrt().to_degrees()
     }
 
     pub fn fallen(&self) -> bool {
@@ -115,22 +177,46 @@ impl Fighter {
         self.falls
     }
 
-    /// Points every joint servo at the target pose (mirrored when facing −x),
-    /// with the ankles re-aimed so the feet lie flat on the ground under them.
+    /// What the controller reads, in the facing frame.
+    fn senses(&self, world: &World) -> Senses {
+        let f = |v: Vec2| Vec2::new(self.facing * v.x, v.y);
+        let anchor = |j: usize| f(world.joint(self.joints[j]).anchor(world.bodies()));
+        let torso = world.body(self.bodies[link::TORSO]).angle();
+        Senses {
+            hip: anchor(joint::HIP_L),
+            ankles: [anchor(joint::ANKLE_L), anchor(joint::ANKLE_R)],
+            torso_angle: if self.facing > 0.0 { torso } else { crate::math::wrap_angle(crate::math::PI - torso) },
+            com: f(self.center_of_mass(world)),
+            com_velocity: f(self.center_of_mass_velocity(world)),
+            grounded: [link::FOOT_L, link::FOOT_R].map(|l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE)),
+        }
+    }
+
+    /// Runs the controller and points every joint servo at its targets
+    /// (mirrored when facing −x). Feet on the ground get their full ankle
+    /// stiffness; a foot in the air is only kept level, softly (seed §6).
     pub fn control(&mut self, world: &mut World) {
-        let under = world.body(self.bodies[link::TORSO]).position().x;
-        let ground = self.facing * world.terrain().angle_at(under);
-        self.target = self.target.with_flat_feet(&self.plan, ground);
+        let senses = self.senses(world);
+        let facing = self.facing;
+        let terrain = world.terrain();
+        let ground = |x: f32| {
+            let wx = facing * x;
+            (terrain.height_at(wx), facing * terrain.angle_at(wx))
+        };
+        let (pose, support) = self.controller.update(&senses, &ground, &self.geometry, world.steps());
+        self.target = pose;
         for (j, spec) in self.plan.joints.iter().enumerate() {
             let t = spec.tuning;
+            let airborne_foot = (j == joint::ANKLE_L && !support[0]) || (j == joint::ANKLE_R && !support[1]);
+            let soft = if airborne_foot { SWING_ANKLE_SCALE } else { 1.0 };
             world.set_motor(
                 self.joints[j],
                 JointMotor {
-                    target_angle: self.facing * self.target.joints[j],
-                    kp: t.kp,
-                    kd: t.kd,
+                    target_angle: self.facing * pose.joints[j],
+                    kp: soft * t.kp,
+                    kd: soft * t.kd,
                     max_torque: t.max_torque,
-                    model: MotorModel::Implicit,
+                    model: self.motor_model,
                 },
             );
         }
@@ -179,11 +265,11 @@ impl Fighter {
         for &j in &self.joints {
             w.u32(j.0);
         }
+        self.controller.write(w);
         w.f32(self.target.root);
         for &q in &self.target.joints {
             w.f32(q);
         }
-        w.u8(self.action.index());
         w.bool(self.fallen);
         w.u32(self.falls);
     }
@@ -201,11 +287,11 @@ impl Fighter {
         if facing != self.facing || bodies != self.bodies || joints != self.joints {
             return Err(SnapshotError("the snapshot is of a different fighter layout".into()));
         }
+        self.controller = Controller::read(r)?;
         self.target.root = r.f32()?;
         for q in &mut self.target.joints {
             *q = r.f32()?;
         }
-        self.action = Action::from_index(r.u8()?).ok_or_else(|| SnapshotError("unknown action".into()))?;
         self.fallen = r.bool()?;
         self.falls = r.u32()?;
         Ok(())

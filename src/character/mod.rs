@@ -2,11 +2,15 @@
 //! joint servos that hold a pose.
 
 mod action;
+mod control;
 mod fighter;
+mod ik;
 mod pose;
+mod poses;
 mod skeleton;
 
 pub use action::Action;
+pub use control::{key_pose, Controller, Leg};
 pub use fighter::Fighter;
 pub use pose::{forward_kinematics, world_angles, Pose};
 pub use skeleton::{

@@ -19,20 +19,9 @@ impl Pose {
         Pose { root: root.to_radians(), joints: joints.map(f32::to_radians) }
     }
 
-    /// The guard stance: front (left) foot ahead, rear (right) foot behind,
-    /// knees soft, fists in front of the chin. Leg angles are chosen so both soles sit at
-    /// the same height below the hip (0.8885 m with the default legs); the
-    /// ankles are set at run time to keep the feet flat (seed §6).
+    /// The guard (see `poses::STAND`).
     pub fn stand() -> Pose {
-        Pose::from_degrees(
-            0.0,
-            [
-                // neck, shoulder_l, elbow_l, shoulder_r, elbow_r
-                5.0, 5.0, 135.0, 0.0, 140.0, //
-                // hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r
-                25.0, -25.0, 0.0, -14.3, -10.0, 0.0,
-            ],
-        )
+        crate::character::poses::pose(&crate::character::poses::STAND)
     }
 
     /// The same pose with each ankle set so its foot lies at `ground_angle`

@@ -110,6 +110,11 @@ impl Joint {
         bodies[b].w - bodies[a].w
     }
 
+    /// The joint's position in the world (its anchor on the parent).
+    pub fn anchor(&self, bodies: &[Body]) -> Vec2 {
+        bodies[self.def.body_a.0 as usize].transform().apply(self.def.local_anchor_a)
+    }
+
     /// Distance between the two anchor points in the world (the drift).
     pub fn separation(&self, bodies: &[Body]) -> f32 {
         let (a, b) = self.ids();

@@ -178,7 +178,7 @@ mod tests {
 
     #[test]
     fn two_fighters_show_in_their_colours_above_the_ground() {
-        let spawns = [Spawn { x: -0.8, facing: 1.0 }, Spawn { x: 0.8, facing: -1.0 }];
+        let spawns = [Spawn::new(-0.8, 1.0), Spawn::new(0.8, -1.0)];
         let arena = Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default());
         let scene = Scene::of(&arena);
         let pixmap = rasterize(&scene, 320, 200);

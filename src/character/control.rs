@@ -1,0 +1,497 @@
+//! The fighter's controller, run once per 100 Hz tick: it eases between key
+//! poses, keeps the centre of mass over the feet, steps when the capture
+//! point leaves the support region, and turns all of that into joint-servo
+//! targets. Everything is in the facing frame (the fighter faces +x).
+
+use crate::character::action::Action;
+use crate::character::ik::{ease, swing_path, two_bone};
+use crate::character::pose::Pose;
+use crate::character::poses;
+use crate::character::skeleton::link;
+use crate::math::{Vec2, PI};
+use crate::snapshot::{Reader, SnapshotError, Writer};
+
+/// Seconds per tick.
+const DT: f32 = 0.01;
+/// Transition time into a held pose.
+const EASE_IN: f32 = 0.15;
+/// Gain on the centre-of-mass error (1/1) and its velocity (s) when placing the hips.
+const COM_GAIN: f32 = 1.0;
+const COM_DAMPING: f32 = 0.25;
+/// The capture point may stray this far past the support region before a
+/// step (negative: the step starts while it is still over the sole's end).
+const STEP_MARGIN: f32 = -0.03;
+/// Furthest a foot is put from under the hips, m.
+const MAX_STEP: f32 = 0.55;
+/// A recovery step lands this far past the capture point, m.
+const STEP_OVERSHOOT: f32 = 0.08;
+/// A foot further than this from its place in the guard steps back to it, m.
+const GUARD_TOLERANCE: f32 = 0.08;
+const STEP_LIFT: f32 = 0.09;
+const RECOVERY_STEP_TIME: f32 = 0.25;
+const DELIBERATE_STEP_TIME: f32 = 0.3;
+/// Planted legs stretch to at most this fraction of their length.
+const KNEE_SLACK: f32 = 0.998;
+/// A deliberate step moves the fighter about one foot length.
+const STEP_LENGTH: f32 = 0.175;
+
+/// What the controller reads from the world each tick (facing frame).
+#[derive(Clone, Copy, Debug)]
+pub struct Senses {
+    pub hip: Vec2,
+    pub ankles: [Vec2; 2],
+    pub torso_angle: f32,
+    pub com: Vec2,
+    pub com_velocity: Vec2,
+    /// Is each foot on the ground?
+    pub grounded: [bool; 2],
+}
+
+/// Ground height and slope angle (facing frame) under a facing-frame x.
+pub type Ground<'a> = &'a dyn Fn(f32) -> (f32, f32);
+
+/// Body measurements the controller needs, from the body plan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Geometry {
+    pub thigh: f32,
+    pub shank: f32,
+    /// Ankle above the ground for a flat foot.
+    pub ankle_height: f32,
+    pub heel: f32,
+    pub toe: f32,
+    /// Each ankle's x relative to the centre of mass in the guard.
+    pub guard_ankles: [f32; 2],
+}
+
+impl Geometry {
+    pub fn of(p: &crate::character::Proportions, plan: &crate::character::BodyPlan) -> Geometry {
+        let guard = Pose::stand().with_flat_feet(plan, 0.0);
+        let frames = crate::character::forward_kinematics(plan, &guard, Vec2::ZERO);
+        let ankle = |foot: usize| frames[foot].apply(plan.links[foot].joint_anchor);
+        let mass = plan.total_mass();
+        let com = plan.links.iter().zip(&frames).fold(Vec2::ZERO, |c, (l, f)| c + f.p * (l.mass / mass));
+        let sole_radius = match plan.links[link::FOOT_L].shape {
+            crate::physics::Shape::Capsule { radius, .. } => radius,
+            _ => 0.0,
+        };
+        Geometry {
+            thigh: p.thigh.0,
+            shank: p.shank.0,
+            ankle_height: p.ankle_height + sole_radius,
+            heel: p.heel,
+            toe: p.foot.0,
+            guard_ankles: [ankle(link::FOOT_L).x - com.x, ankle(link::FOOT_R).x - com.x],
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Leg {
+    /// On the ground where it was put; the hips move over it.
+    Planted,
+    /// Travelling along a Bezier from one ankle position to another; a
+    /// recovery step is one taken to catch a fall.
+    Swing { from: Vec2, to: Vec2, start: u64, steps: u64, recovery: bool },
+    /// Following the pose's own joint angles (a kick, the tuck of a jump).
+    Posed,
+}
+
+/// The controller's whole state (it goes into snapshots).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Controller {
+    pub action: Action,
+    /// Step at which the action began, and the target pose at that moment.
+    started: u64,
+    from: [f32; 12],
+    pub target: [f32; 12],
+    legs: [Leg; 2],
+    /// A deliberate step still to take (step actions): the foot, and how far.
+    /// The other foot then follows on its own, back to the guard.
+    pending: Option<(usize, f32)>,
+    pub steps_taken: u32,
+    /// Where each planted foot was put, and the largest slide seen since.
+    planted_at: [Vec2; 2],
+    pub max_foot_slip: f32,
+    /// The foot that landed last; the other follows it back to the guard.
+    last_landed: usize,
+    airborne: bool,
+}
+
+pub const FRONT: usize = 0;
+pub const REAR: usize = 1;
+
+impl Controller {
+    pub fn new(ankles: [Vec2; 2]) -> Controller {
+        Controller {
+            action: Action::Stand,
+            started: 0,
+            from: poses::STAND,
+            target: poses::STAND,
+            legs: [Leg::Planted; 2],
+            pending: None,
+            steps_taken: 0,
+            planted_at: ankles,
+            max_foot_slip: 0.0,
+            last_landed: FRONT,
+            airborne: false,
+        }
+    }
+
+    /// What each leg is doing (the debug overlay draws step targets from it).
+    pub fn legs(&self) -> &[Leg; 2] {
+        &self.legs
+    }
+
+    pub fn act(&mut self, action: Action, now: u64) {
+        self.action = action;
+        self.started = now;
+        self.from = self.target;
+        self.airborne = false;
+        self.pending = match action {
+            Action::StepForward => Some((FRONT, STEP_LENGTH)),
+            Action::StepBack => Some((REAR, -STEP_LENGTH)),
+            _ => None,
+        };
+    }
+
+    fn elapsed(&self, now: u64) -> f32 {
+        now.saturating_sub(self.started) as f32 * DT
+    }
+
+    /// The key-pose track of the current action: (time, pose) keys after the
+    /// implicit start at `from`, and whether the last key is held.
+    fn track(&self) -> (&'static [(f32, &'static [f32; 12])], bool) {
+        use poses::*;
+        match self.action {
+            Action::Stand => (&[(EASE_IN, &STAND)], true),
+            Action::Jab => (&[(0.12, &JAB), (0.22, &JAB), (0.38, &STAND)], false),
+            Action::Upper => (&[(0.08, &CROUCH), (0.2, &UPPER), (0.28, &UPPER), (0.46, &STAND)], false),
+            Action::Kick => (&[(0.15, &STAND), (0.3, &KICK), (0.42, &KICK), (0.62, &STAND)], false),
+            Action::Protect => (&[(EASE_IN, &PROTECT)], true),
+            Action::Duck => (&[(EASE_IN, &DUCK)], true),
+            Action::Crouch => (&[(EASE_IN, &CROUCH)], true),
+            Action::LeanForward => (&[(EASE_IN, &LEAN_FORWARD)], true),
+            Action::LeanBack => (&[(EASE_IN, &LEAN_BACK)], true),
+            Action::StepForward => (&[(EASE_IN, &STEP_FORWARD)], true),
+            Action::StepBack => (&[(EASE_IN, &STEP_BACK)], true),
+            Action::Jump => (&[(0.2, &CROUCH), (0.3, &JUMP_PUSH), (0.45, &JUMP)], true),
+        }
+    }
+
+    fn key_pose(&self, now: u64) -> ([f32; 12], bool) {
+        let (keys, hold) = self.track();
+        let t = self.elapsed(now);
+        let (mut t0, mut p0) = (0.0, self.from);
+        for &(t1, p1) in keys {
+            if t < t1 {
+                let k = ease((t - t0) / (t1 - t0));
+                let mut out = [0.0; 12];
+                for i in 0..12 {
+                    out[i] = p0[i] + k * (p1[i] - p0[i]);
+                }
+                return (out, false);
+            }
+            (t0, p0) = (t1, *p1);
+        }
+        (p0, !hold)
+    }
+
+    /// One tick: returns the target pose (radians, facing frame) and which
+    /// legs bear weight (their ankles get full stiffness).
+    pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
+        let (key, finished) = self.key_pose(now);
+        self.target = key;
+        if finished {
+            // A timed move is over: back to guard, eased from where it ended.
+            self.act(Action::Stand, now);
+        }
+        let pose = poses::pose(&self.target);
+
+        self.update_legs(s, ground, geo, now);
+        let mut out = pose;
+        let torso = 0.5 * PI + pose.root;
+        let hip = self.hip_target(s, ground, geo, &pose);
+        let mut support = [false; 2];
+        for leg in [FRONT, REAR] {
+            let (hip_j, knee_j, ankle_j) = if leg == FRONT { (5, 6, 7) } else { (8, 9, 10) };
+            let ankle = match self.legs[leg] {
+                // Where it was put down, on the ground: an unloaded foot is held
+                // there rather than left to float.
+                Leg::Planted => Some(ground_ankle(ground, geo, self.planted_at[leg].x)),
+                Leg::Swing { from, to, start, steps, .. } => {
+                    let t = (now.saturating_sub(start)) as f32 / steps as f32;
+                    Some(swing_path(from, to, STEP_LIFT, t))
+                }
+                Leg::Posed => None,
+            };
+            if let Some(ankle) = ankle {
+                // A loaded leg reaches from where the hips should be, and measures
+                // from the torso as it should be, so its servos move the body and
+                // right the torso (SIMBICON's stance hip). A leg in the air reaches
+                // from the hips and torso as they are, so its foot goes where aimed.
+                let loaded = self.legs[leg] == Leg::Planted && s.grounded[leg];
+                let (root, reference) = if loaded { (hip, torso) } else { (s.hip, s.torso_angle) };
+                let (_, slope) = ground(ankle.x);
+                [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
+                    leg_angles(root, ankle, reference, slope, geo);
+            } else {
+                let thigh = torso - PI + pose.joints[hip_j];
+                let shank = thigh + pose.joints[knee_j];
+                let (_, slope) = ground(s.ankles[leg].x);
+                out.joints[ankle_j] = crate::math::wrap_angle(slope - shank - 0.5 * PI);
+            }
+            support[leg] = matches!(self.legs[leg], Leg::Planted) && s.grounded[leg];
+        }
+        (out, support)
+    }
+
+    /// Where the hips should go: over the support, at the pose's height.
+    fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose) -> Vec2 {
+        let planted: Vec<usize> = [FRONT, REAR].into_iter().filter(|&l| self.legs[l] == Leg::Planted).collect();
+        let sole = |l: usize| self.planted_at[l].x + 0.5 * (geo.toe - geo.heel);
+        let height = pose_hip_height(pose, geo);
+        match planted.as_slice() {
+            [] => s.hip,
+            stance => {
+                let spot = |l: usize| ground_ankle(ground, geo, self.planted_at[l].x);
+                let ground_y = stance.iter().map(|&l| spot(l).y).sum::<f32>() / stance.len() as f32;
+                let mut center = stance.iter().map(|&l| sole(l)).sum::<f32>() / stance.len() as f32;
+                let mut recovering = false;
+                for leg in [FRONT, REAR] {
+                    if let Leg::Swing { to, recovery, .. } = self.legs[leg] {
+                        // A deliberate step carries the body to midway between
+                        // the feet; a recovery step lets it fall into the step.
+                        center = 0.5 * (center + to.x + 0.5 * (geo.toe - geo.heel));
+                        recovering |= recovery;
+                    }
+                }
+                let x = if recovering {
+                    s.hip.x
+                } else {
+                    s.hip.x + COM_GAIN * (center - s.com.x) - COM_DAMPING * s.com_velocity.x
+                };
+                // No lower than the pose asks, and low enough that every planted
+                // leg keeps a little bend (the downhill leg on a slope).
+                let reach = KNEE_SLACK * (geo.thigh + geo.shank);
+                let y = stance.iter().fold(ground_y + height, |y, &l| {
+                    let dx = (x - spot(l).x).clamp(-reach, reach);
+                    y.min(spot(l).y + (reach * reach - dx * dx).sqrt())
+                });
+                Vec2::new(x, y)
+            }
+        }
+    }
+
+    fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+        // Swings end when their time is up and the foot has landed.
+        for leg in [FRONT, REAR] {
+            if let Leg::Swing { start, steps, .. } = self.legs[leg] {
+                if now >= start + steps && (s.grounded[leg] || now >= start + 2 * steps) {
+                    self.legs[leg] = Leg::Planted;
+                    self.planted_at[leg] = s.ankles[leg];
+                    self.last_landed = leg;
+                    self.steps_taken += 1;
+                }
+            }
+        }
+        // The kick's lead leg leaves the ground for the strike itself.
+        let t = self.elapsed(now);
+        let kicking = self.action == Action::Kick && (0.12..0.55).contains(&t);
+        let jumping = self.action == Action::Jump && t >= 0.3 && !(self.airborne && s.grounded.iter().any(|&g| g));
+        if self.action == Action::Jump && t >= 0.3 && !s.grounded.iter().any(|&g| g) {
+            self.airborne = true;
+        }
+        if self.action == Action::Jump && self.airborne && s.grounded.iter().any(|&g| g) {
+            // Landed: plant both feet where they are and stand.
+            for leg in [FRONT, REAR] {
+                self.legs[leg] = Leg::Planted;
+                self.planted_at[leg] = s.ankles[leg];
+            }
+            self.act(Action::Stand, now);
+        }
+        for leg in [FRONT, REAR] {
+            let posed = (kicking && leg == FRONT) || (jumping && self.airborne);
+            match (self.legs[leg], posed) {
+                (Leg::Planted, true) => self.legs[leg] = Leg::Posed,
+                (Leg::Posed, false) => {
+                    // Back down where it left.
+                    let to = ground_ankle(ground, geo, self.planted_at[leg].x);
+                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: 15, recovery: false };
+                }
+                _ => {}
+            }
+        }
+        for leg in [FRONT, REAR] {
+            if self.legs[leg] == Leg::Planted {
+                self.max_foot_slip = self.max_foot_slip.max((s.ankles[leg].x - self.planted_at[leg].x).abs());
+            }
+        }
+        if self.legs.iter().all(|l| *l == Leg::Planted) {
+            self.plan_step(s, ground, geo, now);
+        }
+    }
+
+    /// Chooses the next step, if any: a recovery step when the capture point
+    /// has left the support region, a deliberate one for a step action, or a
+    /// follow-up that restores the guard's spread.
+    fn plan_step(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+        let ahead = if s.ankles[FRONT].x >= s.ankles[REAR].x { FRONT } else { REAR };
+        let behind = 1 - ahead;
+        let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
+        let capture = s.com.x + s.com_velocity.x * (h / 9.81).sqrt();
+        let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
+        let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
+        // A recovery step lands past the capture point, within the leg's reach.
+        let reach = |x: f32| x.clamp(s.hip.x - MAX_STEP, s.hip.x + MAX_STEP);
+        // Where to land: the capture point as it will be when the foot comes
+        // down, the body having travelled on meanwhile, plus a margin.
+        let landing = capture + s.com_velocity.x * RECOVERY_STEP_TIME;
+        let step = if capture > hi {
+            // Falling forward: the trailing foot, already unloaded, swings through.
+            Some((behind, reach(landing + STEP_OVERSHOOT), RECOVERY_STEP_TIME))
+        } else if capture < lo {
+            Some((ahead, reach(landing - STEP_OVERSHOOT), RECOVERY_STEP_TIME))
+        } else if !(s.grounded[FRONT] && s.grounded[REAR]) {
+            // Deliberate steps start from both feet down.
+            None
+        } else if let Some((leg, by)) = self.pending.take() {
+            Some((leg, s.ankles[leg].x + by, DELIBERATE_STEP_TIME))
+        } else {
+            // Back to the guard's spread: the foot that did not just land
+            // steps to its place relative to the one that did.
+            let other = 1 - self.last_landed;
+            let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
+            let place = s.ankles[self.last_landed].x + if other == FRONT { spread } else { -spread };
+            ((s.ankles[other].x - place).abs() > GUARD_TOLERANCE).then_some((other, place, DELIBERATE_STEP_TIME))
+        };
+        if let Some((leg, x, time)) = step {
+            let to = ground_ankle(ground, geo, x);
+            let recovery = time == RECOVERY_STEP_TIME;
+            self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery };
+        }
+    }
+
+    pub fn write(&self, w: &mut Writer) {
+        w.u8(self.action.index());
+        w.u64(self.started);
+        for v in self.from.iter().chain(&self.target) {
+            w.f32(*v);
+        }
+        for leg in &self.legs {
+            match *leg {
+                Leg::Planted => w.u8(0),
+                Leg::Posed => w.u8(1),
+                Leg::Swing { from, to, start, steps, recovery } => {
+                    w.u8(2);
+                    w.vec2(from);
+                    w.vec2(to);
+                    w.u64(start);
+                    w.u64(steps);
+                    w.bool(recovery);
+                }
+            }
+        }
+        w.bool(self.pending.is_some());
+        let (leg, by) = self.pending.unwrap_or((0, 0.0));
+        w.u8(leg as u8);
+        w.f32(by);
+        w.u32(self.steps_taken);
+        w.vec2(self.planted_at[0]);
+        w.vec2(self.planted_at[1]);
+        w.f32(self.max_foot_slip);
+        w.u8(self.last_landed as u8);
+        w.bool(self.airborne);
+    }
+
+    pub fn read(r: &mut Reader) -> Result<Controller, SnapshotError> {
+        let action = Action::from_index(r.u8()?).ok_or_else(|| SnapshotError("unknown action".into()))?;
+        let started = r.u64()?;
+        let mut from = [0.0; 12];
+        let mut target = [0.0; 12];
+        for v in from.iter_mut().chain(target.iter_mut()) {
+            *v = r.f32()?;
+        }
+        let mut legs = [Leg::Planted; 2];
+        for leg in &mut legs {
+            *leg = match r.u8()? {
+                0 => Leg::Planted,
+                1 => Leg::Posed,
+                2 => Leg::Swing {
+                    from: r.vec2()?,
+                    to: r.vec2()?,
+                    start: r.u64()?,
+                    steps: r.u64()?.max(1),
+                    recovery: r.bool()?,
+                },
+                k => return Err(SnapshotError(format!("unknown leg state {k}"))),
+            };
+        }
+        let has_pending = r.bool()?;
+        let leg = (r.u8()? as usize).min(1);
+        let by = r.f32()?;
+        Ok(Controller {
+            action,
+            started,
+            from,
+            target,
+            legs,
+            pending: has_pending.then_some((leg, by)),
+            steps_taken: r.u32()?,
+            planted_at: [r.vec2()?, r.vec2()?],
+            max_foot_slip: r.f32()?,
+            last_landed: (r.u8()? as usize).min(1),
+            airborne: r.bool()?,
+        })
+    }
+}
+
+/// The pose an action is about: a strike's peak, a hold's pose.
+pub fn key_pose(action: Action) -> &'static [f32; 12] {
+    use poses::*;
+    match action {
+        Action::Stand => &STAND,
+        Action::Jab => &JAB,
+        Action::Upper => &UPPER,
+        Action::Kick => &KICK,
+        Action::Protect => &PROTECT,
+        Action::Duck => &DUCK,
+        Action::Jump => &JUMP,
+        Action::StepForward => &STEP_FORWARD,
+        Action::StepBack => &STEP_BACK,
+        Action::LeanForward => &LEAN_FORWARD,
+        Action::LeanBack => &LEAN_BACK,
+        Action::Crouch => &CROUCH,
+    }
+}
+
+/// Hip, knee and ankle angles (relative, facing frame) that put the ankle
+/// at `ankle` from a hip at `hip` with the torso at `torso`, the foot flat
+/// on ground of slope `slope`.
+pub fn leg_angles(hip: Vec2, ankle: Vec2, torso: f32, slope: f32, geo: &Geometry) -> [f32; 3] {
+    let (thigh, shank) = two_bone(hip, ankle, geo.thigh, geo.shank);
+    // The thigh hangs from the torso with rest angle −π, the foot turns
+    // forward from the shank by π/2.
+    [
+        crate::math::wrap_angle(thigh - torso + PI),
+        crate::math::wrap_angle(shank - thigh),
+        crate::math::wrap_angle(slope - shank - 0.5 * PI),
+    ]
+}
+
+/// The ankle position of a flat foot standing at facing-frame x.
+pub fn ground_ankle(ground: Ground, geo: &Geometry, x: f32) -> Vec2 {
+    let (y, slope) = ground(x);
+    Vec2::new(x, y + geo.ankle_height / crate::math::cos(slope))
+}
+
+/// The hip's height above the ankles in a pose: the mean over both legs of
+/// their vertical extent in the pose's own forward kinematics.
+pub fn pose_hip_height(pose: &Pose, geo: &Geometry) -> f32 {
+    let torso = 0.5 * PI + pose.root;
+    let leg = |hip: usize, knee: usize| {
+        let thigh = torso - PI + pose.joints[hip];
+        let shank = thigh + pose.joints[knee];
+        -(geo.thigh * crate::math::sin(thigh) + geo.shank * crate::math::sin(shank))
+    };
+    0.5 * (leg(5, 6) + leg(8, 9))
+}

@@ -1,0 +1,45 @@
+//! The key poses (seed §5, Fig. 14-1/14-2) as data: joint-angle vectors in
+//! degrees, in the order root, neck, shoulder_l, elbow_l, shoulder_r,
+//! elbow_r, hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r (the `_l` side is
+//! the near side: the lead arm and the front leg). Angles are in the
+//! facing-forward frame, positive counter-clockwise: a positive root leans
+//! back, a positive shoulder raises the arm forward, a negative knee bends.
+//!
+//! Legs on the ground are placed by IK (the pose's legs set the hip height);
+//! ankles are always aimed to keep the foot flat on the ground (seed §6).
+
+use crate::character::pose::Pose;
+
+const fn deg(v: [f32; 12]) -> [f32; 12] {
+    v
+}
+
+/// Guard: front foot ahead, rear foot behind, knees soft, fists at the chin.
+/// The leg angles put both soles at the same height (0.8885 m below the hip).
+pub const STAND: [f32; 12] = deg([0.0, 5.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+/// The lead arm straight out at shoulder height, the torso leaning into it.
+pub const JAB: [f32; 12] = deg([-12.0, 12.0, 102.0, 0.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+/// The rear fist driven up past the chin, leaning back a little.
+pub const UPPER: [f32; 12] = deg([6.0, 0.0, 5.0, 135.0, 150.0, 60.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+/// A front kick at the peak: lead thigh level, leg nearly straight, torso back.
+pub const KICK: [f32; 12] = deg([14.0, -8.0, 20.0, 130.0, 10.0, 140.0, 100.0, -15.0, 0.0, -10.0, -8.0, 0.0]);
+/// Forearms up in front of the face, chin tucked.
+pub const PROTECT: [f32; 12] = deg([-4.0, 15.0, 60.0, 150.0, 50.0, 150.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+/// Low and forward under a punch.
+pub const DUCK: [f32; 12] = deg([-35.0, 30.0, 40.0, 130.0, 30.0, 135.0, 85.0, -70.0, 0.0, 45.0, -50.0, 0.0]);
+/// Legs driven straight for take-off, arms swung up.
+pub const JUMP_PUSH: [f32; 12] = deg([0.0, 0.0, 80.0, 60.0, 70.0, 70.0, 5.0, 0.0, 0.0, -5.0, 0.0, 0.0]);
+/// Tucked in the air.
+pub const JUMP: [f32; 12] = deg([0.0, 0.0, 40.0, 110.0, 30.0, 120.0, 70.0, -90.0, 0.0, 40.0, -90.0, 0.0]);
+pub const STEP_FORWARD: [f32; 12] = deg([-5.0, 8.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+pub const STEP_BACK: [f32; 12] = deg([5.0, 3.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+pub const LEAN_FORWARD: [f32; 12] = deg([-22.0, 18.0, 10.0, 135.0, 5.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+pub const LEAN_BACK: [f32; 12] = deg([16.0, -10.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+/// Knees deep, torso upright.
+pub const CROUCH: [f32; 12] = deg([0.0, 5.0, 5.0, 135.0, 0.0, 140.0, 45.0, -55.0, 0.0, -20.0, -40.0, 0.0]);
+
+pub fn pose(v: &[f32; 12]) -> Pose {
+    let mut joints = [0.0; 11];
+    joints.copy_from_slice(&v[1..]);
+    Pose::from_degrees(v[0], joints)
+}

@@ -1,0 +1,236 @@
+//! `knockabout eval`: the default fighter's measured behaviour, each figure
+//! with its target. `make test` asserts the same figures (tests/balance.rs).
+
+use crate::arena::Spawn;
+use crate::character::{key_pose, link, Action, Fighter};
+use crate::math::{Vec2, PI};
+use crate::physics::{Shape, World};
+use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
+
+const DT: f32 = 0.01;
+/// Pushes start at this time, once the fighter has settled.
+const PUSH_AT: f32 = 1.0;
+const PUSH_SECONDS: f32 = 0.2;
+
+fn steps(t: f32) -> u64 {
+    (t / DT).round() as u64
+}
+
+/// One fighter at the origin facing +x, with these inputs.
+pub fn solo(terrain: TerrainKind, seconds: f32, events: Vec<Event>) -> Scenario {
+    Scenario { steps: steps(seconds), terrain, spawns: vec![Spawn::new(0.0, 1.0)], events }
+}
+
+fn at(t: f32, kind: EventKind) -> Event {
+    Event { step: steps(t), fighter: 0, link: link::TORSO, kind }
+}
+
+/// Plays a scenario, calling `watch` after every step.
+pub fn play(scenario: Scenario, mut watch: impl FnMut(&World, &Fighter, f32)) -> Run {
+    let mut run = Run::new(scenario);
+    while !run.done() {
+        run.step();
+        let t = run.arena.steps() as f32 * DT;
+        watch(run.arena.world(), &run.arena.fighters()[0], t);
+    }
+    run
+}
+
+/// Is the fighter upright, both feet down, still, and holding its guard?
+pub fn in_guard(world: &World, f: &Fighter) -> bool {
+    f.action() == Action::Stand
+        && !f.fallen()
+        && f.controller().legs().iter().all(|l| *l == crate::character::Leg::Planted)
+        && f.center_of_mass_velocity(world).length() < 0.15
+        && f.pose_error_deg(world) < 5.0
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PushOutcome {
+    pub fell: bool,
+    /// Seconds from the end of the push until back in guard, if ever.
+    pub recovered_after: Option<f32>,
+    pub steps_taken: u32,
+}
+
+impl PushOutcome {
+    /// Survived, and back in guard within three seconds.
+    pub fn survived(&self) -> bool {
+        !self.fell && self.recovered_after.is_some_and(|t| t <= 3.0)
+    }
+}
+
+/// A torso push of `newtons` for 0.2 s, forward when positive.
+pub fn push(newtons: f32, terrain: TerrainKind) -> PushOutcome {
+    let end = PUSH_AT + PUSH_SECONDS;
+    let force = EventKind::Force { force: Vec2::new(newtons, 0.0), steps: steps(PUSH_SECONDS) };
+    let mut recovered = None;
+    let run = play(solo(terrain, end + 3.5, vec![at(PUSH_AT, force)]), |w, f, t| {
+        if t > end && recovered.is_none() && in_guard(w, f) {
+            recovered = Some(t - end);
+        }
+    });
+    let f = &run.arena.fighters()[0];
+    PushOutcome { fell: f.falls() > 0, recovered_after: recovered, steps_taken: f.steps_taken() }
+}
+
+/// The largest push (N, for 0.2 s) survived in one direction, by bisection
+/// to within 5 N, searching up to `limit`.
+pub fn largest_push(direction: f32, limit: f32) -> f32 {
+    let (mut lo, mut hi) = (0.0, limit);
+    if push(direction * hi, TerrainKind::Flat).survived() {
+        return hi;
+    }
+    while hi - lo > 5.0 {
+        let mid = 0.5 * (lo + hi);
+        if push(direction * mid, TerrainKind::Flat).survived() {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Standing {
+    pub fell: bool,
+    pub max_foot_slip: f32,
+    pub steps_taken: u32,
+}
+
+/// Stands on `terrain` for `seconds`, taking the given actions on the way.
+pub fn stand(terrain: TerrainKind, seconds: f32, actions: &[(f32, Action)]) -> Standing {
+    let events = actions.iter().map(|&(t, a)| at(t, EventKind::Action(a))).collect();
+    let run = play(solo(terrain, seconds, events), |_, _, _| {});
+    let f = &run.arena.fighters()[0];
+    Standing { fell: f.falls() > 0, max_foot_slip: f.max_foot_slip(), steps_taken: f.steps_taken() }
+}
+
+/// The RMS difference, degrees, between the body and an action's key pose
+/// over the joints the pose sets directly: torso tilt, neck, arms, and for a
+/// kick the kicking leg. Legs on the ground are placed by IK instead.
+pub fn key_pose_error_deg(world: &World, f: &Fighter, action: Action) -> f32 {
+    let key = key_pose(action);
+    let mut joints: Vec<usize> = (0..5).collect();
+    if action == Action::Kick {
+        joints.extend([5, 6]);
+    }
+    let tilt = facing_angle(f, world.body(f.body(link::TORSO)).angle()) - 0.5 * PI;
+    let mut sum = (tilt - key[0].to_radians()).powi(2);
+    for &j in &joints {
+        let actual = f.facing() * world.joint(f.joints()[j]).angle(world.bodies());
+        sum += crate::math::wrap_angle(actual - key[j + 1].to_radians()).powi(2);
+    }
+    (sum / (joints.len() + 1) as f32).sqrt().to_degrees()
+}
+
+fn facing_angle(f: &Fighter, angle: f32) -> f32 {
+    if f.facing() > 0.0 {
+        angle
+    } else {
+        crate::math::wrap_angle(PI - angle)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseOutcome {
+    /// The smallest key-pose error within 0.3 s of the action, degrees.
+    pub best_error_deg: f32,
+    pub standing_after: bool,
+}
+
+/// Performs an action from guard at 1 s; standing is checked 2 s after the
+/// 0.3 s window.
+pub fn perform(action: Action) -> PoseOutcome {
+    let mut best = f32::MAX;
+    let start = 1.0;
+    let run = play(solo(TerrainKind::Flat, start + 2.3, vec![at(start, EventKind::Action(action))]), |w, f, t| {
+        if t > start && t <= start + 0.3 + 1e-4 {
+            best = best.min(key_pose_error_deg(w, f, action));
+        }
+    });
+    let f = &run.arena.fighters()[0];
+    PoseOutcome { best_error_deg: best, standing_after: f.falls() == 0 }
+}
+
+/// Did the body leave the ground during a jump, and land standing?
+pub fn jump() -> (bool, bool) {
+    let mut airborne = false;
+    let run = play(solo(TerrainKind::Flat, 4.0, vec![at(1.0, EventKind::Action(Action::Jump))]), |w, f, _| {
+        let down = f.bodies().iter().any(|&b| w.touches_ground(b, 0.01));
+        airborne |= !down;
+    });
+    (airborne, run.arena.fighters()[0].falls() == 0)
+}
+
+/// How close the lead fist comes, during a jab from guard, to the point
+/// 0.8 m in front of the torso at shoulder height (m).
+pub fn jab_miss() -> f32 {
+    let mut closest = f32::MAX;
+    play(solo(TerrainKind::Flat, 2.0, vec![at(1.0, EventKind::Action(Action::Jab))]), |w, f, _| {
+        let torso = w.body(f.body(link::TORSO)).position();
+        let shoulder = w.joint(f.joints()[1]).anchor(w.bodies());
+        let target = Vec2::new(torso.x + f.facing() * 0.8, shoulder.y);
+        let fore = w.body(f.body(crate::character::link_index("forearm_l").expect("a forearm")));
+        let Shape::Capsule { half_length, radius } = *fore.shape() else { return };
+        let fist = fore.transform().apply(Vec2::new(half_length + radius, 0.0));
+        closest = closest.min((fist - target).length());
+    });
+    closest
+}
+
+/// The whole table, as printed by `knockabout eval`.
+pub fn report() -> String {
+    let mut rows: Vec<(String, String, &str, bool)> = Vec::new();
+    let mut row = |name: &str, value: String, target: &'static str, pass: bool| rows.push((name.into(), value, target, pass));
+
+    let s = stand(TerrainKind::Flat, 60.0, &[]);
+    row("stand 60 s, flat", if s.fell { "fell".into() } else { "standing".into() }, "standing", !s.fell);
+    row("stance foot slip", format!("{:.4} m", s.max_foot_slip), "< 0.01 m", s.max_foot_slip < 0.01);
+    for (name, newtons) in [("push 300 N × 0.2 s forward", 300.0), ("push 300 N × 0.2 s backward", -300.0)] {
+        let p = push(newtons, TerrainKind::Flat);
+        let value = match (p.fell, p.recovered_after) {
+            (true, _) => "fell".to_string(),
+            (false, Some(t)) => format!("guard after {t:.2} s, {} steps", p.steps_taken),
+            (false, None) => "never back in guard".to_string(),
+        };
+        row(name, value, "guard within 3 s", p.survived());
+    }
+    let fwd = largest_push(1.0, 2000.0);
+    let back = largest_push(-1.0, 2000.0);
+    row("largest push survived, forward", format!("{fwd:.0} N"), "≥ 300 N", fwd >= 300.0);
+    row("largest push survived, backward", format!("{back:.0} N"), "≥ 300 N", back >= 300.0);
+    for degrees in [15.0, -15.0] {
+        let terrain = TerrainKind::Slope { degrees };
+        let s = stand(terrain, 30.0, &[]);
+        row(&format!("stand 30 s on {degrees:+}°"), if s.fell { "fell".into() } else { "standing".into() }, "standing", !s.fell);
+        let s = stand(terrain, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
+        let ok = !s.fell && s.steps_taken >= 4;
+        row(&format!("step forward and back on {degrees:+}°"), format!("{}, {} steps", if s.fell { "fell" } else { "standing" }, s.steps_taken), "standing, ≥ 4 steps", ok);
+    }
+    for action in Action::ALL {
+        if matches!(action, Action::Stand | Action::Jump) {
+            continue;
+        }
+        let p = perform(action);
+        let ok = p.best_error_deg < 5.0 && p.standing_after;
+        let value = format!("{:.1}°{}", p.best_error_deg, if p.standing_after { "" } else { ", fell" });
+        row(&format!("pose {} within 0.3 s", action.name()), value, "< 5°, standing 2 s on", ok);
+    }
+    let (airborne, landed) = jump();
+    row("jump", format!("{}, {}", if airborne { "left the ground" } else { "stayed down" }, if landed { "landed standing" } else { "fell" }), "airborne, lands standing", airborne && landed);
+    let miss = jab_miss();
+    row("jab reaches 0.8 m ahead at shoulder height", format!("{miss:.3} m away"), "≤ 0.05 m", miss <= 0.05);
+
+    let width = rows.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    let vwidth = rows.iter().map(|r| r.1.chars().count()).max().unwrap_or(0);
+    let mut out = String::new();
+    for (name, value, target, pass) in &rows {
+        let pad = |s: &str, w: usize| format!("{s}{}", " ".repeat(w.saturating_sub(s.chars().count())));
+        out += &format!("{}  {}  {:<26} {}\n", pad(name, width), pad(value, vwidth), target, if *pass { "ok" } else { "FAIL" });
+    }
+    let failed = rows.iter().filter(|r| !r.3).count();
+    out += &format!("{} passed, {} failed\n", rows.len() - failed, failed);
+    out
+}

@@ -1,0 +1,81 @@
+//! The controller's measured behaviour (the figures `knockabout eval`
+//! prints), each with a margin a broken controller would miss.
+
+use knockabout::character::Action;
+use knockabout::eval;
+use knockabout::scenario::TerrainKind;
+
+#[test]
+fn stands_a_minute_without_the_feet_sliding() {
+    let s = eval::stand(TerrainKind::Flat, 60.0, &[]);
+    assert!(!s.fell, "fell while standing");
+    assert!(s.max_foot_slip < 0.01, "a stance foot slid {} m", s.max_foot_slip);
+    assert_eq!(s.steps_taken, 0, "stepped while standing still");
+}
+
+#[test]
+fn a_300_newton_shove_backwards_is_absorbed_and_the_guard_restored() {
+    let p = eval::push(-300.0, TerrainKind::Flat);
+    assert!(!p.fell, "fell");
+    let t = p.recovered_after.expect("never back in guard");
+    assert!(t <= 3.0, "back in guard only after {t} s");
+}
+
+#[test]
+fn a_200_newton_shove_forwards_is_survived_and_the_guard_restored() {
+    let p = eval::push(200.0, TerrainKind::Flat);
+    assert!(p.survived(), "{p:?}");
+}
+
+#[test]
+fn a_shove_too_hard_to_absorb_is_met_with_steps() {
+    // 220 N forward cannot be ridden out on the spot: it steps, and stays up.
+    let p = eval::push(220.0, TerrainKind::Flat);
+    assert!(!p.fell, "fell");
+    assert!(p.steps_taken >= 1, "took no step");
+}
+
+#[test]
+fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
+    for action in [Action::Jab, Action::Upper] {
+        let p = eval::perform(action);
+        assert!(p.best_error_deg < 5.0, "{}: {:.1}° off the key pose", action.name(), p.best_error_deg);
+        assert!(p.standing_after, "{}: fell afterwards", action.name());
+    }
+}
+
+#[test]
+fn a_jab_reaches_a_point_80_cm_ahead_at_shoulder_height() {
+    let miss = eval::jab_miss();
+    assert!(miss <= 0.05, "the fist passed {miss} m from the point");
+}
+
+#[test]
+fn a_jump_leaves_the_ground_and_lands_standing() {
+    let (airborne, landed) = eval::jump();
+    assert!(airborne, "never left the ground");
+    assert!(landed, "fell on landing");
+}
+
+#[test]
+fn stands_on_a_15_degree_uphill_slope() {
+    let s = eval::stand(TerrainKind::Slope { degrees: 15.0 }, 30.0, &[]);
+    assert!(!s.fell);
+}
+
+#[test]
+fn held_poses_are_reached_within_a_third_of_a_second() {
+    for action in [
+        Action::Protect,
+        Action::Duck,
+        Action::Crouch,
+        Action::LeanForward,
+        Action::LeanBack,
+        Action::StepForward,
+        Action::StepBack,
+    ] {
+        let p = eval::perform(action);
+        assert!(p.best_error_deg < 5.0, "{}: {:.1}° off the key pose", action.name(), p.best_error_deg);
+        assert!(p.standing_after, "{}: fell afterwards", action.name());
+    }
+}
