@@ -2,7 +2,7 @@
 //! out of the arena so that a renderer never touches the world.
 
 use crate::arena::Arena;
-use crate::character::{forward_kinematics, Fighter, LINK_COUNT, LINK_NAMES};
+use crate::character::{forward_kinematics, link, Fighter, LINK_COUNT, LINK_NAMES};
 use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{Shape, Terrain, World};
 
@@ -42,6 +42,14 @@ const GHOST: Color = Color { r: 255, g: 255, b: 255, a: 110 };
 const CONTACT: Color = Color::hex(0xff2bd6);
 const CONTACT_RADIUS: f32 = 0.018;
 const NORMAL_LENGTH: f32 = 0.08;
+/// The support region: the span of the soles on the ground, as a band.
+const SUPPORT: Color = Color { r: 40, g: 200, b: 90, a: 170 };
+const SUPPORT_WIDTH: f32 = 0.03;
+/// The capture point, a dot on the ground.
+const CAPTURE: Color = Color::hex(0xff8a00);
+const CAPTURE_RADIUS: f32 = 0.03;
+/// How close (m) a foot must be to the ground to count as support.
+const SUPPORT_TOLERANCE: f32 = 0.01;
 /// Fighter `i` wears `PALETTE[i % len]`.
 const PALETTE: [Color; 2] = [Color::hex(0xd6453d), Color::hex(0x3d7bd6)];
 /// Far-side limbs are this much darker, so the side view reads in depth.
@@ -126,10 +134,41 @@ impl Scene {
     }
 
     /// Adds the debug overlay on top: each fighter's target pose drawn as a
-    /// ghost at its torso (seed Figure 9-1), then every contact point with
-    /// its normal.
+    /// ghost at its torso (seed Figure 9-1), its support region (the span of
+    /// the feet touching the ground) and capture point (Pratt et al. 2006:
+    /// x + v·√(h/g) for the centre of mass at height h), then every contact
+    /// point with its normal.
     pub fn with_debug(mut self, arena: &Arena) -> Scene {
         let world = arena.world();
+        let terrain = world.terrain();
+        let g = world.config().gravity.length();
+        for fighter in arena.fighters() {
+            let soles: Vec<Vec2> = [link::FOOT_L, link::FOOT_R]
+                .into_iter()
+                .map(|l| fighter.body(l))
+                .filter(|&id| world.touches_ground(id, SUPPORT_TOLERANCE))
+                .flat_map(|id| {
+                    let body = world.body(id);
+                    let aabb = body.shape().aabb(body.transform());
+                    [aabb.min.x, aabb.max.x]
+                })
+                .map(|x| Vec2::new(x, terrain.height_at(x)))
+                .collect();
+            let (left, right) = soles.iter().fold((None::<Vec2>, None::<Vec2>), |(lo, hi), &p| {
+                (Some(lo.map_or(p, |q| if p.x < q.x { p } else { q })), Some(hi.map_or(p, |q| if p.x > q.x { p } else { q })))
+            });
+            if let (Some(a), Some(b)) = (left, right) {
+                let line = Primitive::Line { a, b, width: SUPPORT_WIDTH };
+                self.items.push(Item { primitive: line, fill: SUPPORT, outline: None });
+            }
+            let com = fighter.center_of_mass(world);
+            let height = com.y - terrain.height_at(com.x);
+            if height > 0.0 && g > 0.0 {
+                let x = com.x + fighter.center_of_mass_velocity(world).x * (height / g).sqrt();
+                let dot = Primitive::Circle { center: Vec2::new(x, terrain.height_at(x)), radius: CAPTURE_RADIUS };
+                self.items.push(Item { primitive: dot, fill: CAPTURE, outline: Some(MARKER_OUTLINE) });
+            }
+        }
         for fighter in arena.fighters() {
             let torso = world.body(fighter.body(0)).position();
             let facing = fighter.facing();
@@ -289,7 +328,7 @@ mod tests {
     use crate::character::Proportions;
 
     fn two_fighters() -> Arena {
-        let spawns = [Spawn::new(-0.8, 1.0), Spawn::new(0.8, -1.0)];
+        let spawns = [Spawn { x: -0.8, facing: 1.0 }, Spawn { x: 0.8, facing: -1.0 }];
         Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default())
     }
 
@@ -326,7 +365,7 @@ mod tests {
         let last_far = scene.items.iter().rposition(|it| it.fill == far).unwrap();
         assert!(last_far < first_near);
 
-        let spawns = [Spawn::new(-6.0, 1.0), Spawn::new(6.0, -1.0)];
+        let spawns = [Spawn { x: -6.0, facing: 1.0 }, Spawn { x: 6.0, facing: -1.0 }];
         let wide = Scene::of(&Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default()));
         assert!(wide.camera.half_height * FIT_ASPECT > 6.0 + MARGIN);
     }
@@ -351,20 +390,35 @@ mod tests {
     }
 
     #[test]
-    fn the_debug_overlay_adds_a_ghost_per_link_and_the_contacts() {
-        let arena = two_fighters();
+    fn the_debug_overlay_adds_ghosts_support_regions_and_capture_points() {
+        let mut arena = two_fighters();
         let plain = Scene::of(&arena);
         let debug = Scene::of(&arena).with_debug(&arena);
-        let ghosts = debug.items.iter().filter(|it| it.fill == GHOST).count();
-        assert_eq!(ghosts, 2 * LINK_COUNT);
+        let count = |s: &Scene, c: Color| s.items.iter().filter(|it| it.fill == c).count();
+        assert_eq!(count(&debug, GHOST), 2 * LINK_COUNT);
+        assert_eq!(count(&debug, SUPPORT), 0, "no contacts before the first step");
         assert_eq!(debug.items[..plain.items.len()], plain.items[..]);
         // Just spawned in its target pose, fighter 0's ghost torso lies on its torso.
         let ends = |p: &Primitive| match *p {
-            Primitive::Capsule { a, b, .. } => (a, b),
-            _ => panic!("the torso is a capsule"),
+            Primitive::Capsule { a, b, .. } | Primitive::Line { a, b, .. } => (a, b),
+            _ => panic!("not a segment"),
         };
         let torso = ends(&plain.items.iter().find(|it| it.fill == PALETTE[0]).unwrap().primitive);
         let ghost = ends(&debug.items.iter().find(|it| it.fill == GHOST).unwrap().primitive);
         assert!((torso.0 - ghost.0).length() < 1e-3 && (torso.1 - ghost.1).length() < 1e-3, "{torso:?} vs {ghost:?}");
+
+        // Standing: both feet support each fighter, whose centre of mass
+        // lies above its support region; each has a capture point.
+        for _ in 0..50 {
+            arena.step();
+        }
+        let debug = Scene::of(&arena).with_debug(&arena);
+        assert_eq!((count(&debug, SUPPORT), count(&debug, CAPTURE)), (2, 2));
+        let supports: Vec<_> = debug.items.iter().filter(|it| it.fill == SUPPORT).map(|it| ends(&it.primitive)).collect();
+        for (i, f) in arena.fighters().iter().enumerate() {
+            let x = f.center_of_mass(arena.world()).x;
+            let (a, b) = supports[i];
+            assert!(a.x < x && x < b.x, "fighter {i}: COM x {x} outside {a}..{b}");
+        }
     }
 }
