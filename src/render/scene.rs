@@ -328,7 +328,7 @@ mod tests {
     use crate::character::Proportions;
 
     fn two_fighters() -> Arena {
-        let spawns = [Spawn { x: -0.8, facing: 1.0 }, Spawn { x: 0.8, facing: -1.0 }];
+        let spawns = [Spawn::new(-0.8, 1.0), Spawn::new(0.8, -1.0)];
         Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default())
     }
 
@@ -365,7 +365,7 @@ mod tests {
         let last_far = scene.items.iter().rposition(|it| it.fill == far).unwrap();
         assert!(last_far < first_near);
 
-        let spawns = [Spawn { x: -6.0, facing: 1.0 }, Spawn { x: 6.0, facing: -1.0 }];
+        let spawns = [Spawn::new(-6.0, 1.0), Spawn::new(6.0, -1.0)];
         let wide = Scene::of(&Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default()));
         assert!(wide.camera.half_height * FIT_ASPECT > 6.0 + MARGIN);
     }
