@@ -166,7 +166,7 @@ impl Controller {
             Action::Stand => (&[(EASE_IN, &STAND)], true),
             Action::Jab => (&[(0.12, &JAB), (0.22, &JAB), (0.38, &STAND)], false),
             Action::Upper => (&[(0.08, &CROUCH), (0.2, &UPPER), (0.28, &UPPER), (0.46, &STAND)], false),
-            Action::Kick => (&[(0.15, &STAND), (0.3, &KICK), (0.42, &KICK), (0.62, &STAND)], false),
+            Action::Kick => (&[(0.1, &STAND), (0.24, &KICK), (0.4, &KICK), (0.62, &STAND)], false),
             Action::Protect => (&[(EASE_IN, &PROTECT)], true),
             Action::Duck => (&[(EASE_IN, &DUCK)], true),
             Action::Crouch => (&[(EASE_IN, &CROUCH)], true),
@@ -296,7 +296,7 @@ impl Controller {
         }
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
-        let kicking = self.action == Action::Kick && (0.12..0.55).contains(&t);
+        let kicking = self.action == Action::Kick && (0.08..0.52).contains(&t);
         let jumping = self.action == Action::Jump && t >= 0.3 && !(self.airborne && s.grounded.iter().any(|&g| g));
         if self.action == Action::Jump && t >= 0.3 && !s.grounded.iter().any(|&g| g) {
             self.airborne = true;
