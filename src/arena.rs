@@ -19,12 +19,14 @@ pub struct Spawn {
     pub x: f32,
     pub facing: f32,
     pub motor_model: MotorModel,
+    /// Life-like idle noise on the upper body (seed §11).
+    pub idle: bool,
 }
 
 impl Spawn {
-    /// A fighter with the default (stable PD) servos.
+    /// A fighter with the defaults: stable PD servos, idle noise on.
     pub const fn new(x: f32, facing: f32) -> Spawn {
-        Spawn { x, facing, motor_model: MotorModel::Implicit }
+        Spawn { x, facing, motor_model: MotorModel::Implicit, idle: true }
     }
 }
 
@@ -34,7 +36,11 @@ impl Arena {
         let fighters = spawns
             .iter()
             .enumerate()
-            .map(|(i, s)| Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1, s.motor_model))
+            .map(|(i, s)| {
+                // Each fighter's idle noise has its own seed, fixed by its place.
+                let idle = s.idle.then_some(i as u64 + 1);
+                Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1, s.motor_model, idle)
+            })
             .collect();
         Arena { world, fighters }
     }

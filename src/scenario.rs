@@ -59,6 +59,12 @@ struct FighterJson {
     facing: i32,
     #[serde(default)]
     controller: Option<String>,
+    #[serde(default = "yes")]
+    idle: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 #[derive(Deserialize)]
@@ -191,7 +197,7 @@ impl Scenario {
                     )
                 }
             };
-            spawns.push(Spawn { x, facing: f.facing as f32, motor_model });
+            spawns.push(Spawn { x, facing: f.facing as f32, motor_model, idle: f.idle });
         }
         if json.events.len() > MAX_EVENTS {
             return err("events", format!("at most {MAX_EVENTS}, got {}", json.events.len()));

@@ -40,3 +40,25 @@ fn fighter_holding_the_stand_pose_stands_ten_seconds() {
 fn mirrored_fighter_stands_too() {
     stands_for(10, -1.0);
 }
+
+#[test]
+fn idle_noise_moves_the_arms_unless_switched_off() {
+    let shoulder_travel = |idle: bool| {
+        let spawn = Spawn { idle, ..Spawn::new(0.0, 1.0) };
+        let mut arena = Arena::new(Terrain::flat(5.0), &[spawn], &Proportions::default());
+        let joint = arena.fighters()[0].joints()[1];
+        let (mut lo, mut hi) = (f32::MAX, f32::MIN);
+        for _ in 0..500 {
+            arena.step();
+            let a = arena.world().joint(joint).motor().target_angle;
+            if arena.steps() > 100 {
+                lo = lo.min(a);
+                hi = hi.max(a);
+            }
+        }
+        assert!(!arena.fighters()[0].fallen());
+        (hi - lo).to_degrees()
+    };
+    assert!(shoulder_travel(true) > 1.0, "idle noise should move the guard");
+    assert!(shoulder_travel(false) < 1e-3, "with idle off the guard target holds still");
+}

@@ -49,6 +49,7 @@ fn bad_scenarios_are_refused_with_status_2_naming_the_field() {
         (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "action": "moonwalk"}}]}}"#), "events[0].action"),
         (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "action": 3}}]}}"#), "string"),
         (r#"{"seconds": 1, "fighters": [{"x": 0, "facing": 1, "controller": "telepathy"}]}"#.to_string(), "fighters[0].controller"),
+        (r#"{"seconds": 1, "fighters": [{"x": 0, "facing": 1, "idle": "yes"}]}"#.to_string(), "boolean"),
         (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0}}]}}"#), "events[0]"),
         (format!(r#"{{"seconds": 1, {one}, "terrain": {{"kind": "lava"}}}}"#), "lava"),
         (format!(r#"{{"seconds": 1, {one}, "terrain": {{"kind": "slope", "degrees": 80}}}}"#), "terrain.degrees"),

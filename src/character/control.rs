@@ -4,6 +4,7 @@
 //! targets. Everything is in the facing frame (the fighter faces +x).
 
 use crate::character::action::Action;
+use crate::character::idle::IdleNoise;
 use crate::character::ik::{ease, swing_path, two_bone};
 use crate::character::pose::Pose;
 use crate::character::poses;
@@ -114,6 +115,8 @@ pub struct Controller {
     pub max_foot_slip: f32,
     /// The foot that landed last; the other follows it back to the guard.
     last_landed: usize,
+    /// Idle noise on the upper body, when on.
+    idle: Option<IdleNoise>,
     airborne: bool,
 }
 
@@ -121,7 +124,7 @@ pub const FRONT: usize = 0;
 pub const REAR: usize = 1;
 
 impl Controller {
-    pub fn new(ankles: [Vec2; 2]) -> Controller {
+    pub fn new(ankles: [Vec2; 2], idle: Option<IdleNoise>) -> Controller {
         Controller {
             action: Action::Stand,
             started: 0,
@@ -133,6 +136,7 @@ impl Controller {
             planted_at: ankles,
             max_foot_slip: 0.0,
             last_landed: FRONT,
+            idle,
             airborne: false,
         }
     }
@@ -205,7 +209,12 @@ impl Controller {
             // A timed move is over: back to guard, eased from where it ended.
             self.act(Action::Stand, now);
         }
-        let pose = poses::pose(&self.target);
+        let mut pose = poses::pose(&self.target);
+        if let Some(idle) = &self.idle {
+            for (q, d) in pose.joints.iter_mut().zip(idle.offsets(now as f32 * DT)) {
+                *q += d;
+            }
+        }
 
         self.update_legs(s, ground, geo, now);
         let mut out = pose;
@@ -403,7 +412,9 @@ impl Controller {
         w.bool(self.airborne);
     }
 
-    pub fn read(r: &mut Reader) -> Result<Controller, SnapshotError> {
+    /// Reads the state written by `write`; the idle noise is configuration
+    /// (it comes from the scenario), so it is kept from `self`.
+    pub fn read(&self, r: &mut Reader) -> Result<Controller, SnapshotError> {
         let action = Action::from_index(r.u8()?).ok_or_else(|| SnapshotError("unknown action".into()))?;
         let started = r.u64()?;
         let mut from = [0.0; 12];
@@ -440,6 +451,7 @@ impl Controller {
             planted_at: [r.vec2()?, r.vec2()?],
             max_foot_slip: r.f32()?,
             last_landed: (r.u8()? as usize).min(1),
+            idle: self.idle,
             airborne: r.bool()?,
         })
     }

@@ -2,6 +2,7 @@
 //! the target pose, and what it knows about itself (centre of mass, fallen).
 
 use crate::character::action::Action;
+use crate::character::idle::IdleNoise;
 use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry, Senses};
 use crate::character::pose::{forward_kinematics, Pose};
 use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
@@ -43,6 +44,7 @@ impl Fighter {
         facing: f32,
         group: u32,
         motor_model: MotorModel,
+        idle_seed: Option<u64>,
     ) -> Fighter {
         let plan = BodyPlan::new(proportions);
         let geometry = Geometry::of(proportions, &plan);
@@ -98,12 +100,12 @@ impl Fighter {
             bodies,
             joints,
             motor_model,
-            controller: Controller::new([Vec2::ZERO; 2]),
+            controller: Controller::new([Vec2::ZERO; 2], None),
             target: pose,
             fallen: false,
             falls: 0,
         };
-        fighter.controller = Controller::new(fighter.senses(world).ankles);
+        fighter.controller = Controller::new(fighter.senses(world).ankles, idle_seed.map(IdleNoise::new));
         fighter.control(world);
         fighter
     }
@@ -287,7 +289,7 @@ impl Fighter {
         if facing != self.facing || bodies != self.bodies || joints != self.joints {
             return Err(SnapshotError("the snapshot is of a different fighter layout".into()));
         }
-        self.controller = Controller::read(r)?;
+        self.controller = self.controller.read(r)?;
         self.target.root = r.f32()?;
         for q in &mut self.target.joints {
             *q = r.f32()?;

@@ -4,6 +4,7 @@
 mod action;
 mod control;
 mod fighter;
+mod idle;
 mod ik;
 mod pose;
 mod poses;
