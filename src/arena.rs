@@ -1,7 +1,7 @@
 //! The fighters and the world they stand in, stepped together at 100 Hz:
 //! controllers set joint servos, then physics steps, then fighters observe.
 
-use crate::character::{Action, Fighter, Proportions};
+use crate::character::{Action, Drive, Fighter, Proportions};
 use crate::math::Vec2;
 use crate::physics::{MotorModel, Terrain, World, WorldConfig};
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
@@ -13,12 +13,12 @@ pub struct Arena {
 }
 
 /// Where a fighter starts: hips above `x`, facing +1 (towards +x) or −1,
-/// and how its joint servos compute torque.
+/// and how its body is moved.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Spawn {
     pub x: f32,
     pub facing: f32,
-    pub motor_model: MotorModel,
+    pub drive: Drive,
     /// Life-like idle noise on the upper body (seed §11).
     pub idle: bool,
 }
@@ -26,7 +26,7 @@ pub struct Spawn {
 impl Spawn {
     /// A fighter with the defaults: stable PD servos, idle noise on.
     pub const fn new(x: f32, facing: f32) -> Spawn {
-        Spawn { x, facing, motor_model: MotorModel::Implicit, idle: true }
+        Spawn { x, facing, drive: Drive::Servos(MotorModel::Implicit), idle: true }
     }
 }
 
@@ -39,7 +39,7 @@ impl Arena {
             .map(|(i, s)| {
                 // Each fighter's idle noise has its own seed, fixed by its place.
                 let idle = s.idle.then_some(i as u64 + 1);
-                Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1, s.motor_model, idle)
+                Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1, s.drive, idle)
             })
             .collect();
         Arena { world, fighters }

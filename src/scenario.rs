@@ -3,7 +3,7 @@
 //! fields, wrong types and out-of-range numbers are errors naming the field.
 
 use crate::arena::{Arena, Spawn};
-use crate::character::{link, link_index, Action, Proportions, LINK_NAMES};
+use crate::character::{link, link_index, Action, Drive, Proportions, LINK_NAMES};
 use crate::math::Vec2;
 use crate::physics::{MotorModel, Terrain};
 use serde::{Deserialize, Serialize};
@@ -187,17 +187,18 @@ impl Scenario {
             if f.facing != 1 && f.facing != -1 {
                 return err(format!("fighters[{i}].facing"), format!("must be 1 or -1, got {}", f.facing));
             }
-            let motor_model = match f.controller.as_deref() {
-                None | Some("stable_pd") => MotorModel::Implicit,
-                Some("explicit_pd") => MotorModel::Explicit,
+            let drive = match f.controller.as_deref() {
+                None | Some("stable_pd") => Drive::Servos(MotorModel::Implicit),
+                Some("explicit_pd") => Drive::Servos(MotorModel::Explicit),
+                Some("kinematic") => Drive::Kinematic,
                 Some(other) => {
                     return err(
                         format!("fighters[{i}].controller"),
-                        format!("unknown controller {other:?}; controllers are stable_pd, explicit_pd"),
+                        format!("unknown controller {other:?}; controllers are stable_pd, explicit_pd, kinematic"),
                     )
                 }
             };
-            spawns.push(Spawn { x, facing: f.facing as f32, motor_model, idle: f.idle });
+            spawns.push(Spawn { x, facing: f.facing as f32, drive, idle: f.idle });
         }
         if json.events.len() > MAX_EVENTS {
             return err("events", format!("at most {MAX_EVENTS}, got {}", json.events.len()));

@@ -62,3 +62,32 @@ fn idle_noise_moves_the_arms_unless_switched_off() {
     assert!(shoulder_travel(true) > 1.0, "idle noise should move the guard");
     assert!(shoulder_travel(false) < 1e-3, "with idle off the guard target holds still");
 }
+
+#[test]
+fn a_kinematic_fighter_follows_its_key_poses_and_ignores_shoves() {
+    use knockabout::scenario::{Run, Scenario};
+    let scenario = |controller: &str| {
+        Scenario::parse(&format!(
+            r#"{{"seconds": 3, "fighters": [{{"x": 0, "facing": 1, "controller": "{controller}"}}],
+                 "events": [{{"t": 1.0, "fighter": 0, "push": {{"link": "torso", "impulse": [70, 0]}}}},
+                            {{"t": 1.5, "fighter": 0, "action": "protect"}}]}}"#
+        ))
+        .unwrap()
+    };
+    let moved = |controller: &str| {
+        let mut run = Run::new(scenario(controller));
+        let hip = |run: &Run| {
+            let f = &run.arena.fighters()[0];
+            run.arena.world().joint(f.joints()[5]).anchor(run.arena.world().bodies())
+        };
+        let start = hip(&run);
+        let report = run.finish();
+        let end = hip(&run);
+        (end.x - start.x, report.fighters[0].pose_error_deg)
+    };
+    let (kinematic_shift, kinematic_error) = moved("kinematic");
+    let (physical_shift, _) = moved("stable_pd");
+    assert!(kinematic_shift.abs() < 1e-3, "the kinematic body moved {kinematic_shift} m");
+    assert!(kinematic_error < 0.01, "kinematic pose error {kinematic_error}°");
+    assert!(physical_shift.abs() > 0.05, "the physical body should give way ({physical_shift} m)");
+}

@@ -2,7 +2,7 @@
 //! joint drift, collision filtering.
 
 use knockabout::math::{Vec2, PI};
-use knockabout::character::{BodyPlan, Fighter, Proportions};
+use knockabout::character::{BodyPlan, Drive, Fighter, Proportions};
 use knockabout::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World, WorldConfig};
 use knockabout::rng::Rng;
 
@@ -122,7 +122,7 @@ fn joints_hold_together_under_violent_motion() {
     // target at full strength and a random limb takes a kick of up to
     // 40 N·s (a forearm leaves at 20 m/s); it tumbles onto the ground.
     let mut world = flat_world();
-    let fighter = Fighter::spawn(&mut world, &Proportions::default(), 0.0, 1.0, 1, MotorModel::Implicit, None);
+    let fighter = Fighter::spawn(&mut world, &Proportions::default(), 0.0, 1.0, 1, Drive::Servos(MotorModel::Implicit), None);
     let plan = BodyPlan::new(&Proportions::default());
     let mut rng = Rng::new(11);
     let (mut worst, mut fastest): (f32, f32) = (0.0, 0.0);

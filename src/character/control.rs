@@ -200,21 +200,31 @@ impl Controller {
         (p0, !hold)
     }
 
-    /// One tick: returns the target pose (radians, facing frame) and which
-    /// legs bear weight (their ankles get full stiffness).
-    pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
+    /// The eased key pose of the moment, with idle noise and no feedback at
+    /// all (the kinematic drive), ending timed moves as `update` does.
+    pub fn key_pose_now(&mut self, now: u64) -> Pose {
         let (key, finished) = self.key_pose(now);
         self.target = key;
         if finished {
             // A timed move is over: back to guard, eased from where it ended.
             self.act(Action::Stand, now);
         }
-        let mut pose = poses::pose(&self.target);
+        self.noisy(poses::pose(&self.target), now)
+    }
+
+    fn noisy(&self, mut pose: Pose, now: u64) -> Pose {
         if let Some(idle) = &self.idle {
             for (q, d) in pose.joints.iter_mut().zip(idle.offsets(now as f32 * DT)) {
                 *q += d;
             }
         }
+        pose
+    }
+
+    /// One tick: returns the target pose (radians, facing frame) and which
+    /// legs bear weight (their ankles get full stiffness).
+    pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
+        let pose = self.key_pose_now(now);
 
         self.update_legs(s, ground, geo, now);
         let mut out = pose;

@@ -7,15 +7,54 @@ use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Contr
 use crate::character::pose::{forward_kinematics, Pose};
 use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};
-use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, World};
+use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
 /// How close (m) a link must be to the ground to count as touching it.
 const TOUCH_TOLERANCE: f32 = 0.01;
+/// Each link's world frame for `pose` (facing frame) with the hips above
+/// `x`, lowered or raised until the lower sole rests on the ground.
+fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &Terrain) -> [Transform; LINK_COUNT] {
+    let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
+    let torso = Rot::from_angle(0.5 * crate::math::PI + pose.root);
+    let local = forward_kinematics(plan, pose, -torso.rotate(hip_anchor));
+    let to_world = |t: Transform| Transform {
+        p: Vec2::new(x + facing * t.p.x, t.p.y),
+        q: if facing > 0.0 { t.q } else { Rot { c: -t.q.c, s: t.q.s } },
+    };
+    let mut frames = local.map(to_world);
+    let lift = [link::FOOT_L, link::FOOT_R]
+        .iter()
+        .flat_map(|&f| {
+            let Shape::Capsule { half_length, radius } = plan.links[f].shape else { return [f32::MIN; 2] };
+            [-half_length, half_length].map(|e| {
+                let end = frames[f].apply(Vec2::new(e, 0.0));
+                terrain.height_at(end.x) - (end.y - radius)
+            })
+        })
+        .fold(f32::MIN, f32::max)
+        + SPAWN_CLEARANCE;
+    for frame in &mut frames {
+        frame.p.y += lift;
+    }
+    frames
+}
+
 /// Fighters are built this far above the ground, so nothing starts inside it.
 const SPAWN_CLEARANCE: f32 = 0.001;
 /// Ankle gains of a foot in the air, relative to a foot on the ground.
 const SWING_ANKLE_SCALE: f32 = 0.2;
+
+/// How a fighter's body is moved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Drive {
+    /// Joint servos with this torque law; physics does the rest.
+    Servos(MotorModel),
+    /// The seed's comparison: the links are set each tick from the key
+    /// poses by forward kinematics, with no physics feedback. Such a body
+    /// pushes others and is never pushed.
+    Kinematic,
+}
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fighter {
@@ -25,7 +64,7 @@ pub struct Fighter {
     facing: f32,
     bodies: [BodyId; LINK_COUNT],
     joints: [JointId; JOINT_COUNT],
-    motor_model: MotorModel,
+    drive: Drive,
     controller: Controller,
     /// The servo targets of the last tick (facing frame), for the debug ghost.
     target: Pose,
@@ -43,7 +82,7 @@ impl Fighter {
         x: f32,
         facing: f32,
         group: u32,
-        motor_model: MotorModel,
+        drive: Drive,
         idle_seed: Option<u64>,
     ) -> Fighter {
         let plan = BodyPlan::new(proportions);
@@ -65,19 +104,15 @@ impl Fighter {
             let (_, slope) = ground(ankles[leg].x);
             [pose.joints[h], pose.joints[k], pose.joints[a]] = leg_angles(hip, ankles[leg], torso, slope, &geometry);
         }
-        let torso_frame = Rot::from_angle(torso);
-        let local = forward_kinematics(&plan, &pose, hip - torso_frame.rotate(hip_anchor));
-        let to_world = |t: Transform| Transform {
-            p: Vec2::new(x + facing * t.p.x, t.p.y + SPAWN_CLEARANCE),
-            q: if facing > 0.0 { t.q } else { Rot { c: -t.q.c, s: t.q.s } },
-        };
+        let frames = standing_frames(&plan, &pose, x, facing, world.terrain());
 
         let mirror = |v: Vec2| Vec2::new(v.x, facing * v.y);
         let mut bodies = [BodyId(0); LINK_COUNT];
         for (i, spec) in plan.links.iter().enumerate() {
-            let frame = to_world(local[i]);
+            let frame = frames[i];
             let mut def = BodyDef::new(spec.shape, spec.mass, frame.p, frame.q.angle());
             def.group = group;
+            def.kinematic = drive == Drive::Kinematic;
             bodies[i] = world.add_body(&def);
         }
         let mut joints = [JointId(0); JOINT_COUNT];
@@ -99,7 +134,7 @@ impl Fighter {
             facing,
             bodies,
             joints,
-            motor_model,
+            drive,
             controller: Controller::new([Vec2::ZERO; 2], None),
             target: pose,
             fallen: false,
@@ -198,6 +233,13 @@ impl Fighter {
     /// (mirrored when facing −x). Feet on the ground get their full ankle
     /// stiffness; a foot in the air is only kept level, softly (seed §6).
     pub fn control(&mut self, world: &mut World) {
+        if self.drive == Drive::Kinematic {
+            return self.pose_kinematically(world);
+        }
+        let model = match self.drive {
+            Drive::Servos(model) => model,
+            Drive::Kinematic => unreachable!("handled above"),
+        };
         let senses = self.senses(world);
         let facing = self.facing;
         let terrain = world.terrain();
@@ -218,9 +260,28 @@ impl Fighter {
                     kp: soft * t.kp,
                     kd: soft * t.kd,
                     max_torque: t.max_torque,
-                    model: self.motor_model,
+                    model,
                 },
             );
+        }
+    }
+
+    /// Kinematic drive: the key pose, feet flat on the ground under the
+    /// hips, the lower sole on the ground; each link is driven there.
+    fn pose_kinematically(&mut self, world: &mut World) {
+        let x = world.joint(self.joints[joint::HIP_L]).anchor(world.bodies()).x;
+        let slope = self.facing * world.terrain().angle_at(x);
+        let pose = self.controller.key_pose_now(world.steps()).with_flat_feet(&self.plan, slope);
+        self.target = pose;
+        let frames = standing_frames(&self.plan, &pose, x, self.facing, world.terrain());
+        for (&id, frame) in self.bodies.iter().zip(frames) {
+            world.drive(id, frame);
+        }
+        for (j, &id) in self.joints.iter().enumerate() {
+            // No torque (the links have no dynamics), but the target is kept
+            // so the pose error still reads true.
+            let target_angle = self.facing * pose.joints[j];
+            world.set_motor(id, JointMotor { target_angle, ..JointMotor::default() });
         }
     }
 

@@ -21,6 +21,10 @@ pub struct BodyDef {
     /// Bodies sharing a non-zero group never collide with each other (Box2D's
     /// negative group index): a fighter's own limbs overlap in a side view.
     pub group: u32,
+    /// Moved by its velocity alone, which `World::drive` sets: it pushes
+    /// dynamic bodies and nothing pushes it (Box2D's kinematic body). Its
+    /// mass is kept for the fighter's centre of mass, not for dynamics.
+    pub kinematic: bool,
 }
 
 impl BodyDef {
@@ -34,6 +38,7 @@ impl BodyDef {
             angular_velocity: 0.0,
             friction: 0.8,
             group: 0,
+            kinematic: false,
         }
     }
 }
@@ -53,21 +58,20 @@ pub struct Body {
     pub(crate) shape: Shape,
     pub(crate) friction: f32,
     pub(crate) group: u32,
+    pub(crate) kinematic: bool,
 }
 
 impl Body {
     pub(crate) fn from_def(def: &BodyDef) -> Body {
-        let (inv_mass, inv_inertia) = if def.mass > 0.0 {
-            (1.0 / def.mass, 1.0 / (def.mass * def.shape.unit_inertia()))
-        } else {
-            (0.0, 0.0)
-        };
-        let dynamic = def.mass > 0.0;
+        let dynamic = def.mass > 0.0 && !def.kinematic;
+        let (inv_mass, inv_inertia) =
+            if dynamic { (1.0 / def.mass, 1.0 / (def.mass * def.shape.unit_inertia())) } else { (0.0, 0.0) };
+        let moving = dynamic || def.kinematic;
         Body {
             p: def.position,
             q: Rot::from_angle(def.angle),
-            v: if dynamic { def.velocity } else { Vec2::ZERO },
-            w: if dynamic { def.angular_velocity } else { 0.0 },
+            v: if moving { def.velocity } else { Vec2::ZERO },
+            w: if moving { def.angular_velocity } else { 0.0 },
             force: Vec2::ZERO,
             torque: 0.0,
             inv_mass,
@@ -76,6 +80,7 @@ impl Body {
             shape: def.shape,
             friction: def.friction,
             group: def.group,
+            kinematic: def.kinematic,
         }
     }
 
@@ -100,6 +105,7 @@ impl Body {
     pub fn mass(&self) -> f32 {
         self.mass
     }
+    /// Moment of inertia about the centre (0 for static and kinematic bodies).
     pub fn inertia(&self) -> f32 {
         if self.inv_inertia > 0.0 {
             1.0 / self.inv_inertia
@@ -111,7 +117,11 @@ impl Body {
         &self.shape
     }
     pub fn is_static(&self) -> bool {
-        self.inv_mass == 0.0
+        self.inv_mass == 0.0 && !self.kinematic
+    }
+
+    pub fn is_kinematic(&self) -> bool {
+        self.kinematic
     }
     /// Velocity of a world point attached to the body.
     pub fn point_velocity(&self, point: Vec2) -> Vec2 {

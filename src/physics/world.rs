@@ -169,6 +169,16 @@ impl World {
         body.w += body.inv_inertia * cross(point - body.p, impulse);
     }
 
+    /// Sets a kinematic body's velocity so that it arrives at `target` at the
+    /// end of the coming step.
+    pub fn drive(&mut self, id: BodyId, target: crate::math::Transform) {
+        let dt = self.config.dt;
+        let body = &mut self.bodies[id.0 as usize];
+        debug_assert!(body.kinematic, "only kinematic bodies are driven");
+        body.v = (target.p - body.p) / dt;
+        body.w = body.q.angle_to(target.q) / dt;
+    }
+
     /// Is any contact point between this body and the ground closer than `tolerance`?
     pub fn touches_ground(&self, id: BodyId, tolerance: f32) -> bool {
         self.contacts
@@ -266,7 +276,7 @@ impl World {
 
     fn integrate_positions(&mut self, ctx: &StepContext) {
         for body in &mut self.bodies {
-            if body.inv_mass == 0.0 {
+            if body.is_static() {
                 continue;
             }
             body.p += ctx.h * body.v;
@@ -339,6 +349,7 @@ impl World {
     fn may_collide(&self, i: u32, j: u32) -> bool {
         let (bi, bj) = (&self.bodies[i as usize], &self.bodies[j as usize]);
         if bi.inv_mass == 0.0 && bj.inv_mass == 0.0 {
+            // Neither can be pushed (static or kinematic).
             return false;
         }
         if bi.group != 0 && bi.group == bj.group {
@@ -405,6 +416,7 @@ impl World {
             w.f32(b.inv_inertia);
             w.f32(b.friction);
             w.u32(b.group);
+            w.bool(b.kinematic);
             w.vec2(b.p);
             w.rot(b.q);
             w.vec2(b.v);
@@ -499,6 +511,7 @@ impl World {
                 inv_inertia: r.f32()?,
                 friction: r.f32()?,
                 group: r.u32()?,
+                kinematic: r.bool()?,
                 p: r.vec2()?,
                 q: r.rot()?,
                 v: r.vec2()?,
