@@ -1,7 +1,7 @@
 //! Physical behaviour of the engine alone: resting contact, energy,
 //! joint drift, collision filtering.
 
-use knockabout::math::{Vec2, PI};
+use knockabout::math::Vec2;
 use knockabout::character::{BodyPlan, Drive, Fighter, Proportions};
 use knockabout::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World, WorldConfig};
 use knockabout::rng::Rng;

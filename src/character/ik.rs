@@ -66,7 +66,7 @@ mod tests {
     #[test]
     fn out_of_reach_points_straight_at_the_target() {
         let (a, b) = two_bone(Vec2::ZERO, Vec2::new(0.0, -5.0), 0.55, 0.39);
-        assert!((a - b).abs() < 0.05 && (a + 1.5708).abs() < 0.05);
+        assert!((a - b).abs() < 0.05 && (a + 0.5 * crate::math::PI).abs() < 0.05);
     }
 
     #[test]

@@ -491,7 +491,7 @@ impl World {
             max_force: f[7],
             max_torque: f[8],
         };
-        if !(dt > 0.0) || substeps == 0 || substeps > 64 {
+        if dt <= 0.0 || substeps == 0 || substeps > 64 {
             return Err(SnapshotError("bad step settings".into()));
         }
         let n = r.len(8)?;

@@ -2,7 +2,7 @@
 //! out of the arena so that a renderer never touches the world.
 
 use crate::arena::Arena;
-use crate::character::{forward_kinematics, link, Fighter, LINK_COUNT, LINK_NAMES};
+use crate::character::{forward_kinematics, link, Fighter, Leg, LINK_COUNT, LINK_NAMES};
 use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{Shape, Terrain, World};
 
@@ -48,6 +48,8 @@ const SUPPORT_WIDTH: f32 = 0.03;
 /// The capture point, a dot on the ground.
 const CAPTURE: Color = Color::hex(0xff8a00);
 const CAPTURE_RADIUS: f32 = 0.03;
+/// A step's landing point.
+const STEP_TARGET: Color = Color::hex(0x2bd6ff);
 /// How close (m) a foot must be to the ground to count as support.
 const SUPPORT_TOLERANCE: f32 = 0.01;
 /// Fighter `i` wears `PALETTE[i % len]`.
@@ -167,6 +169,15 @@ impl Scene {
                 let x = com.x + fighter.center_of_mass_velocity(world).x * (height / g).sqrt();
                 let dot = Primitive::Circle { center: Vec2::new(x, terrain.height_at(x)), radius: CAPTURE_RADIUS };
                 self.items.push(Item { primitive: dot, fill: CAPTURE, outline: Some(MARKER_OUTLINE) });
+            }
+            // Where a stepping foot is headed: its ankle's landing point
+            // (the controller works in the facing frame: x is mirrored).
+            for leg in fighter.controller().legs() {
+                if let Leg::Swing { to, .. } = *leg {
+                    let at = Vec2::new(fighter.facing() * to.x, to.y);
+                    let dot = Primitive::Circle { center: at, radius: CAPTURE_RADIUS };
+                    self.items.push(Item { primitive: dot, fill: STEP_TARGET, outline: Some(MARKER_OUTLINE) });
+                }
             }
         }
         for fighter in arena.fighters() {
@@ -420,5 +431,19 @@ mod tests {
             let (a, b) = supports[i];
             assert!(a.x < x && x < b.x, "fighter {i}: COM x {x} outside {a}..{b}");
         }
+    }
+
+    #[test]
+    fn the_debug_overlay_marks_where_a_stepping_foot_will_land() {
+        let mut arena = two_fighters();
+        let count = |arena: &Arena| Scene::of(arena).with_debug(arena).items.iter().filter(|it| it.fill == STEP_TARGET).count();
+        assert_eq!(count(&arena), 0, "no step yet");
+        arena.act(0, crate::character::Action::StepForward);
+        let mut seen = false;
+        for _ in 0..60 {
+            arena.step();
+            seen |= count(&arena) == 1;
+        }
+        assert!(seen, "a step forward shows its landing point");
     }
 }
