@@ -65,6 +65,11 @@ pub struct Geometry {
 }
 
 impl Geometry {
+    /// How far the middle of the sole lies ahead of the ankle.
+    pub fn sole_offset(&self) -> f32 {
+        0.5 * (self.toe - self.heel)
+    }
+
     pub fn of(p: &crate::character::Proportions, plan: &crate::character::BodyPlan) -> Geometry {
         let guard = Pose::stand().with_flat_feet(plan, 0.0);
         let frames = crate::character::forward_kinematics(plan, &guard, Vec2::ZERO);
@@ -243,12 +248,13 @@ impl Controller {
                 }
                 Leg::Posed => None,
             };
+            let loaded = self.legs[leg] == Leg::Planted && s.grounded[leg];
+            support[leg] = loaded;
             if let Some(ankle) = ankle {
                 // A loaded leg reaches from where the hips should be, and measures
                 // from the torso as it should be, so its servos move the body and
                 // right the torso (SIMBICON's stance hip). A leg in the air reaches
                 // from the hips and torso as they are, so its foot goes where aimed.
-                let loaded = self.legs[leg] == Leg::Planted && s.grounded[leg];
                 let (root, reference) = if loaded { (hip, torso) } else { (s.hip, s.torso_angle) };
                 let (_, slope) = ground(ankle.x);
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
@@ -259,7 +265,6 @@ impl Controller {
                 let (_, slope) = ground(s.ankles[leg].x);
                 out.joints[ankle_j] = crate::math::wrap_angle(slope - shank - 0.5 * PI);
             }
-            support[leg] = matches!(self.legs[leg], Leg::Planted) && s.grounded[leg];
         }
         (out, support)
     }
@@ -267,7 +272,7 @@ impl Controller {
     /// Where the hips should go: over the support, at the pose's height.
     fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose) -> Vec2 {
         let planted: Vec<usize> = [FRONT, REAR].into_iter().filter(|&l| self.legs[l] == Leg::Planted).collect();
-        let sole = |l: usize| self.planted_at[l].x + 0.5 * (geo.toe - geo.heel);
+        let sole = |l: usize| self.planted_at[l].x + geo.sole_offset();
         let height = pose_hip_height(pose, geo);
         match planted.as_slice() {
             [] => s.hip,
@@ -280,7 +285,7 @@ impl Controller {
                     if let Leg::Swing { to, recovery, .. } = self.legs[leg] {
                         // A deliberate step carries the body to midway between
                         // the feet; a recovery step lets it fall into the step.
-                        center = 0.5 * (center + to.x + 0.5 * (geo.toe - geo.heel));
+                        center = 0.5 * (center + to.x + geo.sole_offset());
                         recovering |= recovery;
                     }
                 }
