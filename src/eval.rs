@@ -116,21 +116,13 @@ pub fn key_pose_error_deg(world: &World, f: &Fighter, action: Action) -> f32 {
     if action == Action::Kick {
         joints.extend([5, 6]);
     }
-    let tilt = facing_angle(f, world.body(f.body(link::TORSO)).angle()) - 0.5 * PI;
+    let tilt = f.torso_angle(world) - 0.5 * PI;
     let mut sum = (tilt - key[0].to_radians()).powi(2);
     for &j in &joints {
         let actual = f.facing() * world.joint(f.joints()[j]).angle(world.bodies());
         sum += crate::math::wrap_angle(actual - key[j + 1].to_radians()).powi(2);
     }
     (sum / (joints.len() + 1) as f32).sqrt().to_degrees()
-}
-
-fn facing_angle(f: &Fighter, angle: f32) -> f32 {
-    if f.facing() > 0.0 {
-        angle
-    } else {
-        crate::math::wrap_angle(PI - angle)
-    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]

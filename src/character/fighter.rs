@@ -4,7 +4,7 @@
 use crate::character::action::Action;
 use crate::character::idle::IdleNoise;
 use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry, Senses};
-use crate::character::pose::{forward_kinematics, Pose};
+use crate::character::pose::{facing_to_world, forward_kinematics, Pose};
 use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World};
@@ -18,11 +18,7 @@ fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &
     let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
     let torso = Rot::from_angle(0.5 * crate::math::PI + pose.root);
     let local = forward_kinematics(plan, pose, -torso.rotate(hip_anchor));
-    let to_world = |t: Transform| Transform {
-        p: Vec2::new(x + facing * t.p.x, t.p.y),
-        q: if facing > 0.0 { t.q } else { Rot { c: -t.q.c, s: t.q.s } },
-    };
-    let mut frames = local.map(to_world);
+    let mut frames = local.map(|t| facing_to_world(t, facing, Vec2::new(x, 0.0)));
     let lift = [link::FOOT_L, link::FOOT_R]
         .iter()
         .flat_map(|&f| {
@@ -201,7 +197,7 @@ impl Fighter {
             let e = crate::math::wrap_angle(joint.motor().target_angle - joint.angle(world.bodies()));
             sum += e * e;
         }
-        let tilt = self.senses(world).torso_angle - (0.5 * crate::math::PI + self.target.root);
+        let tilt = self.torso_angle(world) - (0.5 * crate::math::PI + self.target.root);
         sum += tilt * tilt;
         (sum / (JOINT_COUNT + 1) as f32).sqrt().to_degrees()
     }
@@ -214,15 +210,24 @@ impl Fighter {
         self.falls
     }
 
+    /// The torso's angle in the facing frame (π/2 is upright).
+    pub fn torso_angle(&self, world: &World) -> f32 {
+        let torso = world.body(self.bodies[link::TORSO]).angle();
+        if self.facing > 0.0 {
+            torso
+        } else {
+            crate::math::wrap_angle(crate::math::PI - torso)
+        }
+    }
+
     /// What the controller reads, in the facing frame.
     fn senses(&self, world: &World) -> Senses {
         let f = |v: Vec2| Vec2::new(self.facing * v.x, v.y);
         let anchor = |j: usize| f(world.joint(self.joints[j]).anchor(world.bodies()));
-        let torso = world.body(self.bodies[link::TORSO]).angle();
         Senses {
             hip: anchor(joint::HIP_L),
             ankles: [anchor(joint::ANKLE_L), anchor(joint::ANKLE_R)],
-            torso_angle: if self.facing > 0.0 { torso } else { crate::math::wrap_angle(crate::math::PI - torso) },
+            torso_angle: self.torso_angle(world),
             com: f(self.center_of_mass(world)),
             com_velocity: f(self.center_of_mass_velocity(world)),
             grounded: [link::FOOT_L, link::FOOT_R].map(|l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE)),

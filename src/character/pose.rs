@@ -36,6 +36,15 @@ impl Pose {
     }
 }
 
+/// A frame in the facing frame, placed in the world at `origin`: mirrored
+/// in x when the fighter faces −x (a mirror turns angle θ into π − θ).
+pub fn facing_to_world(t: Transform, facing: f32, origin: Vec2) -> Transform {
+    Transform {
+        p: origin + Vec2::new(facing * t.p.x, t.p.y),
+        q: if facing > 0.0 { t.q } else { Rot { c: -t.q.c, s: t.q.s } },
+    }
+}
+
 /// Each link's angle in the facing frame (the torso upright is π/2).
 pub fn world_angles(plan: &BodyPlan, pose: &Pose) -> [f32; LINK_COUNT] {
     let mut angles = [0.0; LINK_COUNT];

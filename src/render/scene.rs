@@ -2,8 +2,8 @@
 //! out of the arena so that a renderer never touches the world.
 
 use crate::arena::Arena;
-use crate::character::{forward_kinematics, link, Fighter, Leg, LINK_COUNT, LINK_NAMES};
-use crate::math::{Rot, Transform, Vec2};
+use crate::character::{facing_to_world, forward_kinematics, link, Fighter, Leg, LINK_COUNT, LINK_NAMES};
+use crate::math::{Transform, Vec2};
 use crate::physics::{Shape, Terrain, World};
 
 /// Outlines lie outside each shape, this thick (m): about 2 px at the
@@ -182,12 +182,9 @@ impl Scene {
         }
         for fighter in arena.fighters() {
             let torso = world.body(fighter.body(0)).position();
-            let facing = fighter.facing();
             let plan = fighter.plan();
             for (link, local) in forward_kinematics(plan, fighter.target(), Vec2::ZERO).into_iter().enumerate() {
-                // The facing frame to the world, mirrored as at spawn.
-                let q = if facing > 0.0 { local.q } else { Rot { c: -local.q.c, s: local.q.s } };
-                let xf = Transform { p: torso + Vec2::new(facing * local.p.x, local.p.y), q };
+                let xf = facing_to_world(local, fighter.facing(), torso);
                 self.items.push(Item { primitive: primitive(&plan.links[link].shape, xf), fill: GHOST, outline: None });
             }
         }
