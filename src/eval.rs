@@ -2,7 +2,7 @@
 //! with its target. `make test` asserts the same figures (tests/balance.rs).
 
 use crate::arena::Spawn;
-use crate::character::{key_pose, link, Action, Fighter};
+use crate::character::{key_pose, link, Action, Fighter, Lying};
 use crate::math::{Vec2, PI};
 use crate::physics::{Shape, World};
 use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
@@ -172,6 +172,61 @@ pub fn jab_miss() -> f32 {
     closest
 }
 
+/// Knockdowns for the get-up figure: this many seeded pushes.
+pub const KNOCKDOWNS: u64 = 20;
+/// Coming to rest: the centre of mass slower than this (m/s) for 0.3 s.
+const REST_SPEED: f32 = 0.25;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GetUpOutcome {
+    pub push: Vec2,
+    pub fell: bool,
+    /// How it lay when it came to rest.
+    pub lying: Option<Lying>,
+    /// Seconds from the end of the push until at rest on the ground.
+    pub rested_after: Option<f32>,
+    /// Seconds from coming to rest until standing in guard.
+    pub up_after: Option<f32>,
+}
+
+impl GetUpOutcome {
+    /// Down, at rest, and back in guard within four seconds.
+    pub fn got_up(&self) -> bool {
+        self.fell && self.up_after.is_some_and(|t| t <= 4.0)
+    }
+}
+
+/// Knockdown `seed`: a torso push of 700–1400 N for 0.2 s, forward or
+/// backward, up to 20° off the horizontal; then ten seconds to get up.
+pub fn knockdown(seed: u64) -> GetUpOutcome {
+    let mut rng = crate::rng::Rng::new(seed);
+    let newtons = rng.range(700.0, 1400.0);
+    let angle = rng.range(-20.0, 20.0).to_radians();
+    let direction = if rng.next_f32() < 0.5 { 1.0 } else { -1.0 };
+    let push = newtons * Vec2::new(direction * crate::math::cos(angle), crate::math::sin(angle));
+    let end = PUSH_AT + PUSH_SECONDS;
+    let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
+    let (mut fell, mut still, mut rested, mut up, mut lying) = (false, 0, None, None, None);
+    play(solo(TerrainKind::Flat, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
+        fell |= f.fallen();
+        if !fell || t <= end {
+            return;
+        }
+        match rested {
+            None => {
+                still = if f.center_of_mass_velocity(w).length() < REST_SPEED { still + 1 } else { 0 };
+                if still >= 30 {
+                    rested = Some(t);
+                    lying = Some(Lying::of(f.torso_angle(w)));
+                }
+            }
+            Some(r) if up.is_none() && in_guard(w, f) => up = Some(t - r),
+            Some(_) => {}
+        }
+    });
+    GetUpOutcome { push, fell, lying, rested_after: rested.map(|r| r - end), up_after: up }
+}
+
 /// The whole table, as printed by `knockabout eval`.
 pub fn report() -> String {
     let mut rows: Vec<(String, String, &str, bool)> = Vec::new();
@@ -212,6 +267,21 @@ pub fn report() -> String {
     }
     let (airborne, landed) = jump();
     row("jump", format!("{}, {}", if airborne { "left the ground" } else { "stayed down" }, if landed { "landed standing" } else { "fell" }), "airborne, lands standing", airborne && landed);
+    let knockdowns: Vec<GetUpOutcome> = (1..=KNOCKDOWNS).map(knockdown).collect();
+    let up = |lying: Option<Lying>| {
+        let of = knockdowns.iter().filter(|k| lying.is_none() || k.lying == lying);
+        let n = of.clone().count();
+        (of.filter(|k| k.got_up()).count(), n)
+    };
+    let (all, _) = up(None);
+    let (front, fronts) = up(Some(Lying::Front));
+    let (back, backs) = up(Some(Lying::Back));
+    row(
+        &format!("get up after {KNOCKDOWNS} seeded knockdowns"),
+        format!("{all} (face down {front} of {fronts}, face up {back} of {backs})"),
+        "≥ 95 %, guard ≤ 4 s after rest",
+        all as f32 >= 0.95 * KNOCKDOWNS as f32,
+    );
     let miss = jab_miss();
     row("jab reaches 0.8 m ahead at shoulder height", format!("{miss:.3} m away"), "≤ 0.05 m", miss <= 0.05);
 

@@ -79,3 +79,15 @@ fn held_poses_are_reached_within_a_third_of_a_second() {
         assert!(p.standing_after, "{}: fell afterwards", action.name());
     }
 }
+
+#[test]
+fn knocked_down_face_down_it_gets_up_into_guard() {
+    let face_down: Vec<_> = (1..=eval::KNOCKDOWNS)
+        .map(eval::knockdown)
+        .filter(|k| k.lying == Some(knockabout::character::Lying::Front))
+        .collect();
+    assert!(face_down.len() >= 5, "too few of the seeded pushes leave it face down: {}", face_down.len());
+    assert!(face_down.iter().all(|k| k.fell && k.rested_after.is_some()), "{face_down:?}");
+    let up = face_down.iter().filter(|k| k.got_up()).count();
+    assert!(up * 10 >= face_down.len() * 9, "only {up} of {} got up within 4 s: {face_down:?}", face_down.len());
+}

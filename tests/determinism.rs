@@ -18,25 +18,27 @@ fn two_runs_of_one_scenario_give_one_hash() {
 
 #[test]
 fn restoring_a_snapshot_continues_bit_for_bit() {
-    let s = scenario("two_fighters.json");
-    let k = 150; // mid-push: contacts, forces and servos all live
-    let mut straight = Run::new(s.clone());
-    for _ in 0..k {
-        straight.step();
-    }
-    let snap = straight.arena.snapshot();
-    for _ in 0..k {
-        straight.step();
-    }
+    // Mid-push (contacts, forces and servos all live), and mid get-up.
+    for (name, k) in [("two_fighters.json", 150), ("knockdown.json", 320)] {
+        let s = scenario(name);
+        let mut straight = Run::new(s.clone());
+        for _ in 0..k {
+            straight.step();
+        }
+        let snap = straight.arena.snapshot();
+        for _ in 0..k {
+            straight.step();
+        }
 
-    let mut resumed = Run::new(s);
-    resumed.arena.restore(&snap).unwrap();
-    assert_eq!(resumed.arena.snapshot(), snap, "restore then snapshot must give the same bytes");
-    for _ in 0..k {
-        resumed.step();
+        let mut resumed = Run::new(s);
+        resumed.arena.restore(&snap).unwrap();
+        assert_eq!(resumed.arena.snapshot(), snap, "{name}: restore then snapshot must give the same bytes");
+        for _ in 0..k {
+            resumed.step();
+        }
+        assert_eq!(resumed.arena.steps(), 2 * k);
+        assert_eq!(resumed.arena.hash(), straight.arena.hash(), "{name}");
     }
-    assert_eq!(resumed.arena.steps(), 2 * k);
-    assert_eq!(resumed.arena.hash(), straight.arena.hash());
 }
 
 #[test]

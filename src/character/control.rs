@@ -5,7 +5,8 @@
 
 use crate::character::action::Action;
 use crate::character::idle::IdleNoise;
-use crate::character::ik::{ease, swing_path, two_bone};
+use crate::character::getup::{GetUp, Order};
+use crate::character::ik::{swing_path, two_bone};
 use crate::character::pose::Pose;
 use crate::character::poses;
 use crate::character::skeleton::link;
@@ -28,6 +29,8 @@ const MAX_STEP: f32 = 0.55;
 const STEP_OVERSHOOT: f32 = 0.08;
 /// A foot further than this from its place in the guard steps back to it, m.
 const GUARD_TOLERANCE: f32 = 0.08;
+/// A foot this much nearer (m) the centre of mass than the other carries it.
+const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
 const RECOVERY_STEP_TIME: f32 = 0.25;
 const DELIBERATE_STEP_TIME: f32 = 0.3;
@@ -46,6 +49,8 @@ pub struct Senses {
     pub com_velocity: Vec2,
     /// Is each foot on the ground?
     pub grounded: [bool; 2],
+    /// Is the head, torso or a thigh on the ground?
+    pub down: bool,
 }
 
 /// Ground height and slope angle (facing frame) under a facing-frame x.
@@ -123,6 +128,8 @@ pub struct Controller {
     /// Idle noise on the upper body, when on.
     idle: Option<IdleNoise>,
     airborne: bool,
+    /// Down, and getting up.
+    get_up: Option<GetUp>,
 }
 
 pub const FRONT: usize = 0;
@@ -143,7 +150,13 @@ impl Controller {
             last_landed: FRONT,
             idle,
             airborne: false,
+            get_up: None,
         }
+    }
+
+    /// Down, or on the way back up.
+    pub fn getting_up(&self) -> bool {
+        self.get_up.is_some()
     }
 
     /// What each leg is doing (the debug overlay draws step targets from it).
@@ -151,7 +164,14 @@ impl Controller {
         &self.legs
     }
 
+    /// Starts an action; ignored while down (getting up comes first).
     pub fn act(&mut self, action: Action, now: u64) {
+        if self.get_up.is_none() {
+            self.begin(action, now);
+        }
+    }
+
+    fn begin(&mut self, action: Action, now: u64) {
         self.action = action;
         self.started = now;
         self.from = self.target;
@@ -189,20 +209,8 @@ impl Controller {
 
     fn key_pose(&self, now: u64) -> ([f32; 12], bool) {
         let (keys, hold) = self.track();
-        let t = self.elapsed(now);
-        let (mut t0, mut p0) = (0.0, self.from);
-        for &(t1, p1) in keys {
-            if t < t1 {
-                let k = ease((t - t0) / (t1 - t0));
-                let mut out = [0.0; 12];
-                for i in 0..12 {
-                    out[i] = p0[i] + k * (p1[i] - p0[i]);
-                }
-                return (out, false);
-            }
-            (t0, p0) = (t1, *p1);
-        }
-        (p0, !hold)
+        let (pose, done) = poses::sample(&self.from, keys, self.elapsed(now));
+        (pose, done && !hold)
     }
 
     /// The eased key pose of the moment, with idle noise and no feedback at
@@ -212,7 +220,7 @@ impl Controller {
         self.target = key;
         if finished {
             // A timed move is over: back to guard, eased from where it ended.
-            self.act(Action::Stand, now);
+            self.begin(Action::Stand, now);
         }
         self.noisy(poses::pose(&self.target), now)
     }
@@ -229,6 +237,9 @@ impl Controller {
     /// One tick: returns the target pose (radians, facing frame) and which
     /// legs bear weight (their ankles get full stiffness).
     pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
+        if let Some(pose) = self.get_up(s, geo, now) {
+            return (pose, s.grounded);
+        }
         let pose = self.key_pose_now(now);
 
         self.update_legs(s, ground, geo, now);
@@ -267,6 +278,39 @@ impl Controller {
             }
         }
         (out, support)
+    }
+
+    /// While down: the get-up's pose, every leg following it. Once the feet
+    /// are under the body they are planted, the balance controller raises
+    /// it in a crouch, and the guard eases back in.
+    fn get_up(&mut self, s: &Senses, geo: &Geometry, now: u64) -> Option<Pose> {
+        if self.get_up.is_none() {
+            if !s.down {
+                return None;
+            }
+            self.get_up = Some(GetUp::new(self.target, now));
+            self.pending = None;
+        }
+        let [a, b] = s.ankles.map(|a| a.x);
+        let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
+        match self.get_up.as_mut().expect("set above").update(s, support, now) {
+            Order::Hold(target) => {
+                self.target = target;
+                self.legs = [Leg::Posed; 2];
+                return Some(poses::pose(&target));
+            }
+            Order::Plant => {
+                self.legs = [Leg::Planted; 2];
+                self.planted_at = s.ankles;
+                self.begin(Action::Crouch, now);
+            }
+            Order::Balance => {}
+            Order::Done => {
+                self.get_up = None;
+                self.begin(Action::Stand, now);
+            }
+        }
+        None
     }
 
     /// Where the hips should go: over the support, at the pose's height.
@@ -331,7 +375,7 @@ impl Controller {
                 self.legs[leg] = Leg::Planted;
                 self.planted_at[leg] = s.ankles[leg];
             }
-            self.act(Action::Stand, now);
+            self.begin(Action::Stand, now);
         }
         for leg in [FRONT, REAR] {
             let posed = (kicking && leg == FRONT) || (jumping && self.airborne);
@@ -382,10 +426,16 @@ impl Controller {
             Some((leg, s.ankles[leg].x + by, DELIBERATE_STEP_TIME))
         } else {
             // Back to the guard's spread: the foot that did not just land
-            // steps to its place relative to the one that did.
-            let other = 1 - self.last_landed;
+            // steps to its place relative to the one that did, unless it is
+            // the one carrying the body (the other is then the one to move).
+            let from_com = |l: usize| (s.ankles[l].x + geo.sole_offset() - s.com.x).abs();
+            let mut stay = self.last_landed;
+            if from_com(1 - stay) + LOADED_MARGIN < from_com(stay) {
+                stay = 1 - stay;
+            }
+            let other = 1 - stay;
             let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
-            let place = s.ankles[self.last_landed].x + if other == FRONT { spread } else { -spread };
+            let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
             ((s.ankles[other].x - place).abs() > GUARD_TOLERANCE).then_some((other, place, DELIBERATE_STEP_TIME))
         };
         if let Some((leg, x, time)) = step {
@@ -425,6 +475,10 @@ impl Controller {
         w.f32(self.max_foot_slip);
         w.u8(self.last_landed as u8);
         w.bool(self.airborne);
+        w.bool(self.get_up.is_some());
+        if let Some(g) = &self.get_up {
+            g.write(w);
+        }
     }
 
     /// Reads the state written by `write`; the idle noise is configuration
@@ -468,6 +522,7 @@ impl Controller {
             last_landed: (r.u8()? as usize).min(1),
             idle: self.idle,
             airborne: r.bool()?,
+            get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
         })
     }
 }

@@ -231,6 +231,7 @@ impl Fighter {
             com: f(self.center_of_mass(world)),
             com_velocity: f(self.center_of_mass_velocity(world)),
             grounded: [link::FOOT_L, link::FOOT_R].map(|l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE)),
+            down: self.fallen,
         }
     }
 
@@ -296,7 +297,8 @@ impl Fighter {
         let down = [link::HEAD, link::TORSO, link::THIGH_L, link::THIGH_R]
             .iter()
             .any(|&l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE));
-        if down && !self.fallen {
+        // Touches while already getting up are part of the same fall.
+        if down && !self.fallen && !self.controller.getting_up() {
             self.falls += 1;
         }
         self.fallen = down;

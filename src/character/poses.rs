@@ -38,6 +38,39 @@ pub const LEAN_BACK: [f32; 12] = deg([16.0, -10.0, 5.0, 135.0, 0.0, 140.0, 25.0,
 /// Knees deep, torso upright.
 pub const CROUCH: [f32; 12] = deg([0.0, 5.0, 5.0, 135.0, 0.0, 140.0, 45.0, -55.0, 0.0, -20.0, -40.0, 0.0]);
 
+/// Getting up (see `getup`). Braced while falling: arms out, legs drawn in.
+pub const BRACE: [f32; 12] = deg([0.0, 20.0, 70.0, 90.0, 70.0, 90.0, 40.0, -50.0, 0.0, 40.0, -50.0, 0.0]);
+/// Face down: hands under the shoulders, knees drawn under the hips.
+pub const HANDS_AND_KNEES: [f32; 12] = deg([0.0, 20.0, 90.0, 20.0, 90.0, 20.0, 100.0, -100.0, -30.0, 100.0, -100.0, -30.0]);
+/// Pushed back upright onto the knees.
+pub const KNEEL: [f32; 12] = deg([0.0, 0.0, 160.0, 0.0, 160.0, 0.0, 10.0, -100.0, -40.0, 10.0, -100.0, -40.0]);
+/// One knee down, the front foot flat ahead.
+pub const LUNGE: [f32; 12] = deg([0.0, 0.0, 60.0, 90.0, 60.0, 90.0, 90.0, -90.0, 0.0, 0.0, -100.0, -40.0]);
+/// Face up: knees bent, feet flat near the seat.
+pub const KNEES_UP: [f32; 12] = deg([0.0, 30.0, 120.0, 30.0, 120.0, 30.0, 80.0, -120.0, 20.0, 80.0, -120.0, 20.0]);
+/// Sat up, arms thrown forward.
+pub const SIT_UP: [f32; 12] = deg([0.0, 30.0, 150.0, 0.0, 150.0, 0.0, 100.0, -120.0, 20.0, 100.0, -120.0, 20.0]);
+/// Low over both feet, ready to stand.
+pub const SQUAT: [f32; 12] = deg([0.0, 20.0, 110.0, 10.0, 110.0, 10.0, 110.0, -110.0, 40.0, 110.0, -110.0, 40.0]);
+
+/// A track of (time, pose) keys after an implicit start at `from`, eased
+/// between keys, at time `t`; and whether `t` is past the last key.
+pub fn sample(from: &[f32; 12], keys: &[(f32, &[f32; 12])], t: f32) -> ([f32; 12], bool) {
+    let (mut t0, mut p0) = (0.0, *from);
+    for &(t1, p1) in keys {
+        if t < t1 {
+            let k = crate::character::ik::ease((t - t0) / (t1 - t0));
+            let mut out = [0.0; 12];
+            for i in 0..12 {
+                out[i] = p0[i] + k * (p1[i] - p0[i]);
+            }
+            return (out, false);
+        }
+        (t0, p0) = (t1, *p1);
+    }
+    (p0, true)
+}
+
 pub fn pose(v: &[f32; 12]) -> Pose {
     let mut joints = [0.0; 11];
     joints.copy_from_slice(&v[1..]);

@@ -1,0 +1,167 @@
+//! Getting up. A fighter that is down (head, torso or a thigh on the
+//! ground) braces until it comes to rest, sees whether it lies on its back
+//! or its front, and works through a sequence of poses to a squat over its
+//! feet, where the balance controller takes over. Nothing but its own joint
+//! torques and the ground lifts it (the seed's stated limitation, fixed).
+
+use crate::character::control::Senses;
+use crate::character::poses::{self, sample};
+use crate::snapshot::{Reader, SnapshotError, Writer};
+
+/// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
+const REST_SPEED: f32 = 0.25;
+const REST_TICKS: u32 = 30;
+/// A rise that has not handed over this long after its last key starts again.
+const RETRY_AFTER: f32 = 1.0;
+/// Crouched on its feet at least this long (s) before the guard returns.
+const SETTLE: f32 = 0.5;
+/// The balance controller takes over with both feet down and the centre of
+/// mass within this distance (m) of them: it moves the hips over the feet.
+const REACH: f32 = 0.3;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Lying {
+    Back,
+    Front,
+}
+
+impl Lying {
+    /// Face down when the torso's front (its facing-frame normal, the torso
+    /// axis turned a quarter clockwise) points at the ground.
+    pub fn of(torso_angle: f32) -> Lying {
+        if crate::math::cos(torso_angle) > 0.0 {
+            Lying::Front
+        } else {
+            Lying::Back
+        }
+    }
+
+    fn track(self) -> &'static [(f32, &'static [f32; 12])] {
+        use poses::*;
+        match self {
+            Lying::Front => &[(0.35, &HANDS_AND_KNEES), (0.8, &KNEEL), (1.3, &LUNGE), (1.9, &SQUAT)],
+            Lying::Back => &[(0.3, &KNEES_UP), (0.7, &SIT_UP), (1.2, &SQUAT)],
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Phase {
+    /// Down and still moving, braced; `still` counts ticks at rest so far.
+    Falling { still: u32 },
+    Rising(Lying),
+    /// Feet planted, the balance controller raising the body in a crouch.
+    Standing,
+}
+
+/// What the controller should do this tick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Order {
+    /// Hold these targets (degrees, as in `poses`), every leg following them.
+    Hold([f32; 12]),
+    /// Plant both feet where they are and balance in a crouch.
+    Plant,
+    /// Keep balancing.
+    Balance,
+    /// Up: back to the guard.
+    Done,
+}
+
+/// The state of a fighter that is down: the phase, when it began, and the
+/// targets it eases from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GetUp {
+    pub phase: Phase,
+    start: u64,
+    from: [f32; 12],
+}
+
+impl GetUp {
+    pub fn new(from: [f32; 12], now: u64) -> GetUp {
+        GetUp { phase: Phase::Falling { still: 0 }, start: now, from }
+    }
+
+    /// One tick of getting up.
+    pub fn update(&mut self, s: &Senses, support: (f32, f32), now: u64) -> Order {
+        let t = now.saturating_sub(self.start) as f32 * 0.01;
+        match self.phase {
+            Phase::Falling { still } => {
+                let still = if s.com_velocity.length() < REST_SPEED { still + 1 } else { 0 };
+                if still >= REST_TICKS {
+                    self.restart(Phase::Rising(Lying::of(s.torso_angle)), now);
+                } else {
+                    self.phase = Phase::Falling { still };
+                }
+                Order::Hold(sample(&self.from, &[(0.15, &poses::BRACE)], t).0)
+            }
+            Phase::Rising(lying) => {
+                let keys = lying.track();
+                let (pose, done) = sample(&self.from, keys, t);
+                let (lo, hi) = support;
+                let over_feet = s.grounded.iter().all(|&g| g) && (lo - REACH..hi + REACH).contains(&s.com.x);
+                if done && over_feet {
+                    self.from = pose;
+                    self.phase = Phase::Standing;
+                    self.start = now;
+                    return Order::Plant;
+                }
+                if done && t > keys[keys.len() - 1].0 + RETRY_AFTER {
+                    self.restart(Phase::Falling { still: 0 }, now);
+                }
+                Order::Hold(pose)
+            }
+            // The head may still brush the ground as the balance controller takes over.
+            Phase::Standing if s.down && t > SETTLE => {
+                self.phase = Phase::Falling { still: 0 };
+                self.start = now;
+                Order::Hold(self.from)
+            }
+            Phase::Standing if t > SETTLE && s.com_velocity.length() < REST_SPEED => Order::Done,
+            Phase::Standing => Order::Balance,
+        }
+    }
+
+    fn restart(&mut self, phase: Phase, now: u64) {
+        let t = now.saturating_sub(self.start) as f32 * 0.01;
+        self.from = match self.phase {
+            Phase::Falling { .. } => sample(&self.from, &[(0.15, &poses::BRACE)], t).0,
+            Phase::Rising(lying) => sample(&self.from, lying.track(), t).0,
+            Phase::Standing => self.from,
+        };
+        self.phase = phase;
+        self.start = now;
+    }
+
+    pub fn write(&self, w: &mut Writer) {
+        match self.phase {
+            Phase::Falling { still } => {
+                w.u8(0);
+                w.u32(still);
+            }
+            Phase::Rising(lying) => {
+                w.u8(1);
+                w.bool(lying == Lying::Front);
+            }
+            Phase::Standing => w.u8(2),
+        }
+        w.u64(self.start);
+        for &v in &self.from {
+            w.f32(v);
+        }
+    }
+
+    pub fn read(r: &mut Reader) -> Result<GetUp, SnapshotError> {
+        let phase = match r.u8()? {
+            0 => Phase::Falling { still: r.u32()? },
+            1 => Phase::Rising(if r.bool()? { Lying::Front } else { Lying::Back }),
+            2 => Phase::Standing,
+            k => return Err(SnapshotError(format!("unknown get-up phase {k}"))),
+        };
+        let start = r.u64()?;
+        let mut from = [0.0; 12];
+        for v in &mut from {
+            *v = r.f32()?;
+        }
+        Ok(GetUp { phase, start, from })
+    }
+}
