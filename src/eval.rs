@@ -156,6 +156,16 @@ pub fn jump() -> (bool, bool) {
     (airborne, run.arena.fighters()[0].falls() == 0)
 }
 
+/// How high (m above the ground) the lead foot rises during a kick from
+/// guard, and whether the fighter is still up two seconds later.
+pub fn kick_height() -> (f32, bool) {
+    let mut highest = 0.0f32;
+    let run = play(solo(TerrainKind::Flat, 3.0, vec![at(1.0, EventKind::Action(Action::Kick))]), |w, f, _| {
+        highest = highest.max(w.body(f.body(link::FOOT_L)).position().y);
+    });
+    (highest, run.arena.fighters()[0].falls() == 0)
+}
+
 /// How close the lead fist comes, during a jab from guard, to the point
 /// 0.8 m in front of the torso at shoulder height (m).
 pub fn jab_miss() -> f32 {
@@ -267,6 +277,8 @@ pub fn report() -> String {
     }
     let (airborne, landed) = jump();
     row("jump", format!("{}, {}", if airborne { "left the ground" } else { "stayed down" }, if landed { "landed standing" } else { "fell" }), "airborne, lands standing", airborne && landed);
+    let (height, up) = kick_height();
+    row("kick lifts the lead foot", format!("{height:.2} m{}", if up { "" } else { ", fell" }), "≥ 0.6 m, standing after", height >= 0.6 && up);
     let knockdowns: Vec<GetUpOutcome> = (1..=KNOCKDOWNS).map(knockdown).collect();
     let up = |lying: Option<Lying>| {
         let of = knockdowns.iter().filter(|k| lying.is_none() || k.lying == lying);

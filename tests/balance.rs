@@ -45,6 +45,13 @@ fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
 }
 
 #[test]
+fn a_kick_raises_the_lead_foot_to_hip_height_on_one_leg_and_stays_up() {
+    let (height, standing) = eval::kick_height();
+    assert!(height >= 0.6, "the lead foot rose only {height:.2} m");
+    assert!(standing, "fell after the kick");
+}
+
+#[test]
 fn a_jab_reaches_a_point_80_cm_ahead_at_shoulder_height() {
     let miss = eval::jab_miss();
     assert!(miss <= 0.05, "the fist passed {miss} m from the point");

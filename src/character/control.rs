@@ -36,6 +36,9 @@ const RECOVERY_STEP_TIME: f32 = 0.25;
 const DELIBERATE_STEP_TIME: f32 = 0.3;
 /// Planted legs stretch to at most this fraction of their length.
 const KNEE_SLACK: f32 = 0.998;
+/// The kick's lead foot leaves the ground this long (s) after the action,
+/// once the weight has gone onto the rear foot.
+const KICK_LIFT: f32 = 0.12;
 /// A deliberate step moves the fighter about one foot length.
 const STEP_LENGTH: f32 = 0.175;
 
@@ -195,7 +198,7 @@ impl Controller {
             Action::Stand => (&[(EASE_IN, &STAND)], true),
             Action::Jab => (&[(0.12, &JAB), (0.22, &JAB), (0.38, &STAND)], false),
             Action::Upper => (&[(0.08, &CROUCH), (0.2, &UPPER), (0.28, &UPPER), (0.46, &STAND)], false),
-            Action::Kick => (&[(0.1, &STAND), (0.24, &KICK), (0.4, &KICK), (0.62, &STAND)], false),
+            Action::Kick => (&[(KICK_LIFT, &STAND), (0.26, &KICK), (0.4, &KICK), (0.62, &STAND)], false),
             Action::Protect => (&[(EASE_IN, &PROTECT)], true),
             Action::Duck => (&[(EASE_IN, &DUCK)], true),
             Action::Crouch => (&[(EASE_IN, &CROUCH)], true),
@@ -245,7 +248,7 @@ impl Controller {
         self.update_legs(s, ground, geo, now);
         let mut out = pose;
         let torso = 0.5 * PI + pose.root;
-        let hip = self.hip_target(s, ground, geo, &pose);
+        let hip = self.hip_target(s, ground, geo, &pose, now);
         let mut support = [false; 2];
         for leg in [FRONT, REAR] {
             let (hip_j, knee_j, ankle_j) = if leg == FRONT { (5, 6, 7) } else { (8, 9, 10) };
@@ -314,16 +317,26 @@ impl Controller {
     }
 
     /// Where the hips should go: over the support, at the pose's height.
-    fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose) -> Vec2 {
+    fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose, now: u64) -> Vec2 {
         let planted: Vec<usize> = [FRONT, REAR].into_iter().filter(|&l| self.legs[l] == Leg::Planted).collect();
         let sole = |l: usize| self.planted_at[l].x + geo.sole_offset();
-        let height = pose_hip_height(pose, geo);
         match planted.as_slice() {
             [] => s.hip,
             stance => {
                 let spot = |l: usize| ground_ankle(ground, geo, self.planted_at[l].x);
                 let ground_y = stance.iter().map(|&l| spot(l).y).sum::<f32>() / stance.len() as f32;
+                // The height the pose gives the legs, not counting a kick's
+                // raised leg (it says nothing about how high to stand).
+                let height = match self.legs.map(|l| l == Leg::Posed) {
+                    [true, false] => pose_leg_height(pose, geo, REAR),
+                    [false, true] => pose_leg_height(pose, geo, FRONT),
+                    _ => pose_hip_height(pose, geo),
+                };
                 let mut center = stance.iter().map(|&l| sole(l)).sum::<f32>() / stance.len() as f32;
+                if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT {
+                    // Onto the rear foot before the front one lifts.
+                    center = sole(REAR);
+                }
                 let mut recovering = false;
                 for leg in [FRONT, REAR] {
                     if let Leg::Swing { to, recovery, .. } = self.legs[leg] {
@@ -364,7 +377,7 @@ impl Controller {
         }
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
-        let kicking = self.action == Action::Kick && (0.08..0.52).contains(&t);
+        let kicking = self.action == Action::Kick && (KICK_LIFT..0.52).contains(&t);
         let jumping = self.action == Action::Jump && t >= 0.3 && !(self.airborne && s.grounded.iter().any(|&g| g));
         if self.action == Action::Jump && t >= 0.3 && !s.grounded.iter().any(|&g| g) {
             self.airborne = true;
@@ -569,11 +582,13 @@ pub fn ground_ankle(ground: Ground, geo: &Geometry, x: f32) -> Vec2 {
 /// The hip's height above the ankles in a pose: the mean over both legs of
 /// their vertical extent in the pose's own forward kinematics.
 pub fn pose_hip_height(pose: &Pose, geo: &Geometry) -> f32 {
-    let torso = 0.5 * PI + pose.root;
-    let leg = |hip: usize, knee: usize| {
-        let thigh = torso - PI + pose.joints[hip];
-        let shank = thigh + pose.joints[knee];
-        -(geo.thigh * crate::math::sin(thigh) + geo.shank * crate::math::sin(shank))
-    };
-    0.5 * (leg(5, 6) + leg(8, 9))
+    0.5 * (pose_leg_height(pose, geo, FRONT) + pose_leg_height(pose, geo, REAR))
+}
+
+/// One leg's vertical extent, hip to ankle, in a pose.
+fn pose_leg_height(pose: &Pose, geo: &Geometry, leg: usize) -> f32 {
+    let (hip, knee) = if leg == FRONT { (5, 6) } else { (8, 9) };
+    let thigh = 0.5 * PI + pose.root - PI + pose.joints[hip];
+    let shank = thigh + pose.joints[knee];
+    -(geo.thigh * crate::math::sin(thigh) + geo.shank * crate::math::sin(shank))
 }
