@@ -46,10 +46,13 @@ pub const HANDS_AND_KNEES: [f32; 12] = deg([0.0, 20.0, 90.0, 20.0, 90.0, 20.0, 1
 pub const KNEEL: [f32; 12] = deg([0.0, 0.0, 160.0, 0.0, 160.0, 0.0, 10.0, -100.0, -40.0, 10.0, -100.0, -40.0]);
 /// One knee down, the front foot flat ahead.
 pub const LUNGE: [f32; 12] = deg([0.0, 0.0, 60.0, 90.0, 60.0, 90.0, 90.0, -90.0, 0.0, 0.0, -100.0, -40.0]);
-/// Face up: knees bent, feet flat near the seat.
-pub const KNEES_UP: [f32; 12] = deg([0.0, 30.0, 120.0, 30.0, 120.0, 30.0, 80.0, -120.0, 20.0, 80.0, -120.0, 20.0]);
-/// Sat up, arms thrown forward.
-pub const SIT_UP: [f32; 12] = deg([0.0, 30.0, 150.0, 0.0, 150.0, 0.0, 100.0, -120.0, 20.0, 100.0, -120.0, 20.0]);
+/// Face up: palms pressed to the ground by the hips, knees drawn up.
+pub const PRESS: [f32; 12] = deg([0.0, -40.0, -50.0, 0.0, -50.0, 0.0, 30.0, -60.0, 0.0, 30.0, -60.0, 0.0]);
+/// The legs swung over the head, the palms still pressing: the body rolls
+/// back onto its shoulders.
+pub const PLOW: [f32; 12] = deg([0.0, -40.0, -60.0, 0.0, -60.0, 0.0, 120.0, -60.0, 0.0, 120.0, -60.0, 0.0]);
+/// Over: the knees come down beside the head, face down.
+pub const OVER: [f32; 12] = deg([0.0, -40.0, -60.0, 0.0, -60.0, 0.0, 120.0, -140.0, 0.0, 120.0, -140.0, 0.0]);
 /// Low over both feet, ready to stand.
 pub const SQUAT: [f32; 12] = deg([0.0, 20.0, 110.0, 10.0, 110.0, 10.0, 110.0, -110.0, 40.0, 110.0, -110.0, 40.0]);
 
