@@ -110,7 +110,11 @@ impl GetUp {
                     self.start = now;
                     return Order::Plant;
                 }
-                if done && t > keys[keys.len() - 1].0 + RETRY_AFTER {
+                let now_lying = Lying::of(s.torso_angle);
+                if done && now_lying != lying {
+                    // Rolled over (on purpose, face up): rise from the new side at once.
+                    self.restart(Phase::Rising(now_lying), now);
+                } else if done && t > keys[keys.len() - 1].0 + RETRY_AFTER {
                     self.restart(Phase::Falling { still: 0 }, now);
                 }
                 Order::Hold(pose)
