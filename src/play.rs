@@ -1,12 +1,16 @@
 //! A live session for the page, in plain Rust: each tick turns two players'
-//! held buttons into actions, steps the arena once, and keeps the last two
-//! scenes so that drawing can interpolate between steps.
+//! held buttons (or the CPU's) into actions, steps the arena once, and keeps
+//! the last two scenes so that drawing can interpolate between steps.
 
-use crate::arena::Arena;
-use crate::character::{link, Action};
+mod cpu;
+
+use crate::arena::{Arena, Spawn};
+use crate::character::{link, Action, Drive, Proportions};
 use crate::math::Vec2;
+use crate::physics::MotorModel;
 use crate::render::Scene;
-use crate::scenario::Scenario;
+use crate::scenario::TerrainKind;
+pub use cpu::Cpu;
 
 /// Button bits, one per entry of `BUTTON_NAMES`; the page builds its masks
 /// from the names, so this order is the only place they are defined.
@@ -26,12 +30,43 @@ pub mod button {
 /// The training shove (N·s on the torso): 1 m/s to a 60 kg fighter.
 const PUSH_IMPULSE: f32 = 60.0;
 /// Where a session starts: two fighters face to face on flat ground.
-const START: &str = r#"{"seconds": 600, "fighters": [{"x": -0.8, "facing": 1}, {"x": 0.8, "facing": -1}]}"#;
+const START: [(f32, f32); 2] = [(-0.8, 1.0), (0.8, -1.0)];
+/// Every fighter's health (of 100) until hits exist.
+pub const FULL_HEALTH: f32 = 100.0;
+/// The CPU opponent's seed unless told otherwise.
+const CPU_SEED: u64 = 1;
+
+/// Who plays player 2, and whether the training buttons work.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// Player 2 is the CPU.
+    Cpu,
+    Versus,
+    /// Player 2 is a person too, and push shoves the other fighter.
+    Training,
+}
+
+impl Mode {
+    pub fn from_name(name: &str) -> Option<Mode> {
+        match name {
+            "cpu" => Some(Mode::Cpu),
+            "versus" => Some(Mode::Versus),
+            "training" => Some(Mode::Training),
+            _ => None,
+        }
+    }
+}
 
 pub struct Play {
     arena: Arena,
-    /// Training allows the push button.
-    training: bool,
+    mode: Mode,
+    cpu: Cpu,
+    /// Ticks since the session started (the arena is rebuilt when the drive
+    /// changes, so its own step count restarts).
+    ticks: u64,
+    /// The seed's comparison: every fighter set from its key poses by
+    /// forward kinematics, with no physics feedback.
+    kinematic: bool,
     debug: bool,
     /// What each player's buttons last asked for, so that `Arena::act` is
     /// told only about changes.
@@ -42,14 +77,68 @@ pub struct Play {
 }
 
 impl Play {
-    pub fn new(training: bool) -> Play {
-        let arena = Scenario::parse(START).expect("the start scenario is valid").arena();
+    pub fn new(mode: Mode) -> Play {
+        let arena = arena(START.map(|(x, facing)| Spawn::new(x, facing)));
         let current = Scene::of(&arena);
-        Play { arena, training, debug: false, asked: [Action::Stand; 2], last_buttons: [0; 2], prev: current.clone(), current }
+        Play {
+            arena,
+            mode,
+            cpu: Cpu::new(CPU_SEED),
+            ticks: 0,
+            kinematic: false,
+            debug: false,
+            asked: [Action::Stand; 2],
+            last_buttons: [0; 2],
+            prev: current.clone(),
+            current,
+        }
     }
 
     pub fn arena(&self) -> &Arena {
         &self.arena
+    }
+
+    pub fn ticks(&self) -> u64 {
+        self.ticks
+    }
+
+    pub fn kinematic(&self) -> bool {
+        self.kinematic
+    }
+
+    /// Restarts the CPU opponent's random stream (for tests and replays).
+    pub fn set_cpu_seed(&mut self, seed: u64) {
+        self.cpu = Cpu::new(seed);
+    }
+
+    /// Switches every fighter between physics control (joint servos, stable
+    /// PD) and kinematic control. The body cannot change its nature in place,
+    /// so each fighter is built anew where it stands (its centre of mass
+    /// above the same x), upright in its key pose, and goes on with the
+    /// action it was asked for; velocities and a fall are not carried over.
+    pub fn set_kinematic(&mut self, on: bool) {
+        if on == self.kinematic {
+            return;
+        }
+        self.kinematic = on;
+        let drive = if on { Drive::Kinematic } else { Drive::Servos(MotorModel::Implicit) };
+        let world = self.arena.world();
+        let spawns: Vec<Spawn> = self
+            .arena
+            .fighters()
+            .iter()
+            .map(|f| Spawn { drive, ..Spawn::new(f.center_of_mass(world).x, f.facing()) })
+            .collect();
+        self.arena = arena(spawns);
+        for (i, &action) in self.asked.iter().enumerate() {
+            self.arena.act(i, action);
+        }
+        self.current = self.scene_now();
+        self.prev = self.current.clone();
+    }
+
+    pub fn debug(&self) -> bool {
+        self.debug
     }
 
     /// Shows or hides the debug overlay from the next scene on.
@@ -59,7 +148,11 @@ impl Play {
     }
 
     /// Exactly one 0.01 s step with these held buttons (player 1, player 2).
-    pub fn tick(&mut self, buttons: [u32; 2]) {
+    /// In vs-CPU mode player 2's buttons are ignored: the CPU holds its own.
+    pub fn tick(&mut self, mut buttons: [u32; 2]) {
+        if self.mode == Mode::Cpu {
+            buttons[1] = self.cpu.buttons(&self.arena, 1, self.ticks);
+        }
         for (i, &b) in buttons.iter().enumerate() {
             let action = action_for(b, self.arena.fighters()[i].facing());
             if action != self.asked[i] {
@@ -67,12 +160,13 @@ impl Play {
                 self.asked[i] = action;
             }
             let pressed = b & !self.last_buttons[i];
-            if self.training && pressed & button::PUSH != 0 {
+            if self.mode == Mode::Training && pressed & button::PUSH != 0 {
                 self.shove(i);
             }
         }
         self.last_buttons = buttons;
         self.arena.step();
+        self.ticks += 1;
         let now = self.scene_now();
         self.prev = std::mem::replace(&mut self.current, now);
     }
@@ -83,7 +177,8 @@ impl Play {
     }
 
     fn scene_now(&self) -> Scene {
-        let scene = Scene::of(&self.arena);
+        // Full until hits exist.
+        let scene = Scene::of(&self.arena).with_health_bars([1.0; 2]);
         if self.debug {
             scene.with_debug(&self.arena)
         } else {
@@ -100,6 +195,11 @@ impl Play {
         let dir = if away < 0.0 { -1.0 } else { 1.0 };
         self.arena.push(other, link::TORSO, Vec2::new(dir * PUSH_IMPULSE, 0.0));
     }
+}
+
+/// Two fighters on the session's flat ground.
+fn arena<S: AsRef<[Spawn]>>(spawns: S) -> Arena {
+    Arena::new(TerrainKind::Flat.build(), spawns.as_ref(), &Proportions::default())
 }
 
 /// Held buttons to an action, for a fighter facing `facing`: an attack wins,
@@ -157,7 +257,7 @@ mod tests {
 
     #[test]
     fn a_tick_is_one_step_and_buttons_become_actions() {
-        let mut play = Play::new(false);
+        let mut play = Play::new(Mode::Versus);
         play.tick([button::JAB, 0]);
         assert_eq!(play.arena().steps(), 1);
         assert_eq!(play.arena().fighters()[0].action(), Action::Jab);
@@ -165,9 +265,44 @@ mod tests {
     }
 
     #[test]
+    fn the_kinematic_toggle_rebuilds_the_fighters_where_they_stand() {
+        let mut play = Play::new(Mode::Versus);
+        for _ in 0..100 {
+            play.tick([button::RIGHT, 0]);
+        }
+        let xs = |play: &Play| play.arena().fighters().iter().map(|f| f.center_of_mass(play.arena().world()).x).collect::<Vec<_>>();
+        let kinematic = |play: &Play| play.arena().fighters().iter().all(|f| play.arena().world().body(f.body(0)).is_kinematic());
+        let before = xs(&play);
+        assert!(before[0] > START[0].0 + 0.1, "player 1 walked forward: {before:?}");
+        play.set_kinematic(true);
+        assert!(play.kinematic() && kinematic(&play));
+        for (a, b) in before.iter().zip(xs(&play)) {
+            assert!((a - b).abs() < 0.05, "{before:?} → {:?}", xs(&play));
+        }
+        assert_eq!(play.arena().fighters()[0].action(), Action::StepForward, "the action asked for goes on");
+        play.tick([button::JAB, 0]);
+        assert_eq!((play.ticks(), play.arena().fighters()[0].action()), (101, Action::Jab));
+        play.set_kinematic(false);
+        assert!(!play.kinematic() && !kinematic(&play));
+        for _ in 0..200 {
+            play.tick([0, 0]);
+        }
+        assert!(play.arena().fighters().iter().all(|f| !f.fallen()), "back under physics, both stand");
+    }
+
+    #[test]
+    fn in_cpu_mode_player_2s_buttons_are_ignored() {
+        let mut play = Play::new(Mode::Cpu);
+        play.tick([0, button::JAB]);
+        assert_ne!(play.arena().fighters()[1].action(), Action::Jab);
+        assert_eq!(Mode::from_name("cpu"), Some(Mode::Cpu));
+        assert_eq!(Mode::from_name("CPU"), None);
+    }
+
+    #[test]
     fn push_shoves_the_opponent_in_training_only_on_the_press() {
         let speed = |training: bool, hold: bool| {
-            let mut play = Play::new(training);
+            let mut play = Play::new(if training { Mode::Training } else { Mode::Versus });
             play.tick([button::PUSH, 0]);
             play.tick([if hold { button::PUSH } else { 0 }, 0]);
             play.tick([button::PUSH, 0]);

@@ -1,12 +1,11 @@
 //! The wasm-bindgen surface, kept thin: scenarios and the benchmark as JSON
 //! in and out, and `Game` — a `Play` session plus the canvas it draws on.
 
-use crate::play::{Play, BUTTON_NAMES};
-use crate::render::{rasterize, Gpu};
+use crate::play::{Mode, Play, BUTTON_NAMES, FULL_HEALTH};
+use crate::render::{draw_2d, Gpu};
 use crate::scenario::run_json;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::Clamped;
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, ImageData};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 #[wasm_bindgen]
 extern "C" {
@@ -56,10 +55,13 @@ pub struct Game {
 #[wasm_bindgen]
 impl Game {
     /// A new session drawing on `canvas`: through wgpu (WebGPU, else WebGL2)
-    /// unless `renderer` is "cpu" or no adapter can be had, then tiny-skia.
+    /// unless `renderer` is "cpu" or no adapter can be had, then through the
+    /// canvas's 2D context.
     /// A failed GPU start leaves the canvas bound to its context, so the CPU
     /// path then draws on a fresh copy that takes its place (see `canvas`).
-    pub async fn create(canvas: HtmlCanvasElement, renderer: String, training: bool) -> Result<Game, JsError> {
+    /// `mode` is "cpu", "versus" or "training".
+    pub async fn create(canvas: HtmlCanvasElement, renderer: String, mode: String) -> Result<Game, JsError> {
+        let mode = parse_mode(&mode)?;
         let mut canvas = canvas;
         let mut gpu = None;
         if renderer != "cpu" {
@@ -83,7 +85,7 @@ impl Game {
                     .unchecked_into(),
             ),
         };
-        Ok(Game { play: Play::new(training), canvas, renderer })
+        Ok(Game { play: Play::new(mode), canvas, renderer })
     }
 
     /// The canvas being drawn on (a fresh one after a failed GPU start).
@@ -100,9 +102,13 @@ impl Game {
         .into()
     }
 
-    /// Starts over with both fighters back at their marks.
-    pub fn restart(&mut self, training: bool) {
-        self.play = Play::new(training);
+    /// Starts over in `mode` with both fighters back at their marks, under
+    /// physics control.
+    pub fn restart(&mut self, mode: String) -> Result<(), JsError> {
+        let debug = self.play.debug();
+        self.play = Play::new(parse_mode(&mode)?);
+        self.play.set_debug(debug);
+        Ok(())
     }
 
     /// Exactly one 0.01 s step with the players' held buttons.
@@ -114,19 +120,18 @@ impl Game {
         self.play.set_debug(on);
     }
 
+    /// Physics control (false) or the seed's kinematic comparison (true).
+    pub fn set_kinematic(&mut self, on: bool) {
+        self.play.set_kinematic(on);
+    }
+
     /// Draws the moment `alpha` (0–1) of the way from the previous step to
     /// the last, at the canvas's current pixel size.
     pub fn draw(&mut self, alpha: f32) -> Result<(), JsError> {
         let (w, h) = (self.canvas.width().max(1), self.canvas.height().max(1));
         let scene = self.play.scene(alpha);
         match &mut self.renderer {
-            Renderer::Cpu(ctx) => {
-                // The background is opaque, so tiny-skia's premultiplied
-                // pixels are already the straight RGBA ImageData wants.
-                let pixmap = rasterize(&scene, w, h);
-                let image = ImageData::new_with_u8_clamped_array_and_sh(Clamped(pixmap.data()), w, h).map_err(js_error)?;
-                ctx.put_image_data(&image, 0.0, 0.0).map_err(js_error)?;
-            }
+            Renderer::Cpu(ctx) => draw_2d(ctx, &scene, w, h),
             Renderer::Gpu { gpu, surface, config, .. } => {
                 if (config.width, config.height) != (w, h) {
                     config.width = w;
@@ -148,8 +153,8 @@ impl Game {
         Ok(())
     }
 
-    /// For the page's HUD and tests: `{tick, renderer, fighters: [{action,
-    /// fallen, health, com}]}` as JSON.
+    /// For the page's HUD and tests: `{tick, renderer, kinematic, fighters:
+    /// [{action, fallen, health, com}]}` as JSON.
     pub fn state(&self) -> String {
         let arena = self.play.arena();
         let fighters: Vec<_> = arena
@@ -157,12 +162,17 @@ impl Game {
             .iter()
             .map(|f| {
                 let com = f.center_of_mass(arena.world());
-                // Health stays full until hits exist.
-                serde_json::json!({"action": f.action().name(), "fallen": f.fallen(), "health": 100.0, "com": [com.x, com.y]})
+                serde_json::json!({"action": f.action().name(), "fallen": f.fallen(), "health": FULL_HEALTH, "com": [com.x, com.y]})
             })
             .collect();
-        serde_json::json!({"tick": arena.steps(), "renderer": self.renderer(), "fighters": fighters}).to_string()
+        let kinematic = self.play.kinematic();
+        serde_json::json!({"tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "fighters": fighters})
+            .to_string()
     }
+}
+
+fn parse_mode(name: &str) -> Result<Mode, JsError> {
+    Mode::from_name(name).ok_or_else(|| JsError::new(&format!("unknown mode {name:?}: want cpu, versus or training")))
 }
 
 fn js_error(e: JsValue) -> JsError {
@@ -180,7 +190,12 @@ async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
         .await
         .map_err(|e| e.to_string())?;
     let (device, queue) = adapter
-        .request_device(&wgpu::DeviceDescriptor { required_limits: adapter.limits(), ..Default::default() })
+        .request_device(&wgpu::DeviceDescriptor {
+            required_limits: adapter.limits(),
+            // WebGL2 takes its shaders as GLSL, passed through (see `Gpu::new`).
+            required_features: adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS,
+            ..Default::default()
+        })
         .await
         .map_err(|e| e.to_string())?;
     let (w, h) = (canvas.width().max(1), canvas.height().max(1));

@@ -1,6 +1,7 @@
 // The page: starts the wasm core, runs the 100 Hz loop inside
-// requestAnimationFrame, and owns the screens, the HUD and input. The game
-// itself (buttons → actions → physics → scene → pixels) is all in Rust.
+// requestAnimationFrame, and owns the screens, the HUD's text and input. The
+// game itself (buttons → actions → physics → scene → pixels, the health bars
+// and the CPU opponent) is all in Rust.
 import init, { Game, button_names } from '../pkg/knockabout.js';
 import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
@@ -8,7 +9,7 @@ import { Input, KEYS, keyLabel } from './input.js';
 const MATCH_SECONDS = 60;
 const TICKS_PER_SECOND = 100;
 const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
-const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (tiny-skia)' };
+const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (Canvas 2D)' };
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
@@ -34,6 +35,7 @@ let game, input;
 let screen = 'title';
 let mode = 'training';
 let debug = false;
+let kinematic = false;
 // Cumulative since the match started, for the HUD-free figures in stats().
 const stats = { frames: 0, ticks: 0, simMs: 0, drawMs: 0, firstFrameMs: null };
 
@@ -47,7 +49,9 @@ function show(name) {
 
 function startMatch(m) {
   mode = m;
-  game.restart(mode === 'training');
+  game.restart(mode);
+  kinematic = false;
+  $('kinematic-button').classList.remove('on');
   Object.assign(stats, { frames: 0, ticks: 0, simMs: 0, drawMs: 0 });
   $('mode').textContent = MODES[mode];
   show('match');
@@ -68,6 +72,13 @@ function toggleDebug() {
   $('debug-button').classList.toggle('on', debug);
 }
 
+// Physics control, or the seed's comparison: key poses by pure interpolation.
+function toggleKinematic() {
+  kinematic = !kinematic;
+  game.set_kinematic(kinematic);
+  $('kinematic-button').classList.toggle('on', kinematic);
+}
+
 function state() {
   return JSON.parse(game.state());
 }
@@ -86,9 +97,6 @@ function checkEnd(s) {
 }
 
 function updateHud(s) {
-  s.fighters.forEach((f, i) => {
-    $(`health${i + 1}`).style.width = `${f.health}%`;
-  });
   $('clock').textContent = mode === 'training'
     ? `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`
     : String(Math.max(0, Math.ceil(MATCH_SECONDS - s.tick / TICKS_PER_SECOND)));
@@ -104,7 +112,8 @@ function frame(now) {
       const ticks = step.advance(now);
       const [p1, p2] = input.masks();
       const t0 = performance.now();
-      for (let i = 0; i < ticks; i++) game.tick(p1, mode === 'cpu' ? 0 : p2);
+      // In vs CPU mode the core ignores p2 and plays the CPU's buttons.
+      for (let i = 0; i < ticks; i++) game.tick(p1, p2);
       const t1 = performance.now();
       game.draw(step.alpha);
       const t2 = performance.now();
@@ -137,11 +146,12 @@ function wire() {
     if (e.key === '?') return toggleHelp();
     if (e.code === 'Escape' || e.code === 'KeyP') return togglePause();
     if (e.code === 'Backquote') return toggleDebug();
+    if (e.code === 'KeyY' && screen !== 'title') return toggleKinematic();
     if (screen === 'title' && MODES[['cpu', 'versus', 'training'][Number(e.key) - 1]]) {
       return startMatch(['cpu', 'versus', 'training'][Number(e.key) - 1]);
     }
     if (screen === 'results' && e.code === 'Enter') return startMatch(mode);
-    if (screen === 'match' && mode === 'training' && e.code === 'KeyR') return game.restart(true);
+    if (screen === 'match' && mode === 'training' && e.code === 'KeyR') return startMatch('training');
     if (screen === 'match' && input.keyDown(e.code)) e.preventDefault();
   });
   window.addEventListener('keyup', (e) => input.keyUp(e.code));
@@ -158,6 +168,7 @@ function wire() {
   $('help-button').onclick = toggleHelp;
   $('help-close').onclick = toggleHelp;
   $('debug-button').onclick = toggleDebug;
+  $('kinematic-button').onclick = toggleKinematic;
   $('pause-button').onclick = togglePause;
 
   if (window.matchMedia('(pointer: coarse)').matches) $('touch').hidden = false;
@@ -176,7 +187,7 @@ async function start() {
   input = new Input(button_names());
   fitCanvas();
   const want = params.get('renderer') === 'cpu' ? 'cpu' : 'auto';
-  game = await Game.create(canvas, want, true);
+  game = await Game.create(canvas, want, 'training');
   canvas = game.canvas();
   $('renderer').textContent = RENDERER_LABELS[game.renderer()];
   helpTable();

@@ -53,9 +53,9 @@ struct Geometry {
 }
 
 impl Geometry {
-    fn of(scene: &Scene) -> Geometry {
+    fn of(scene: &Scene, width: u32, height: u32) -> Geometry {
         let mut g = Geometry::default();
-        for item in &scene.items {
+        for item in scene.items.iter().chain(&scene.hud_items(width, height)) {
             g.push(item);
         }
         g
@@ -156,6 +156,55 @@ fn clear_color(c: Color, srgb: bool) -> wgpu::Color {
     wgpu::Color { r: f(c.r), g: f(c.g), b: f(c.b), a: 1.0 }
 }
 
+/// The shader's entry points, in the order `shader_modules` returns them.
+const ENTRY_POINTS: [&str; 4] = ["capsule_vs", "capsule_fs", "fill_vs", "fill_fs"];
+
+/// A shader module for each of `ENTRY_POINTS`. Natively wgpu translates the
+/// WGSL itself: one module serves them all.
+#[cfg(not(target_arch = "wasm32"))]
+fn shader_modules(device: &wgpu::Device) -> [wgpu::ShaderModule; 4] {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("capsule.wgsl"),
+        source: wgpu::ShaderSource::Wgsl(SHADER.into()),
+    });
+    ENTRY_POINTS.map(|_| module.clone())
+}
+
+/// In the browser the shader is passed through, so the page ships no
+/// translator (naga's WGSL front end is a tenth of the wasm): WebGPU takes
+/// the WGSL as it is, WebGL2 the GLSL ES 3.00 that build.rs made of it, one
+/// module per entry point.
+#[cfg(target_arch = "wasm32")]
+fn shader_modules(device: &wgpu::Device) -> [wgpu::ShaderModule; 4] {
+    use std::borrow::Cow;
+    const GLSL: [&str; 4] = [
+        include_str!(concat!(env!("OUT_DIR"), "/capsule_vs.glsl")),
+        include_str!(concat!(env!("OUT_DIR"), "/capsule_fs.glsl")),
+        include_str!(concat!(env!("OUT_DIR"), "/fill_vs.glsl")),
+        include_str!(concat!(env!("OUT_DIR"), "/fill_fs.glsl")),
+    ];
+    // SAFETY: naga validated the WGSL when build.rs translated it (and the
+    // native tests validate it again); passthrough skips only wgpu's copy.
+    let create = |desc| unsafe { device.create_shader_module_passthrough(desc) };
+    if device.adapter_info().backend != wgpu::Backend::Gl {
+        let module = create(wgpu::ShaderModuleDescriptorPassthrough {
+            label: Some("capsule.wgsl"),
+            wgsl: Some(SHADER.into()),
+            ..Default::default()
+        });
+        return ENTRY_POINTS.map(|_| module.clone());
+    }
+    std::array::from_fn(|i| {
+        let entry = wgpu::PassthroughShaderEntryPoint { name: ENTRY_POINTS[i].into(), workgroup_size: (0, 0, 0) };
+        create(wgpu::ShaderModuleDescriptorPassthrough {
+            label: Some(ENTRY_POINTS[i]),
+            entry_points: Cow::Owned(vec![entry]),
+            glsl: Some(GLSL[i].into()),
+            ..Default::default()
+        })
+    })
+}
+
 /// Pipelines for one target format, and buffers that grow as scenes need.
 pub struct Gpu {
     pub device: wgpu::Device,
@@ -171,10 +220,7 @@ pub struct Gpu {
 
 impl Gpu {
     pub fn new(device: wgpu::Device, queue: wgpu::Queue, format: wgpu::TextureFormat) -> Gpu {
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("capsule.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
-        });
+        let [capsule_vs, capsule_fs, fill_vs, fill_fs] = shader_modules(&device);
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: None,
             entries: &[wgpu::BindGroupLayoutEntry {
@@ -205,12 +251,12 @@ impl Gpu {
             immediate_size: 0,
         });
         let blend = wgpu::BlendState { color: wgpu::BlendState::ALPHA_BLENDING.color, alpha: wgpu::BlendComponent::OVER };
-        let pipeline = |vs: &str, fs: &str, buffer: wgpu::VertexBufferLayout, topology| {
+        let pipeline = |(vs, vs_module): (&str, wgpu::ShaderModule), (fs, fs_module): (&str, wgpu::ShaderModule), buffer: wgpu::VertexBufferLayout, topology| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(vs),
                 layout: Some(&pipeline_layout),
                 vertex: wgpu::VertexState {
-                    module: &module,
+                    module: &vs_module,
                     entry_point: Some(vs),
                     compilation_options: Default::default(),
                     buffers: &[Some(buffer)],
@@ -219,7 +265,7 @@ impl Gpu {
                 depth_stencil: None,
                 multisample: wgpu::MultisampleState::default(),
                 fragment: Some(wgpu::FragmentState {
-                    module: &module,
+                    module: &fs_module,
                     entry_point: Some(fs),
                     compilation_options: Default::default(),
                     targets: &[Some(wgpu::ColorTargetState { format, blend: Some(blend), write_mask: wgpu::ColorWrites::ALL })],
@@ -229,8 +275,8 @@ impl Gpu {
             })
         };
         let capsules = pipeline(
-            "capsule_vs",
-            "capsule_fs",
+            ("capsule_vs", capsule_vs),
+            ("capsule_fs", capsule_fs),
             wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<Instance>() as u64,
                 step_mode: wgpu::VertexStepMode::Instance,
@@ -239,8 +285,8 @@ impl Gpu {
             wgpu::PrimitiveTopology::TriangleStrip,
         );
         let fills = pipeline(
-            "fill_vs",
-            "fill_fs",
+            ("fill_vs", fill_vs),
+            ("fill_fs", fill_fs),
             wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<Vertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
@@ -253,7 +299,7 @@ impl Gpu {
 
     /// Draws `scene` into `target` (`width` × `height` pixels), cleared first.
     pub fn draw(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) {
-        let geometry = Geometry::of(scene);
+        let geometry = Geometry::of(scene, width, height);
         let scale = height as f32 / (2.0 * scene.camera.half_height);
         let uniform = ViewUniform {
             center: scene.camera.center.into(),
@@ -389,7 +435,7 @@ mod tests {
         for _ in 0..30 {
             arena.step();
         }
-        let scene = Scene::of(&arena).with_debug(&arena);
+        let scene = Scene::of(&arena).with_debug(&arena).with_health_bars([1.0, 0.4]);
         gpu.draw(&scene, &texture.create_view(&Default::default()), w, h);
 
         let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {

@@ -13,14 +13,15 @@ const SHEET_BACKGROUND: Color = Color::hex(0x303030);
 
 /// World metres to pixels: the camera's height fills the output's height,
 /// pixels are square, and y flips to point down.
-struct View {
+pub(crate) struct View {
     center: Vec2,
-    scale: f32,
+    /// Pixels per metre.
+    pub scale: f32,
     half_size: Vec2,
 }
 
 impl View {
-    fn new(camera: &Camera, width: u32, height: u32) -> View {
+    pub fn new(camera: &Camera, width: u32, height: u32) -> View {
         View {
             center: camera.center,
             scale: height as f32 / (2.0 * camera.half_height),
@@ -28,7 +29,7 @@ impl View {
         }
     }
 
-    fn pixel(&self, p: Vec2) -> Vec2 {
+    pub fn pixel(&self, p: Vec2) -> Vec2 {
         let d = (p - self.center) * self.scale;
         Vec2::new(self.half_size.x + d.x, self.half_size.y - d.y)
     }
@@ -43,7 +44,7 @@ pub fn rasterize(scene: &Scene, width: u32, height: u32) -> Pixmap {
     let mut pixmap = Pixmap::new(width, height).expect("rasterize: size must be non-zero and not huge");
     pixmap.fill(sk_color(scene.background));
     let view = View::new(&scene.camera, width, height);
-    for item in &scene.items {
+    for item in scene.items.iter().chain(&scene.hud_items(width, height)) {
         draw(&mut pixmap, &view, item);
     }
     pixmap
@@ -206,6 +207,7 @@ mod tests {
                 fill: red,
                 outline: Some(Color::hex(0x000000)),
             }],
+            hud: Vec::new(),
         };
         // 50 px per metre: the centre (1.6, 2.5) is 0.6 m right and 0.5 m up.
         let pixmap = rasterize(&scene, 200, 100);

@@ -3,7 +3,7 @@
 
 use crate::arena::Arena;
 use crate::character::{facing_to_world, forward_kinematics, link, Fighter, Leg, LINK_COUNT, LINK_NAMES};
-use crate::math::{Transform, Vec2};
+use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{Shape, Terrain, World};
 
 /// Outlines lie outside each shape, this thick (m): about 2 px at the
@@ -52,6 +52,22 @@ const CAPTURE_RADIUS: f32 = 0.03;
 const STEP_TARGET: Color = Color::hex(0x2bd6ff);
 /// How close (m) a foot must be to the ground to count as support.
 const SUPPORT_TOLERANCE: f32 = 0.01;
+/// Joint limits: each joint's allowed range as a wedge of this radius (m)
+/// around it, and the child link's direction within it as a needle, red
+/// when within `AT_LIMIT` (radians) of an end.
+const LIMIT_RADIUS: f32 = 0.07;
+const LIMIT_RANGE: Color = Color { r: 255, g: 216, b: 74, a: 120 };
+const LIMIT_NEEDLE: Color = Color::hex(0x202020);
+const LIMIT_HIT: Color = Color::hex(0xe0201a);
+const AT_LIMIT: f32 = 0.035;
+/// Wedge arcs are drawn with a point every this many radians or fewer.
+const ARC_STEP: f32 = 0.15;
+/// The HUD's health bars, in fractions of the output (x of its width, y of
+/// its height from the top): player 1's on the left, player 2's mirrored on
+/// the right. The page places its labels in the same units (vw, vh).
+const BAR_X: (f32, f32) = (0.0125, 0.36);
+const BAR_Y: (f32, f32) = (0.05, 0.075);
+const BAR_BACK: Color = Color { r: 51, g: 65, b: 77, a: 85 };
 /// Fighter `i` wears `PALETTE[i % len]`.
 const PALETTE: [Color; 2] = [Color::hex(0xd6453d), Color::hex(0x3d7bd6)];
 /// Far-side limbs are this much darker, so the side view reads in depth.
@@ -110,12 +126,23 @@ pub struct Item {
     pub outline: Option<Color>,
 }
 
-/// A frame to draw: background, camera and items, back to front.
+/// A HUD rectangle, fixed to the output rather than the world: corners in
+/// fractions of the output's width (x) and height (y, down from the top).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HudRect {
+    pub min: Vec2,
+    pub max: Vec2,
+    pub fill: Color,
+}
+
+/// A frame to draw: background, camera and items, back to front, then the
+/// HUD over them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     pub background: Color,
     pub camera: Camera,
     pub items: Vec<Item>,
+    pub hud: Vec<HudRect>,
 }
 
 impl Scene {
@@ -132,7 +159,39 @@ impl Scene {
         for fighter in fighters {
             push_marker(&mut items, fighter.center_of_mass(world));
         }
-        Scene { background: SKY, camera, items }
+        Scene { background: SKY, camera, items, hud: Vec::new() }
+    }
+
+    /// Adds each fighter's health bar to the HUD, `health[i]` full from 0
+    /// to 1; player 2's drains towards the centre from the right.
+    pub fn with_health_bars(mut self, health: [f32; 2]) -> Scene {
+        for (i, h) in health.into_iter().enumerate() {
+            let (x0, x1) = if i == 0 { BAR_X } else { (1.0 - BAR_X.1, 1.0 - BAR_X.0) };
+            let full = (x1 - x0) * h.clamp(0.0, 1.0);
+            let (f0, f1) = if i == 0 { (x0, x0 + full) } else { (x1 - full, x1) };
+            for (a, b, fill) in [(x0, x1, BAR_BACK), (f0, f1, PALETTE[i])] {
+                self.hud.push(HudRect { min: Vec2::new(a, BAR_Y.0), max: Vec2::new(b, BAR_Y.1), fill });
+            }
+        }
+        self
+    }
+
+    /// The HUD as world-space polygons for a `width` × `height` output,
+    /// to draw after the items: both rasterisers draw it this way.
+    pub fn hud_items(&self, width: u32, height: u32) -> Vec<Item> {
+        let (w, h) = (width as f32, height as f32);
+        let scale = h / (2.0 * self.camera.half_height);
+        let world = |x: f32, y: f32| self.camera.center + Vec2::new((x - 0.5) * w, (0.5 - y) * h) / scale;
+        self.hud
+            .iter()
+            .map(|r| Item {
+                primitive: Primitive::Polygon {
+                    points: vec![world(r.min.x, r.min.y), world(r.max.x, r.min.y), world(r.max.x, r.max.y), world(r.min.x, r.max.y)],
+                },
+                fill: r.fill,
+                outline: None,
+            })
+            .collect()
     }
 
     /// Adds the debug overlay on top: each fighter's target pose drawn as a
@@ -188,6 +247,9 @@ impl Scene {
                 self.items.push(Item { primitive: primitive(&plan.links[link].shape, xf), fill: GHOST, outline: None });
             }
         }
+        for fighter in arena.fighters() {
+            push_joint_limits(&mut self.items, world, fighter);
+        }
         for (point, normal) in world.contact_points() {
             let line = Primitive::Line { a: point, b: point + NORMAL_LENGTH * normal, width: MARKER_WIDTH };
             self.items.push(Item { primitive: line, fill: CONTACT, outline: None });
@@ -230,7 +292,30 @@ impl Scene {
                 Item { primitive, ..item.clone() }
             })
             .collect();
-        Scene { background: self.background, camera, items }
+        Scene { background: self.background, camera, items, hud: self.hud.clone() }
+    }
+}
+
+/// Each joint's range of motion as a wedge around it, and a needle along
+/// the child link. The world joint holds the limits as built (mirrored for
+/// a fighter facing −x) relative to its reference angle.
+fn push_joint_limits(items: &mut Vec<Item>, world: &World, fighter: &Fighter) {
+    for &id in fighter.joints() {
+        let joint = world.joint(id);
+        let def = joint.def();
+        let Some((lo, hi)) = def.limits else { continue };
+        let (parent, child) = (world.body(def.body_a), world.body(def.body_b));
+        let base = parent.angle() + def.reference_angle;
+        let center = joint.anchor(world.bodies());
+        let at = |angle: f32| center + LIMIT_RADIUS * Rot::from_angle(angle).rotate(Vec2::X);
+        let steps = ((hi - lo) / ARC_STEP).ceil().max(1.0) as usize;
+        let mut points = vec![center];
+        points.extend((0..=steps).map(|k| at(base + lo + (hi - lo) * k as f32 / steps as f32)));
+        items.push(Item { primitive: Primitive::Polygon { points }, fill: LIMIT_RANGE, outline: None });
+        let q = joint.angle(world.bodies());
+        let needle = if q < lo + AT_LIMIT || q > hi - AT_LIMIT { LIMIT_HIT } else { LIMIT_NEEDLE };
+        let line = Primitive::Line { a: center, b: at(child.angle()), width: MARKER_WIDTH };
+        items.push(Item { primitive: line, fill: needle, outline: None });
     }
 }
 

@@ -1,11 +1,14 @@
 // The page in headless Chromium (Debian's /usr/bin/chromium through
 // playwright-core), once per renderer: WebGPU and WebGL2 on SwiftShader, and
-// the tiny-skia fallback forced by ?renderer=cpu. For each: the page loads
+// the Canvas 2D fallback forced by ?renderer=cpu. For each: the page loads
 // with no console error, reports the expected renderer, draws both fighters'
-// colours, P1's jab key changes P1's action, and about 100 ticks pass per
-// second. Screenshots go to out/screens/, figures (page weight, time to
-// first frame, per-frame costs) to out/browser/figures.json and stdout.
-// With --figures the per-frame costs are averaged over a longer run.
+// colours and their health bars, P1's jab key changes P1's action, about 100
+// ticks pass per second, the debug overlay and the kinematic toggle work.
+// Then, once (renderer-independent): losing focus or the tab pauses, stops
+// the ticks and lets go of held keys; touch buttons on a touch screen; a
+// gamepad; the CPU opponent moves. Screenshots and figures (page weight,
+// time to first frame, per-frame costs) go to out/browser/, figures also to
+// stdout. With --figures the per-frame costs are averaged over a longer run.
 // Prints "N passed, M failed"; exits 1 on any failure. Needs `make build`.
 import fs from 'node:fs';
 import net from 'node:net';
@@ -32,8 +35,10 @@ const MODES = [
   { name: 'cpu', query: '&renderer=cpu', flags: [] },
 ];
 const FIGHTER_COLORS = [[0xd6, 0x45, 0x3d], [0x3d, 0x7b, 0xd6]];
-// The debug overlay's contact points.
+// The debug overlay's contact points and joint-limit wedges (translucent
+// yellow over a fighter, about this colour).
 const CONTACT_COLOR = [0xff, 0x2b, 0xd6];
+const LIMIT_COLOR = [0xf0, 0xb0, 0x60];
 
 let passed = 0;
 let failed = 0;
@@ -71,9 +76,10 @@ async function serve() {
 
 // Counts screenshot pixels near each fighter's colour (lit or shaded), and
 // the share of the most common colour, in the page itself; the top 15 % (the
-// HUD, whose health bars wear the same colours) is left out.
-async function analyse(page, png, colors = FIGHTER_COLORS) {
-  return page.evaluate(async ({ b64, colors }) => {
+// HUD, whose health bars wear the same colours) is left out, or with `hud`
+// only the top 15 % is looked at.
+async function analyse(page, png, colors = FIGHTER_COLORS, hud = false) {
+  return page.evaluate(async ({ b64, colors, hud }) => {
     const img = new Image();
     img.src = `data:image/png;base64,${b64}`;
     await img.decode();
@@ -81,7 +87,7 @@ async function analyse(page, png, colors = FIGHTER_COLORS) {
     const ctx = c.getContext('2d');
     ctx.drawImage(img, 0, 0);
     const top = Math.round(img.height * 0.15);
-    const { data } = ctx.getImageData(0, top, img.width, img.height - top);
+    const { data } = hud ? ctx.getImageData(0, 0, img.width, top) : ctx.getImageData(0, top, img.width, img.height - top);
     const counts = colors.map(() => 0);
     const histogram = new Map();
     for (let i = 0; i < data.length; i += 4) {
@@ -95,26 +101,47 @@ async function analyse(page, png, colors = FIGHTER_COLORS) {
       });
     }
     return { counts, topShare: Math.max(...histogram.values()) / (data.length / 4) };
-  }, { b64: png.toString('base64'), colors });
+  }, { b64: png.toString('base64'), colors, hud });
 }
 
-async function runMode(mode, url, figures) {
+const shotPath = (name) => path.join(root, 'out/browser', `${name}.png`);
+const state = (page) => page.evaluate(() => window.knockabout.state());
+// Resolves true once `fn` (run in the page) returns true, false after `ms`.
+const becomes = (page, fn, arg, ms = 2_000) => page.waitForFunction(fn, arg, { timeout: ms }).then(() => true, () => false);
+
+// Collects console errors and uncaught exceptions.
+function watchErrors(page) {
+  const errors = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  page.on('pageerror', (e) => errors.push(String(e)));
+  return errors;
+}
+
+async function launch(mode) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'knockabout-chromium-'));
   const browser = await chromium.launch({
     executablePath: '/usr/bin/chromium',
     ignoreDefaultArgs: true,
     args: [...BASE_FLAGS, ...mode.flags, `--user-data-dir=${userDataDir}`, '--remote-debugging-pipe', '--no-startup-window'],
   });
+  return { browser, close: async () => { await browser.close(); fs.rmSync(userDataDir, { recursive: true, force: true }); } };
+}
+
+async function open(context, url) {
+  const page = await context.newPage();
+  const errors = watchErrors(page);
+  await page.goto(url);
+  await page.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null, null, { timeout: 30_000 });
+  return { page, errors };
+}
+
+async function runMode(mode, url, figures) {
+  const { browser, close } = await launch(mode);
   try {
     figures.chromium ||= browser.version();
-    const page = await browser.newPage({ viewport: { width: 960, height: 540 } });
-    const errors = [];
-    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    page.on('pageerror', (e) => errors.push(String(e)));
+    const context = await browser.newContext({ viewport: { width: 960, height: 540 } });
+    const { page, errors } = await open(context, `${url}?mode=training${mode.query}`);
     const tag = `[${mode.name}]`;
-
-    await page.goto(`${url}?mode=training${mode.query}`);
-    await page.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null, null, { timeout: 30_000 });
     const s0 = await page.evaluate(() => window.knockabout.state());
     check(`${tag} loads; renderer ${s0.renderer}`, s0.renderer === mode.name, `expected ${mode.name}`);
     check(`${tag} no failure banner`, await page.locator('#banner').isHidden());
@@ -141,22 +168,122 @@ async function runMode(mode, url, figures) {
       .then(() => true, () => false);
     check(`${tag} P1's jab key (F) changes P1's action`, before !== 'jab' && jabbed, `${before} → ${jabbed ? 'jab' : 'unchanged'}`);
     await page.waitForTimeout(300);
-    const shot = await page.screenshot({ path: path.join(root, 'out/screens', `${mode.name}.png`) });
+    const shot = await page.screenshot({ path: shotPath(mode.name) });
     await page.keyboard.up('KeyF');
 
     const { counts, topShare } = await analyse(page, shot);
     check(`${tag} canvas not blank`, topShare < 0.95, `most common colour covers ${(topShare * 100).toFixed(1)} %`);
     check(`${tag} both fighters' colours show`, counts.every((n) => n > 500), `pixels: ${counts.join(', ')}`);
+    // Two bars about 335 × 13 px at 960 × 540, drawn by the renderer.
+    const bars = (await analyse(page, shot, FIGHTER_COLORS, true)).counts;
+    check(`${tag} health bars drawn`, bars.every((n) => n > 3000), `pixels: ${bars.join(', ')}`);
 
     await page.keyboard.press('Backquote');
     await page.waitForTimeout(300);
-    const debugShot = await page.screenshot({ path: path.join(root, 'out/screens', `${mode.name}-debug.png`) });
-    const [contacts] = (await analyse(page, debugShot, [CONTACT_COLOR])).counts;
-    check(`${tag} debug overlay shows contact points`, contacts > 20, `${contacts} pixels`);
+    const debugShot = await page.screenshot({ path: shotPath(`${mode.name}-debug`) });
+    const [contacts, limits] = (await analyse(page, debugShot, [CONTACT_COLOR, LIMIT_COLOR])).counts;
+    const [, limitsBefore] = (await analyse(page, shot, [CONTACT_COLOR, LIMIT_COLOR])).counts;
+    check(`${tag} debug overlay shows contact points and joint limits`, contacts > 20 && limits > 200 && limitsBefore < 50,
+      `${contacts} contact, ${limits} joint-limit pixels (${limitsBefore} without the overlay)`);
+    await page.keyboard.press('Backquote');
+
+    await page.keyboard.press('KeyY');
+    const kinematic = await becomes(page, () => window.knockabout.state().kinematic);
+    await page.keyboard.down('KeyF');
+    const jabs = await becomes(page, () => window.knockabout.state().fighters[0].action === 'jab');
+    await page.waitForTimeout(300);
+    const kShot = await page.screenshot({ path: shotPath(`${mode.name}-kinematic`) });
+    await page.keyboard.up('KeyF');
+    const kCounts = (await analyse(page, kShot)).counts;
+    const on = await page.locator('#kinematic-button').evaluate((b) => b.classList.contains('on'));
+    check(`${tag} Y switches to kinematic control, which still jabs and draws`, kinematic && on && jabs && kCounts.every((n) => n > 500),
+      `kinematic ${kinematic}, button ${on}, jab ${jabs}, pixels ${kCounts.join(', ')}`);
+    await page.locator('#kinematic-button').click();
+    check(`${tag} the Kinematic button switches back to physics`, await becomes(page, () => !window.knockabout.state().kinematic));
     check(`${tag} no console error`, errors.length === 0, errors.join(' | '));
   } finally {
-    await browser.close();
-    fs.rmSync(userDataDir, { recursive: true, force: true });
+    await close();
+  }
+}
+
+// What does not depend on the renderer, on the CPU one (quickest to start).
+async function runInput(url) {
+  const { browser, close } = await launch(MODES[2]);
+  try {
+    const desk = await browser.newContext({ viewport: { width: 960, height: 540 } });
+    const { page, errors } = await open(desk, `${url}?mode=versus&renderer=cpu`);
+    const ticking = async () => {
+      const t0 = (await state(page)).tick;
+      await page.waitForTimeout(300);
+      return (await state(page)).tick - t0;
+    };
+    for (const [how, lose] of [
+      ['window blur', () => window.dispatchEvent(new Event('blur'))],
+      ['hidden tab', () => {
+        Object.defineProperty(document, 'hidden', { configurable: true, get: () => true });
+        document.dispatchEvent(new Event('visibilitychange'));
+      }],
+    ]) {
+      await page.keyboard.down('KeyD');
+      const walking = await becomes(page, () => window.knockabout.state().fighters[0].action === 'step_forward');
+      await page.evaluate(lose);
+      const paused = await becomes(page, () => window.knockabout.stats().screen === 'pause');
+      const stopped = (await ticking()) === 0;
+      await page.evaluate(() => delete document.hidden);
+      await page.locator('#resume').click();
+      // D was never let go, yet after the pause nothing is held.
+      const released = await becomes(page, () => window.knockabout.state().fighters[0].action === 'stand');
+      const resumed = (await ticking()) > 10;
+      await page.keyboard.up('KeyD');
+      check(`[input] ${how} pauses, stops the ticks and lets go of held keys`, walking && paused && stopped && released && resumed,
+        `walking ${walking}, paused ${paused}, stopped ${stopped}, released ${released}, resumed ${resumed}`);
+    }
+    await page.screenshot({ path: shotPath('input-versus') });
+
+    // A standard-mapping gamepad: A (0) jabs, the stick steps, Start (9) pauses.
+    await page.evaluate(() => {
+      const pad = { buttons: Array.from({ length: 17 }, () => ({ pressed: false })), axes: [0, 0, 0, 0] };
+      window.mockPad = pad;
+      navigator.getGamepads = () => [pad, null];
+    });
+    const press = (i, down) => page.evaluate(([i, down]) => { window.mockPad.buttons[i].pressed = down; }, [i, down]);
+    await press(0, true);
+    const padJab = await becomes(page, () => window.knockabout.state().fighters[0].action === 'jab');
+    await press(0, false);
+    await page.evaluate(() => { window.mockPad.axes[0] = 1; });
+    const padStep = await becomes(page, () => window.knockabout.state().fighters[0].action === 'step_forward');
+    await page.evaluate(() => { window.mockPad.axes[0] = 0; });
+    await press(9, true);
+    const padPause = await becomes(page, () => window.knockabout.stats().screen === 'pause');
+    await press(9, false);
+    check('[input] gamepad: A jabs, the stick steps, Start pauses', padJab && padStep && padPause,
+      `jab ${padJab}, step ${padStep}, pause ${padPause}`);
+
+    // vs CPU: player 2 moves on its own.
+    await page.evaluate(() => window.knockabout.start('cpu'));
+    const cpuMoves = await becomes(page, () => window.knockabout.state().fighters[1].action !== 'stand', null, 5_000);
+    await page.waitForTimeout(1_500);
+    await page.screenshot({ path: shotPath('input-cpu') });
+    check('[input] the CPU opponent moves by itself', cpuMoves);
+    check('[input] no console error', errors.length === 0, errors.join(' | '));
+
+    // A touch screen: the on-screen buttons show and play player 1.
+    const phone = await browser.newContext({ viewport: { width: 800, height: 450 }, hasTouch: true, isMobile: true });
+    const touch = await open(phone, `${url}?mode=training&renderer=cpu`);
+    const shown = await touch.page.locator('#touch').isVisible();
+    const jab = touch.page.locator('#touch [data-button=jab]');
+    await jab.dispatchEvent('pointerdown');
+    const touchJab = await becomes(touch.page, () => window.knockabout.state().fighters[0].action === 'jab');
+    await touch.page.screenshot({ path: shotPath('input-touch') });
+    await jab.dispatchEvent('pointerup');
+    check('[input] touch screen: the buttons show and Jab jabs', shown && touchJab, `shown ${shown}, jab ${touchJab}`);
+    await touch.page.waitForTimeout(500);
+    await touch.page.keyboard.press('KeyR');
+    const reset = await becomes(touch.page, () => window.knockabout.state().tick < 20);
+    check('[input] R resets training', reset);
+    check('[input] touch screen: no console error', touch.errors.length === 0, touch.errors.join(' | '));
+  } finally {
+    await close();
   }
 }
 
@@ -172,7 +299,6 @@ function pageWeight() {
 }
 
 async function main() {
-  fs.mkdirSync(path.join(root, 'out/screens'), { recursive: true });
   fs.mkdirSync(path.join(root, 'out/browser'), { recursive: true });
   const figures = { date: new Date().toISOString().slice(0, 10), chromium: '', pageWeight: pageWeight(), renderers: {} };
   const { server, url } = await serve();
@@ -184,6 +310,9 @@ async function main() {
         check(`[${mode.name}] ran`, false, e.message.split('\n')[0]);
       }
     }
+    if (!figuresOnly) {
+      await runInput(url).catch((e) => check('[input] ran', false, e.message.split('\n')[0]));
+    }
   } finally {
     server.kill();
   }
@@ -194,7 +323,7 @@ async function main() {
   for (const [name, r] of Object.entries(figures.renderers)) {
     console.log(`${name.padEnd(9)} ${`${r.firstFrameMs} ms`.padStart(11)} ${String(r.framesPerSecond).padStart(9)} ${String(r.simMsPerFrame).padStart(13)} ${String(r.drawMsPerFrame).padStart(14)}`);
   }
-  console.log(`screenshots: out/screens/{${MODES.map((m) => m.name).join(',')}}{,-debug}.png\n${passed} passed, ${failed} failed`);
+  console.log(`screenshots: out/browser/*.png\n${passed} passed, ${failed} failed`);
   process.exit(failed ? 1 : 0);
 }
 

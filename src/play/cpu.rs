@@ -1,0 +1,214 @@
+//! The vs-CPU opponent: a small policy that holds the same buttons a player
+//! would. It closes to striking range, jabs, uppercuts or kicks there, steps
+//! back now and then, and guards or ducks when the other fighter starts a
+//! strike (not always, and after a human-like delay). Its only inputs are
+//! the arena and a seeded random stream — no clock — so a match against it
+//! replays bit for bit.
+
+use crate::arena::Arena;
+use crate::character::Action;
+use crate::play::button;
+use crate::rng::Rng;
+
+/// Centre-of-mass gaps (m): beyond `STRIKE_RANGE` it walks in, inside
+/// `TOO_CLOSE` it backs off; a strike is answered inside `GUARD_RANGE`.
+const STRIKE_RANGE: f32 = 1.1;
+const TOO_CLOSE: f32 = 0.8;
+const GUARD_RANGE: f32 = 1.4;
+/// How long (ticks of 0.01 s) each choice is held: a strike button for the
+/// whole move, so it is not asked again.
+const STEP_TICKS: u64 = 25;
+const STRIKE_TICKS: u64 = 40;
+const GUARD_TICKS: u64 = 45;
+const WAIT_TICKS: u64 = 30;
+/// Ticks from seeing a strike start to answering it, and how often it does.
+const REACTION_TICKS: u64 = 12;
+const REACT_CHANCE: f32 = 0.7;
+/// Per choice in range: the chance to back off or to wait in guard instead
+/// of striking.
+const BACK_OFF_CHANCE: f32 = 0.15;
+const WAIT_CHANCE: f32 = 0.15;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cpu {
+    rng: Rng,
+    held: u32,
+    /// The tick the current choice ends on.
+    until: u64,
+    foe_was_striking: bool,
+    /// Whether the next choice answers the strike it saw start.
+    answer: bool,
+}
+
+fn striking(action: Action) -> bool {
+    matches!(action, Action::Jab | Action::Upper | Action::Kick)
+}
+
+impl Cpu {
+    pub fn new(seed: u64) -> Cpu {
+        Cpu { rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
+    }
+
+    /// The buttons fighter `me` holds on tick `now`.
+    pub fn buttons(&mut self, arena: &Arena, me: usize, now: u64) -> u32 {
+        let foe_striking = striking(arena.fighters()[1 - me].action());
+        if foe_striking && !self.foe_was_striking && self.rng.next_f32() < REACT_CHANCE {
+            self.answer = true;
+            self.until = now + REACTION_TICKS;
+        }
+        self.foe_was_striking = foe_striking;
+        if now >= self.until {
+            let (held, ticks) = self.choose(arena, me);
+            self.held = held;
+            self.until = now + ticks;
+        }
+        self.held
+    }
+
+    fn choose(&mut self, arena: &Arena, me: usize) -> (u32, u64) {
+        let (world, fighters) = (arena.world(), arena.fighters());
+        let (me, foe) = (&fighters[me], &fighters[1 - me]);
+        if me.fallen() {
+            return (0, WAIT_TICKS);
+        }
+        let (forward, back) = if me.facing() > 0.0 { (button::RIGHT, button::LEFT) } else { (button::LEFT, button::RIGHT) };
+        let gap = me.facing() * (foe.center_of_mass(world).x - me.center_of_mass(world).x);
+        let roll = self.rng.next_f32();
+        if std::mem::take(&mut self.answer) && striking(foe.action()) && gap < GUARD_RANGE {
+            let guard = if roll < 0.4 { button::DOWN | button::PROTECT } else { button::PROTECT };
+            return (guard, GUARD_TICKS);
+        }
+        if gap > STRIKE_RANGE {
+            return (forward, STEP_TICKS);
+        }
+        if gap < TOO_CLOSE {
+            // Up close: make room, or uppercut, the close-range strike.
+            return if roll < 0.5 { (back, STEP_TICKS) } else { (button::UPPER, STRIKE_TICKS) };
+        }
+        if roll < BACK_OFF_CHANCE {
+            return (back, STEP_TICKS);
+        }
+        if roll < BACK_OFF_CHANCE + WAIT_CHANCE {
+            return (0, WAIT_TICKS);
+        }
+        // Kicks are rare: the fighter often loses its balance after one.
+        let strike = match self.rng.next_f32() {
+            r if r < 0.55 => button::JAB,
+            r if r < 0.85 => button::UPPER,
+            _ => button::KICK,
+        };
+        (strike, STRIKE_TICKS)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::arena::Spawn;
+    use crate::character::{link_index, Proportions, LINK_COUNT};
+    use crate::physics::collide::collide_shapes;
+    use crate::play::{action_for, Mode, Play};
+    use crate::scenario::TerrainKind;
+
+    /// Whether fighter `a` is striking and the striking limb (a forearm for
+    /// punches, a shank or foot for kicks) touches any link of fighter `b`.
+    pub(super) fn hits(arena: &Arena, a: usize, b: usize) -> bool {
+        let world = arena.world();
+        let (fa, fb) = (&arena.fighters()[a], &arena.fighters()[b]);
+        let limbs: &[&str] = match fa.action() {
+            Action::Jab | Action::Upper => &["forearm_l", "forearm_r"],
+            Action::Kick => &["shank_l", "shank_r", "foot_l", "foot_r"],
+            _ => return false,
+        };
+        limbs.iter().any(|name| {
+            let striker = world.body(fa.body(link_index(name).unwrap()));
+            (0..LINK_COUNT).any(|l| {
+                let target = world.body(fb.body(l));
+                let m = collide_shapes(striker.shape(), striker.transform(), target.shape(), target.transform(), 0.01);
+                m.points().iter().any(|p| p.separation < 0.005)
+            })
+        })
+    }
+
+    /// Player 1 and the CPU, `gap` apart.
+    fn arena(gap: f32) -> Arena {
+        let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
+        Arena::new(TerrainKind::Flat.build(), &spawns, &Proportions::default())
+    }
+
+    /// One tick with the CPU playing fighter 1, as `Play` does it.
+    fn step(arena: &mut Arena, cpu: &mut Cpu, asked: &mut Action, now: u64) {
+        let action = action_for(cpu.buttons(arena, 1, now), arena.fighters()[1].facing());
+        if action != *asked {
+            arena.act(1, action);
+            *asked = action;
+        }
+        arena.step();
+    }
+
+    /// A round against an idle player 1, from the match's start until a
+    /// fighter falls (a fall ends a round) or 20 s pass: the separate times
+    /// a CPU strike touched player 1, the strikes thrown, the final hash.
+    fn round(seed: u64) -> (u32, u32, u64) {
+        let (mut arena, mut cpu, mut asked) = (arena(1.6), Cpu::new(seed), Action::Stand);
+        let (mut touches, mut touching, mut strikes, mut last) = (0, false, 0, Action::Stand);
+        for now in 0..2000 {
+            step(&mut arena, &mut cpu, &mut asked, now);
+            let hit = hits(&arena, 1, 0);
+            touches += (hit && !touching) as u32;
+            touching = hit;
+            let action = arena.fighters()[1].action();
+            strikes += (striking(action) && action != last) as u32;
+            last = action;
+            if arena.fighters().iter().any(|f| f.fallen()) {
+                break;
+            }
+        }
+        (touches, strikes, arena.hash())
+    }
+
+    #[test]
+    fn the_cpu_closes_in_and_lands_strikes_deterministically() {
+        let rounds: Vec<_> = (1..=8).map(round).collect();
+        let landed: u32 = rounds.iter().map(|r| r.0).sum();
+        assert!(rounds.iter().all(|r| r.1 > 0), "a round without a strike: {rounds:?}");
+        assert!(landed >= 10, "{landed} strikes landed in 8 rounds: {rounds:?}");
+        assert_eq!(round(3), rounds[2], "same seed, same round");
+        assert_ne!(rounds[2].2, rounds[3].2, "another seed, another round");
+    }
+
+    #[test]
+    fn a_cpu_versus_cpu_match_replays_bit_for_bit() {
+        let play = || {
+            let mut play = Play::new(Mode::Cpu);
+            let mut cpu = Cpu::new(7);
+            for now in 0..1000 {
+                let p1 = cpu.buttons(play.arena(), 0, now);
+                play.tick([p1, 0]);
+            }
+            play.arena().hash()
+        };
+        assert_eq!(play(), play());
+    }
+
+    /// The tick on which the CPU, standing in range, first guards against
+    /// a jab thrown on tick 0 (or against nothing, with `jab` false).
+    fn guards_after(seed: u64, jab: bool) -> Option<u64> {
+        let (mut arena, mut cpu, mut asked) = (arena(1.0), Cpu::new(seed), Action::Stand);
+        if jab {
+            arena.act(0, Action::Jab);
+        }
+        (0..40).find(|&now| {
+            step(&mut arena, &mut cpu, &mut asked, now);
+            matches!(arena.fighters()[1].action(), Action::Protect | Action::Duck)
+        })
+    }
+
+    #[test]
+    fn the_cpu_guards_against_most_strikes_after_a_delay() {
+        let answered: Vec<u64> = (1..=20).filter_map(|seed| guards_after(seed, true)).collect();
+        assert!((9..=19).contains(&answered.len()), "answered {} of 20 jabs: {answered:?}", answered.len());
+        assert!(answered.iter().all(|&t| t >= REACTION_TICKS), "too quick: {answered:?}");
+        assert!((1..=20).all(|seed| guards_after(seed, false).is_none()), "guards against nothing");
+    }
+}
