@@ -291,7 +291,7 @@ pub fn report() -> String {
     row(
         &format!("get up after {KNOCKDOWNS} seeded knockdowns"),
         format!("{all} (face down {front} of {fronts}, face up {back} of {backs})"),
-        "≥ 95 %, guard ≤ 4 s after rest",
+        "≥ 95 % up within 4 s",
         all as f32 >= 0.95 * KNOCKDOWNS as f32,
     );
     let miss = jab_miss();
