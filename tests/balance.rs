@@ -71,6 +71,15 @@ fn stands_on_a_15_degree_uphill_slope() {
 }
 
 #[test]
+fn stands_on_a_15_degree_downhill_slope_and_steps_on_it() {
+    let downhill = TerrainKind::Slope { degrees: -15.0 };
+    assert!(!eval::stand(downhill, 30.0, &[]).fell, "fell standing");
+    let s = eval::stand(downhill, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
+    assert!(!s.fell, "fell stepping");
+    assert!(s.steps_taken >= 4, "took {} steps", s.steps_taken);
+}
+
+#[test]
 fn held_poses_are_reached_within_a_third_of_a_second() {
     for action in [
         Action::Protect,

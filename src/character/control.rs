@@ -352,11 +352,16 @@ impl Controller {
                     s.hip.x + COM_GAIN * (center - s.com.x) - COM_DAMPING * s.com_velocity.x
                 };
                 // No lower than the pose asks, and low enough that every planted
-                // leg keeps a little bend (the downhill leg on a slope).
+                // leg keeps a little bend (the downhill leg on a slope) and a foot
+                // stepping down the slope can reach where it is to land.
                 let reach = KNEE_SLACK * (geo.thigh + geo.shank);
-                let y = stance.iter().fold(ground_y + height, |y, &l| {
-                    let dx = (x - spot(l).x).clamp(-reach, reach);
-                    y.min(spot(l).y + (reach * reach - dx * dx).sqrt())
+                let downhill = self.legs.iter().filter_map(|l| match *l {
+                    Leg::Swing { to, recovery: false, .. } if to.y < ground_y => Some(to),
+                    _ => None,
+                });
+                let y = stance.iter().map(|&l| spot(l)).chain(downhill).fold(ground_y + height, |y, foot| {
+                    let dx = (x - foot.x).clamp(-reach, reach);
+                    y.min(foot.y + (reach * reach - dx * dx).sqrt())
                 });
                 Vec2::new(x, y)
             }
