@@ -65,18 +65,14 @@ fn a_jump_leaves_the_ground_and_lands_standing() {
 }
 
 #[test]
-fn stands_on_a_15_degree_uphill_slope() {
-    let s = eval::stand(TerrainKind::Slope { degrees: 15.0 }, 30.0, &[]);
-    assert!(!s.fell);
-}
-
-#[test]
-fn stands_on_a_15_degree_downhill_slope_and_steps_on_it() {
-    let downhill = TerrainKind::Slope { degrees: -15.0 };
-    assert!(!eval::stand(downhill, 30.0, &[]).fell, "fell standing");
-    let s = eval::stand(downhill, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
-    assert!(!s.fell, "fell stepping");
-    assert!(s.steps_taken >= 4, "took {} steps", s.steps_taken);
+fn stands_and_steps_on_15_degree_slopes_up_and_down() {
+    for degrees in [15.0, -15.0] {
+        let slope = TerrainKind::Slope { degrees };
+        assert!(!eval::stand(slope, 30.0, &[]).fell, "{degrees}°: fell standing");
+        let s = eval::stand(slope, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
+        assert!(!s.fell, "{degrees}°: fell stepping");
+        assert!(s.steps_taken >= 4, "{degrees}°: took {} steps", s.steps_taken);
+    }
 }
 
 #[test]

@@ -359,7 +359,12 @@ impl Controller {
                     Leg::Swing { to, recovery: false, .. } if to.y < ground_y => Some(to),
                     _ => None,
                 });
-                let y = stance.iter().map(|&l| spot(l)).chain(downhill).fold(ground_y + height, |y, foot| {
+                // A step forward up the slope raises the body halfway to where it lands.
+                let base = self.legs.iter().fold(ground_y, |base, l| match *l {
+                    Leg::Swing { to, recovery: false, .. } if to.y > ground_y && to.x > x => base.max(0.5 * (ground_y + to.y)),
+                    _ => base,
+                });
+                let y = stance.iter().map(|&l| spot(l)).chain(downhill).fold(base + height, |y, foot| {
                     let dx = (x - foot.x).clamp(-reach, reach);
                     y.min(foot.y + (reach * reach - dx * dx).sqrt())
                 });
