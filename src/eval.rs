@@ -146,6 +146,20 @@ pub fn perform(action: Action) -> PoseOutcome {
     PoseOutcome { best_error_deg: best, standing_after: f.falls() == 0 }
 }
 
+/// How far (m, forward positive) a step action from guard carries the
+/// centre of mass in 4 s, whether it is still by then, and whether it fell.
+pub fn step_travel(action: Action) -> (f32, bool, bool) {
+    let mut start = 0.0;
+    let run = play(solo(TerrainKind::Flat, 5.0, vec![at(1.0, EventKind::Action(action))]), |w, f, t| {
+        if (t - 1.0).abs() < 0.005 {
+            start = f.center_of_mass(w).x;
+        }
+    });
+    let (w, f) = (run.arena.world(), &run.arena.fighters()[0]);
+    let travel = f.facing() * (f.center_of_mass(w).x - start);
+    (travel, f.center_of_mass_velocity(w).length() < 0.15, f.falls() > 0)
+}
+
 /// Did the body leave the ground during a jump, and land standing?
 pub fn jump() -> (bool, bool) {
     let mut airborne = false;
@@ -274,6 +288,15 @@ pub fn report() -> String {
         let ok = p.best_error_deg < 5.0 && p.standing_after;
         let value = format!("{:.1}°{}", p.best_error_deg, if p.standing_after { "" } else { ", fell" });
         row(&format!("pose {} within 0.3 s", action.name()), value, "< 5°, standing 2 s on", ok);
+    }
+    for (action, lo, hi, target) in [
+        (Action::StepForward, 0.1, 0.3, "+0.1 to +0.3 m, then still"),
+        (Action::StepBack, -0.3, -0.1, "-0.3 to -0.1 m, then still"),
+    ] {
+        let (travel, still, fell) = step_travel(action);
+        let state = if fell { ", fell" } else if still { "" } else { ", still moving" };
+        let ok = (lo..=hi).contains(&travel) && still && !fell;
+        row(&format!("{} travels one foot length", action.name()), format!("{travel:+.2} m in 4 s{state}"), target, ok);
     }
     let (airborne, landed) = jump();
     row("jump", format!("{}, {}", if airborne { "left the ground" } else { "stayed down" }, if landed { "landed standing" } else { "fell" }), "airborne, lands standing", airborne && landed);
