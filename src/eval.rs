@@ -305,15 +305,15 @@ pub fn report() -> String {
     let knockdowns: Vec<GetUpOutcome> = (1..=KNOCKDOWNS).map(knockdown).collect();
     let up = |lying: Option<Lying>| {
         let of = knockdowns.iter().filter(|k| lying.is_none() || k.lying == lying);
-        let n = of.clone().count();
-        (of.filter(|k| k.got_up()).count(), n)
+        let later = of.clone().filter(|k| k.up_after.is_some_and(|t| t > 4.0)).count();
+        (of.clone().filter(|k| k.got_up()).count(), of.count(), later)
     };
-    let (all, _) = up(None);
-    let (front, fronts) = up(Some(Lying::Front));
-    let (back, backs) = up(Some(Lying::Back));
+    let (all, _, _) = up(None);
+    let (front, fronts, front_later) = up(Some(Lying::Front));
+    let (back, backs, back_later) = up(Some(Lying::Back));
     row(
         &format!("get up after {KNOCKDOWNS} seeded knockdowns"),
-        format!("{all} (face down {front} of {fronts}, face up {back} of {backs})"),
+        format!("{all} (down {front}+{front_later} of {fronts}, up {back}+{back_later} of {backs})"),
         "≥ 95 % up within 4 s",
         all as f32 >= 0.95 * KNOCKDOWNS as f32,
     );

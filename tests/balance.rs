@@ -103,3 +103,15 @@ fn knocked_down_face_down_it_gets_up_into_guard() {
     let up = face_down.iter().filter(|k| k.got_up()).count();
     assert!(up * 10 >= face_down.len() * 9, "only {up} of {} got up within 4 s: {face_down:?}", face_down.len());
 }
+
+#[test]
+fn knocked_down_face_up_it_rolls_over_and_gets_up() {
+    let face_up: Vec<_> = (1..=eval::KNOCKDOWNS)
+        .map(eval::knockdown)
+        .filter(|k| k.lying == Some(knockabout::character::Lying::Back))
+        .collect();
+    assert!(face_up.len() >= 5, "too few of the seeded pushes leave it face up: {}", face_up.len());
+    // Not yet within the 4 s a face-down rise takes: within the 10 s watched.
+    let up = face_up.iter().filter(|k| k.up_after.is_some()).count();
+    assert!(up * 2 >= face_up.len(), "only {up} of {} got up at all: {face_up:?}", face_up.len());
+}

@@ -39,13 +39,13 @@ impl Lying {
     /// The key poses of the rise. Face up there is no way to the feet in a
     /// plane with these hips (flexion stops at 120°, so sitting up never
     /// brings the centre of mass over the feet): the body rolls back over
-    /// its shoulders instead and comes to rest face down, and the rise
-    /// starts again from there.
+    /// its shoulders instead, stretches out face down, and the face-down
+    /// rise starts from there.
     fn track(self) -> &'static [(f32, &'static [f32; 12])] {
         use poses::*;
         match self {
             Lying::Front => &[(0.35, &HANDS_AND_KNEES), (0.8, &KNEEL), (1.3, &LUNGE), (1.9, &SQUAT)],
-            Lying::Back => &[(0.25, &PRESS), (0.6, &PLOW), (0.9, &OVER)],
+            Lying::Back => &[(0.25, &PRESS), (0.6, &PLOW), (0.9, &OVER), (1.1, &OVER), (1.4, &FLAT)],
         }
     }
 }

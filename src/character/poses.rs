@@ -53,6 +53,8 @@ pub const PRESS: [f32; 12] = deg([0.0, -40.0, -50.0, 0.0, -50.0, 0.0, 30.0, -60.
 pub const PLOW: [f32; 12] = deg([0.0, -40.0, -60.0, 0.0, -60.0, 0.0, 120.0, -60.0, 0.0, 120.0, -60.0, 0.0]);
 /// Over: the knees come down beside the head, face down.
 pub const OVER: [f32; 12] = deg([0.0, -40.0, -60.0, 0.0, -60.0, 0.0, 120.0, -140.0, 0.0, 120.0, -140.0, 0.0]);
+/// Face down, stretched out, arms forward: where the face-down rise starts.
+pub const FLAT: [f32; 12] = deg([0.0, 20.0, 90.0, 90.0, 90.0, 90.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
 /// Low over both feet, ready to stand.
 pub const SQUAT: [f32; 12] = deg([0.0, 20.0, 110.0, 10.0, 110.0, 10.0, 110.0, -110.0, 40.0, 110.0, -110.0, 40.0]);
 
