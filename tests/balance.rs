@@ -113,5 +113,5 @@ fn knocked_down_face_up_it_rolls_over_and_gets_up() {
     assert!(face_up.len() >= 5, "too few of the seeded pushes leave it face up: {}", face_up.len());
     // Not yet within the 4 s a face-down rise takes: within the 10 s watched.
     let up = face_up.iter().filter(|k| k.up_after.is_some()).count();
-    assert!(up * 2 >= face_up.len(), "only {up} of {} got up at all: {face_up:?}", face_up.len());
+    assert!(up * 10 >= face_up.len() * 8, "only {up} of {} got up at all: {face_up:?}", face_up.len());
 }

@@ -39,13 +39,23 @@ impl Lying {
     /// The key poses of the rise. Face up there is no way to the feet in a
     /// plane with these hips (flexion stops at 120°, so sitting up never
     /// brings the centre of mass over the feet): the body rolls back over
-    /// its shoulders instead, stretches out face down, and the face-down
-    /// rise starts from there.
+    /// its shoulders instead, stretches out face down, and rises from there
+    /// as from the front (a little quicker: the roll has used time).
     fn track(self) -> &'static [(f32, &'static [f32; 12])] {
         use poses::*;
         match self {
             Lying::Front => &[(0.35, &HANDS_AND_KNEES), (0.8, &KNEEL), (1.3, &LUNGE), (1.9, &SQUAT)],
-            Lying::Back => &[(0.25, &PRESS), (0.6, &PLOW), (0.9, &OVER), (1.1, &OVER), (1.4, &FLAT)],
+            Lying::Back => &[
+                (0.25, &PRESS),
+                (0.6, &PLOW),
+                (0.9, &OVER),
+                (1.1, &OVER),
+                (1.4, &FLAT),
+                (1.7, &HANDS_AND_KNEES),
+                (2.1, &KNEEL),
+                (2.6, &LUNGE),
+                (3.2, &SQUAT),
+            ],
         }
     }
 }
