@@ -14,7 +14,7 @@ use crate::math::{Vec2, PI};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
 /// Seconds per tick.
-const DT: f32 = 0.01;
+pub(crate) const DT: f32 = 0.01;
 /// Transition time into a held pose.
 const EASE_IN: f32 = 0.15;
 /// Gain on the centre-of-mass error (1/1) and its velocity (s) when placing the hips.

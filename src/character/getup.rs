@@ -4,10 +4,12 @@
 //! feet, where the balance controller takes over. Nothing but its own joint
 //! torques and the ground lifts it (the seed's stated limitation, fixed).
 
-use crate::character::control::Senses;
+use crate::character::control::{Senses, DT};
 use crate::character::poses::{self, sample};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
+/// Bracing while falling: into `BRACE` over 0.15 s.
+const BRACING: &[(f32, &[f32; 12])] = &[(0.15, &poses::BRACE)];
 /// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
 const REST_SPEED: f32 = 0.25;
 const REST_TICKS: u32 = 30;
@@ -98,7 +100,7 @@ impl GetUp {
 
     /// One tick of getting up.
     pub fn update(&mut self, s: &Senses, support: (f32, f32), now: u64) -> Order {
-        let t = now.saturating_sub(self.start) as f32 * 0.01;
+        let t = self.elapsed(now);
         match self.phase {
             Phase::Falling { still } => {
                 let still = if s.com_velocity.length() < REST_SPEED { still + 1 } else { 0 };
@@ -107,7 +109,7 @@ impl GetUp {
                 } else {
                     self.phase = Phase::Falling { still };
                 }
-                Order::Hold(sample(&self.from, &[(0.15, &poses::BRACE)], t).0)
+                Order::Hold(sample(&self.from, BRACING, t).0)
             }
             Phase::Rising(lying) => {
                 let keys = lying.track();
@@ -122,7 +124,7 @@ impl GetUp {
                 }
                 let now_lying = Lying::of(s.torso_angle);
                 if done && now_lying != lying {
-                    // Rolled over (on purpose, face up): rise from the new side at once.
+                    // Ended on the other side (a roll that did not rise): rise from there at once.
                     self.restart(Phase::Rising(now_lying), now);
                 } else if done && t > keys[keys.len() - 1].0 + RETRY_AFTER {
                     self.restart(Phase::Falling { still: 0 }, now);
@@ -140,10 +142,14 @@ impl GetUp {
         }
     }
 
+    fn elapsed(&self, now: u64) -> f32 {
+        now.saturating_sub(self.start) as f32 * DT
+    }
+
     fn restart(&mut self, phase: Phase, now: u64) {
-        let t = now.saturating_sub(self.start) as f32 * 0.01;
+        let t = self.elapsed(now);
         self.from = match self.phase {
-            Phase::Falling { .. } => sample(&self.from, &[(0.15, &poses::BRACE)], t).0,
+            Phase::Falling { .. } => sample(&self.from, BRACING, t).0,
             Phase::Rising(lying) => sample(&self.from, lying.track(), t).0,
             Phase::Standing => self.from,
         };
