@@ -2,7 +2,7 @@
 //! with its target. `make test` asserts the same figures (tests/balance.rs).
 
 use crate::arena::Spawn;
-use crate::character::{key_pose, link, Action, Fighter, Lying};
+use crate::character::{key_pose, link, Action, Fighter, Lying, REST_SPEED, REST_TICKS};
 use crate::math::{Vec2, PI};
 use crate::physics::{Shape, World};
 use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
@@ -198,8 +198,6 @@ pub fn jab_miss() -> f32 {
 
 /// Knockdowns for the get-up figure: this many seeded pushes.
 pub const KNOCKDOWNS: u64 = 20;
-/// Coming to rest: the centre of mass slower than this (m/s) for 0.3 s.
-const REST_SPEED: f32 = 0.25;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GetUpOutcome {
@@ -230,7 +228,7 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
     let push = newtons * Vec2::new(direction * crate::math::cos(angle), crate::math::sin(angle));
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
-    let (mut fell, mut still, mut rested, mut up, mut lying) = (false, 0, None, None, None);
+    let (mut fell, mut still, mut rested, mut up, mut lying) = (false, 0u32, None, None, None);
     play(solo(TerrainKind::Flat, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
         fell |= f.fallen();
         if !fell || t <= end {
@@ -239,7 +237,7 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
         match rested {
             None => {
                 still = if f.center_of_mass_velocity(w).length() < REST_SPEED { still + 1 } else { 0 };
-                if still >= 30 {
+                if still >= REST_TICKS {
                     rested = Some(t);
                     lying = Some(Lying::of(f.torso_angle(w)));
                 }

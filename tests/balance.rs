@@ -1,7 +1,7 @@
 //! The controller's measured behaviour (the figures `knockabout eval`
 //! prints), each with a margin a broken controller would miss.
 
-use knockabout::character::Action;
+use knockabout::character::{Action, Lying};
 use knockabout::eval;
 use knockabout::scenario::TerrainKind;
 
@@ -92,13 +92,16 @@ fn held_poses_are_reached_within_a_third_of_a_second() {
     }
 }
 
+/// The seeded knockdowns that leave the fighter lying this way; at least five.
+fn knockdowns_lying(lying: Lying) -> Vec<eval::GetUpOutcome> {
+    let them: Vec<_> = (1..=eval::KNOCKDOWNS).map(eval::knockdown).filter(|k| k.lying == Some(lying)).collect();
+    assert!(them.len() >= 5, "too few of the seeded pushes leave it {lying:?}: {}", them.len());
+    them
+}
+
 #[test]
 fn knocked_down_face_down_it_gets_up_into_guard() {
-    let face_down: Vec<_> = (1..=eval::KNOCKDOWNS)
-        .map(eval::knockdown)
-        .filter(|k| k.lying == Some(knockabout::character::Lying::Front))
-        .collect();
-    assert!(face_down.len() >= 5, "too few of the seeded pushes leave it face down: {}", face_down.len());
+    let face_down = knockdowns_lying(Lying::Front);
     assert!(face_down.iter().all(|k| k.fell && k.rested_after.is_some()), "{face_down:?}");
     let up = face_down.iter().filter(|k| k.got_up()).count();
     assert!(up * 10 >= face_down.len() * 9, "only {up} of {} got up within 4 s: {face_down:?}", face_down.len());
@@ -106,11 +109,7 @@ fn knocked_down_face_down_it_gets_up_into_guard() {
 
 #[test]
 fn knocked_down_face_up_it_rolls_over_and_gets_up() {
-    let face_up: Vec<_> = (1..=eval::KNOCKDOWNS)
-        .map(eval::knockdown)
-        .filter(|k| k.lying == Some(knockabout::character::Lying::Back))
-        .collect();
-    assert!(face_up.len() >= 5, "too few of the seeded pushes leave it face up: {}", face_up.len());
+    let face_up = knockdowns_lying(Lying::Back);
     // Not yet within the 4 s a face-down rise takes: within the 10 s watched.
     let up = face_up.iter().filter(|k| k.up_after.is_some()).count();
     assert!(up * 10 >= face_up.len() * 8, "only {up} of {} got up at all: {face_up:?}", face_up.len());

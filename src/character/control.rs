@@ -318,9 +318,14 @@ impl Controller {
 
     /// Where the hips should go: over the support, at the pose's height.
     fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose, now: u64) -> Vec2 {
-        let planted: Vec<usize> = [FRONT, REAR].into_iter().filter(|&l| self.legs[l] == Leg::Planted).collect();
         let sole = |l: usize| self.planted_at[l].x + geo.sole_offset();
-        match planted.as_slice() {
+        let stance: &[usize] = match self.legs.map(|l| l == Leg::Planted) {
+            [true, true] => &[FRONT, REAR],
+            [true, false] => &[FRONT],
+            [false, true] => &[REAR],
+            [false, false] => &[],
+        };
+        match stance {
             [] => s.hip,
             stance => {
                 let spot = |l: usize| ground_ankle(ground, geo, self.planted_at[l].x);

@@ -11,8 +11,8 @@ use crate::snapshot::{Reader, SnapshotError, Writer};
 /// Bracing while falling: into `BRACE` over 0.15 s.
 const BRACING: &[(f32, &[f32; 12])] = &[(0.15, &poses::BRACE)];
 /// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
-const REST_SPEED: f32 = 0.25;
-const REST_TICKS: u32 = 30;
+pub const REST_SPEED: f32 = 0.25;
+pub const REST_TICKS: u32 = 30;
 /// A rise that has not handed over this long after its last key starts again.
 const RETRY_AFTER: f32 = 1.0;
 /// Crouched on its feet at least this long (s) before the guard returns.
