@@ -155,10 +155,7 @@ impl Play {
         }
         for (i, &b) in buttons.iter().enumerate() {
             let action = action_for(b, self.arena.fighters()[i].facing());
-            if action != self.asked[i] {
-                self.arena.act(i, action);
-                self.asked[i] = action;
-            }
+            ask(&mut self.arena, i, action, &mut self.asked[i]);
             let pressed = b & !self.last_buttons[i];
             if self.mode == Mode::Training && pressed & button::PUSH != 0 {
                 self.shove(i);
@@ -194,6 +191,17 @@ impl Play {
         let away = fighters[other].center_of_mass(world).x - fighters[i].center_of_mass(world).x;
         let dir = if away < 0.0 { -1.0 } else { 1.0 };
         self.arena.push(other, link::TORSO, Vec2::new(dir * PUSH_IMPULSE, 0.0));
+    }
+}
+
+/// Passes what fighter `i`'s buttons ask for on to it when it changes
+/// (`asked` is what they asked last). A step action moves one foot length,
+/// so a held step button asks for another once it is done: holding walks.
+fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
+    let walking = matches!(action, Action::StepForward | Action::StepBack) && arena.fighters()[i].controller().steps_done();
+    if action != *asked || walking {
+        arena.act(i, action);
+        *asked = action;
     }
 }
 
@@ -288,6 +296,20 @@ mod tests {
             play.tick([0, 0]);
         }
         assert!(play.arena().fighters().iter().all(|f| !f.fallen()), "back under physics, both stand");
+    }
+
+    #[test]
+    fn a_held_step_button_walks_on() {
+        // A step action is one foot length and stops: held, it is asked again.
+        let mut play = Play::new(Mode::Versus);
+        let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;
+        let start = x(&play);
+        for _ in 0..500 {
+            play.tick([button::RIGHT, 0]);
+        }
+        let (f, walked) = (&play.arena().fighters()[0], x(&play) - start);
+        assert!(f.steps_taken() >= 6 && walked > 0.45, "{} steps, {walked} m in 5 s", f.steps_taken());
+        assert!(!f.fallen());
     }
 
     #[test]

@@ -76,6 +76,16 @@ fn stands_and_steps_on_15_degree_slopes_up_and_down() {
 }
 
 #[test]
+fn a_step_action_moves_about_one_foot_length_and_stops() {
+    // A foot is 0.175 m long; walking on covers metres in the 4 s watched.
+    for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {
+        let (travel, still, fell) = eval::step_travel(action);
+        assert!(!fell && still, "{}: fell {fell}, still {still}", action.name());
+        assert!((lo..=hi).contains(&travel), "{}: moved {travel} m", action.name());
+    }
+}
+
+#[test]
 fn held_poses_are_reached_within_a_third_of_a_second() {
     for action in [
         Action::Protect,

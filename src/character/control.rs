@@ -34,6 +34,17 @@ const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
 const RECOVERY_STEP_TIME: f32 = 0.25;
 const DELIBERATE_STEP_TIME: f32 = 0.3;
+/// Before a deliberate step the hips carry the weight onto the other foot
+/// over this long (s); the foot lifts once the capture point is over that
+/// foot, or after `UNLOAD_MAX` (s) in any case.
+const UNLOAD_TIME: f32 = 0.2;
+const UNLOAD_MAX: f32 = 0.6;
+/// The swing of a foot so unloaded, s: unhurried, or the swinging hip's
+/// push pitches the torso instead of moving the leg; slower still backward,
+/// where the leg reaches from hips still over the other foot with its
+/// ankle at the limit, so that the body has time to come back over it.
+const UNLOADED_STEP_TIME: f32 = 0.4;
+const UNLOADED_STEP_BACK_TIME: f32 = 0.5;
 /// Planted legs stretch to at most this fraction of their length.
 const KNEE_SLACK: f32 = 0.998;
 /// The kick's lead foot leaves the ground this long (s) after the action,
@@ -103,6 +114,10 @@ impl Geometry {
 pub enum Leg {
     /// On the ground where it was put; the hips move over it.
     Planted,
+    /// Planted, with a deliberate step to `to` to come: the weight goes onto
+    /// the other foot first, since a foot still bearing it barely lifts and
+    /// the body falls onto it.
+    Unloading { to: Vec2, since: u64 },
     /// Travelling along a Bezier from one ankle position to another; a
     /// recovery step is one taken to catch a fall.
     Swing { from: Vec2, to: Vec2, start: u64, steps: u64, recovery: bool },
@@ -128,6 +143,9 @@ pub struct Controller {
     pub max_foot_slip: f32,
     /// The foot that landed last; the other follows it back to the guard.
     last_landed: usize,
+    /// The last step taken was a deliberate one: the other foot follows it,
+    /// wherever the weight is.
+    following: bool,
     /// Idle noise on the upper body, when on.
     idle: Option<IdleNoise>,
     airborne: bool,
@@ -151,6 +169,7 @@ impl Controller {
             planted_at: ankles,
             max_foot_slip: 0.0,
             last_landed: FRONT,
+            following: false,
             idle,
             airborne: false,
             get_up: None,
@@ -165,6 +184,12 @@ impl Controller {
     /// What each leg is doing (the debug overlay draws step targets from it).
     pub fn legs(&self) -> &[Leg; 2] {
         &self.legs
+    }
+
+    /// A step action's steps, and any other step, are over: both feet are
+    /// planted and none is due (a held step button then asks for another).
+    pub fn steps_done(&self) -> bool {
+        self.pending.is_none() && !self.following && self.legs == [Leg::Planted; 2]
     }
 
     /// Starts an action; ignored while down (getting up comes first).
@@ -255,14 +280,14 @@ impl Controller {
             let ankle = match self.legs[leg] {
                 // Where it was put down, on the ground: an unloaded foot is held
                 // there rather than left to float.
-                Leg::Planted => Some(ground_ankle(ground, geo, self.planted_at[leg].x)),
+                Leg::Planted | Leg::Unloading { .. } => Some(ground_ankle(ground, geo, self.planted_at[leg].x)),
                 Leg::Swing { from, to, start, steps, .. } => {
                     let t = (now.saturating_sub(start)) as f32 / steps as f32;
                     Some(swing_path(from, to, STEP_LIFT, t))
                 }
                 Leg::Posed => None,
             };
-            let loaded = self.legs[leg] == Leg::Planted && s.grounded[leg];
+            let loaded = on_ground(self.legs[leg]) && s.grounded[leg];
             support[leg] = loaded;
             if let Some(ankle) = ankle {
                 // A loaded leg reaches from where the hips should be, and measures
@@ -319,7 +344,7 @@ impl Controller {
     /// Where the hips should go: over the support, at the pose's height.
     fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose, now: u64) -> Vec2 {
         let sole = |l: usize| self.planted_at[l].x + geo.sole_offset();
-        let stance: &[usize] = match self.legs.map(|l| l == Leg::Planted) {
+        let stance: &[usize] = match self.legs.map(on_ground) {
             [true, true] => &[FRONT, REAR],
             [true, false] => &[FRONT],
             [false, true] => &[REAR],
@@ -344,6 +369,10 @@ impl Controller {
                 }
                 let mut recovering = false;
                 for leg in [FRONT, REAR] {
+                    if let Leg::Unloading { since, .. } = self.legs[leg] {
+                        let k = crate::character::ik::ease(now.saturating_sub(since) as f32 * DT / UNLOAD_TIME);
+                        center += k * (sole(1 - leg) - center);
+                    }
                     if let Leg::Swing { to, recovery, .. } = self.legs[leg] {
                         // A deliberate step carries the body to midway between
                         // the feet; a recovery step lets it fall into the step.
@@ -390,6 +419,18 @@ impl Controller {
                 }
             }
         }
+        for leg in [FRONT, REAR] {
+            if let Leg::Unloading { to, since } = self.legs[leg] {
+                // Lift once the body could come to rest over the other foot.
+                let stance = s.ankles[1 - leg].x;
+                let over = (stance - geo.heel..=stance + geo.toe).contains(&capture_point(s, geo));
+                if over || now >= since + (UNLOAD_MAX / DT) as u64 {
+                    let time = if to.x < s.ankles[leg].x { UNLOADED_STEP_BACK_TIME } else { UNLOADED_STEP_TIME };
+                    let steps = (time / DT) as u64;
+                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
+                }
+            }
+        }
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
         let kicking = self.action == Action::Kick && (KICK_LIFT..0.52).contains(&t);
@@ -408,7 +449,7 @@ impl Controller {
         for leg in [FRONT, REAR] {
             let posed = (kicking && leg == FRONT) || (jumping && self.airborne);
             match (self.legs[leg], posed) {
-                (Leg::Planted, true) => self.legs[leg] = Leg::Posed,
+                (l, true) if on_ground(l) => self.legs[leg] = Leg::Posed,
                 (Leg::Posed, false) => {
                     // Back down where it left.
                     let to = ground_ankle(ground, geo, self.planted_at[leg].x);
@@ -418,23 +459,23 @@ impl Controller {
             }
         }
         for leg in [FRONT, REAR] {
-            if self.legs[leg] == Leg::Planted {
+            if on_ground(self.legs[leg]) {
                 self.max_foot_slip = self.max_foot_slip.max((s.ankles[leg].x - self.planted_at[leg].x).abs());
             }
         }
-        if self.legs.iter().all(|l| *l == Leg::Planted) {
+        if self.legs.iter().all(|&l| on_ground(l)) {
             self.plan_step(s, ground, geo, now);
         }
     }
 
     /// Chooses the next step, if any: a recovery step when the capture point
-    /// has left the support region, a deliberate one for a step action, or a
-    /// follow-up that restores the guard's spread.
+    /// has left the support region (it overrides a deliberate step still
+    /// unloading), a deliberate one for a step action, or a follow-up that
+    /// restores the guard's spread.
     fn plan_step(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
         let ahead = if s.ankles[FRONT].x >= s.ankles[REAR].x { FRONT } else { REAR };
         let behind = 1 - ahead;
-        let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
-        let capture = s.com.x + s.com_velocity.x * (h / 9.81).sqrt();
+        let capture = capture_point(s, geo);
         let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
         let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
         // A recovery step lands past the capture point, within the leg's reach.
@@ -442,34 +483,49 @@ impl Controller {
         // Where to land: the capture point as it will be when the foot comes
         // down, the body having travelled on meanwhile, plus a margin.
         let landing = capture + s.com_velocity.x * RECOVERY_STEP_TIME;
+        // (foot, where, how long its swing takes: none when it waits for the
+        // weight to leave it first)
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
-            Some((behind, reach(landing + STEP_OVERSHOOT), RECOVERY_STEP_TIME))
+            self.following = false;
+            Some((behind, reach(landing + STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
         } else if capture < lo {
-            Some((ahead, reach(landing - STEP_OVERSHOOT), RECOVERY_STEP_TIME))
-        } else if !(s.grounded[FRONT] && s.grounded[REAR]) {
-            // Deliberate steps start from both feet down.
+            self.following = false;
+            Some((ahead, reach(landing - STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
+        } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
+            // Deliberate steps start from both feet down, one at a time.
             None
         } else if let Some((leg, by)) = self.pending.take() {
-            Some((leg, s.ankles[leg].x + by, DELIBERATE_STEP_TIME))
+            self.following = true;
+            Some((leg, s.ankles[leg].x + by, None))
         } else {
             // Back to the guard's spread: the foot that did not just land
             // steps to its place relative to the one that did, unless it is
             // the one carrying the body (the other is then the one to move).
+            // After a deliberate step it is always the other foot, the weight
+            // first moved off it: choosing by the weight would often undo the
+            // step, which leaves the body behind it.
             let from_com = |l: usize| (s.ankles[l].x + geo.sole_offset() - s.com.x).abs();
             let mut stay = self.last_landed;
-            if from_com(1 - stay) + LOADED_MARGIN < from_com(stay) {
+            let following = std::mem::take(&mut self.following);
+            if !following && from_com(1 - stay) + LOADED_MARGIN < from_com(stay) {
                 stay = 1 - stay;
             }
             let other = 1 - stay;
             let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
             let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
-            ((s.ankles[other].x - place).abs() > GUARD_TOLERANCE).then_some((other, place, DELIBERATE_STEP_TIME))
+            ((s.ankles[other].x - place).abs() > GUARD_TOLERANCE).then_some((other, place, (!following).then_some(DELIBERATE_STEP_TIME)))
         };
         if let Some((leg, x, time)) = step {
             let to = ground_ankle(ground, geo, x);
-            let recovery = time == RECOVERY_STEP_TIME;
-            self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery };
+            self.legs = [Leg::Planted; 2];
+            self.legs[leg] = match time {
+                None => Leg::Unloading { to, since: now },
+                Some(time) => {
+                    let recovery = time == RECOVERY_STEP_TIME;
+                    Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery }
+                }
+            };
         }
     }
 
@@ -483,6 +539,11 @@ impl Controller {
             match *leg {
                 Leg::Planted => w.u8(0),
                 Leg::Posed => w.u8(1),
+                Leg::Unloading { to, since } => {
+                    w.u8(3);
+                    w.vec2(to);
+                    w.u64(since);
+                }
                 Leg::Swing { from, to, start, steps, recovery } => {
                     w.u8(2);
                     w.vec2(from);
@@ -502,6 +563,7 @@ impl Controller {
         w.vec2(self.planted_at[1]);
         w.f32(self.max_foot_slip);
         w.u8(self.last_landed as u8);
+        w.bool(self.following);
         w.bool(self.airborne);
         w.bool(self.get_up.is_some());
         if let Some(g) = &self.get_up {
@@ -531,6 +593,7 @@ impl Controller {
                     steps: r.u64()?.max(1),
                     recovery: r.bool()?,
                 },
+                3 => Leg::Unloading { to: r.vec2()?, since: r.u64()? },
                 k => return Err(SnapshotError(format!("unknown leg state {k}"))),
             };
         }
@@ -548,11 +611,24 @@ impl Controller {
             planted_at: [r.vec2()?, r.vec2()?],
             max_foot_slip: r.f32()?,
             last_landed: (r.u8()? as usize).min(1),
+            following: r.bool()?,
             idle: self.idle,
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
         })
     }
+}
+
+/// On the ground where it was put, and bearing weight if it touches.
+fn on_ground(leg: Leg) -> bool {
+    matches!(leg, Leg::Planted | Leg::Unloading { .. })
+}
+
+/// Where the body would come to rest over a single point of support: the
+/// centre of mass, ahead by its velocity times the pendulum's time constant.
+fn capture_point(s: &Senses, geo: &Geometry) -> f32 {
+    let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
+    s.com.x + s.com_velocity.x * (h / 9.81).sqrt()
 }
 
 /// The pose an action is about: a strike's peak, a hold's pose.

@@ -107,7 +107,7 @@ mod tests {
     use crate::arena::Spawn;
     use crate::character::{link_index, Proportions, LINK_COUNT};
     use crate::physics::collide::collide_shapes;
-    use crate::play::{action_for, Mode, Play};
+    use crate::play::{action_for, ask, Mode, Play};
     use crate::scenario::TerrainKind;
 
     /// Whether fighter `a` is striking and the striking limb (a forearm for
@@ -139,10 +139,7 @@ mod tests {
     /// One tick with the CPU playing fighter 1, as `Play` does it.
     fn step(arena: &mut Arena, cpu: &mut Cpu, asked: &mut Action, now: u64) {
         let action = action_for(cpu.buttons(arena, 1, now), arena.fighters()[1].facing());
-        if action != *asked {
-            arena.act(1, action);
-            *asked = action;
-        }
+        ask(arena, 1, action, asked);
         arena.step();
     }
 
