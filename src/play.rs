@@ -196,9 +196,12 @@ impl Play {
 
 /// Passes what fighter `i`'s buttons ask for on to it when it changes
 /// (`asked` is what they asked last). A step action moves one foot length,
-/// so a held step button asks for another once it is done: holding walks.
+/// so a held forward button asks for another once it is done: holding walks.
+/// Not yet backward: back steps in a row drift the body forward until it
+/// stumbles on (0.55 m forward after 5 s of holding back), so holding back
+/// steps back once.
 fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
-    let walking = matches!(action, Action::StepForward | Action::StepBack) && arena.fighters()[i].controller().steps_done();
+    let walking = action == Action::StepForward && arena.fighters()[i].controller().steps_done();
     if action != *asked || walking {
         arena.act(i, action);
         *asked = action;
