@@ -201,8 +201,12 @@ impl Play {
 /// stumbles on (0.55 m forward after 5 s of holding back), so holding back
 /// steps back once.
 fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
-    let walking = action == Action::StepForward && arena.fighters()[i].controller().steps_done();
-    if action != *asked || walking {
+    let done = arena.fighters()[i].controller().steps_done();
+    let walking = action == Action::StepForward && done;
+    // Letting go of a step button finishes the step: standing up out of the
+    // step's pose halfway through it makes the body walk on.
+    let stepping = matches!(*asked, Action::StepForward | Action::StepBack) && !done;
+    if (action != *asked && !(action == Action::Stand && stepping)) || walking {
         arena.act(i, action);
         *asked = action;
     }
@@ -313,6 +317,25 @@ mod tests {
         let (f, walked) = (&play.arena().fighters()[0], x(&play) - start);
         assert!(f.steps_taken() >= 6 && walked > 0.45, "{} steps, {walked} m in 5 s", f.steps_taken());
         assert!(!f.fallen());
+    }
+
+    #[test]
+    fn a_tapped_step_button_takes_one_whole_step() {
+        // Let go halfway through, the step is still finished, and only one.
+        for (key, lo, hi) in [(button::RIGHT, 0.1, 0.3), (button::LEFT, -0.3, -0.1)] {
+            for hold in [5, 30, 60] {
+                let mut play = Play::new(Mode::Versus);
+                let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;
+                let start = x(&play);
+                for t in 0..400 {
+                    play.tick([if t < hold { key } else { 0 }, 0]);
+                }
+                let (world, f) = (play.arena().world(), &play.arena().fighters()[0]);
+                let moved = x(&play) - start;
+                assert!((lo..=hi).contains(&moved), "held {hold} ticks: moved {moved} m");
+                assert!(!f.fallen() && f.center_of_mass_velocity(world).length() < 0.15, "held {hold} ticks: not still");
+            }
+        }
     }
 
     #[test]
