@@ -1,9 +1,10 @@
 //! The controller's measured behaviour (the figures `knockabout eval`
 //! prints), each with a margin a broken controller would miss.
 
-use knockabout::character::{Action, Lying};
+use knockabout::arena::{Arena, Spawn};
+use knockabout::character::{link, Action, Lying, Proportions};
 use knockabout::eval;
-use knockabout::scenario::TerrainKind;
+use knockabout::scenario::{Event, EventKind, TerrainKind};
 
 #[test]
 fn stands_a_minute_without_the_feet_sliding() {
@@ -37,7 +38,7 @@ fn a_shove_too_hard_to_absorb_is_met_with_steps() {
 
 #[test]
 fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
-    for action in [Action::Jab, Action::Upper] {
+    for action in [Action::Jab, Action::Upper, Action::Kick] {
         let p = eval::perform(action);
         assert!(p.best_error_deg < 5.0, "{}: {:.1}° off the key pose", action.name(), p.best_error_deg);
         assert!(p.standing_after, "{}: fell afterwards", action.name());
@@ -49,6 +50,46 @@ fn a_kick_raises_the_lead_foot_to_hip_height_on_one_leg_and_stays_up() {
     let (height, standing) = eval::kick_height();
     assert!(height >= 0.6, "the lead foot rose only {height:.2} m");
     assert!(standing, "fell after the kick");
+}
+
+#[test]
+fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
+    // The CPU kicks from 0.8-1.1 m. Where the leg meets the opponent it
+    // jams and the body ends in a wide lunge: a first fast kick (lifting
+    // after 0.03 s, the rear foot then swinging in loaded) fell from it at 7
+    // of these 13 gaps.
+    let floored: Vec<f32> = (0..13)
+        .map(|k| 0.9 + 0.06 * k as f32)
+        .filter(|&gap| {
+            let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
+            let mut arena = Arena::new(TerrainKind::Flat.build(), &spawns, &Proportions::default());
+            for now in 0..500 {
+                if now == 100 {
+                    arena.act(0, Action::Kick);
+                }
+                arena.step();
+            }
+            arena.fighters()[0].falls() > 0
+        })
+        .collect();
+    assert!(floored.is_empty(), "the kicker fell at gaps {floored:?} m");
+}
+
+#[test]
+fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
+    // Ten start times each (the idle noise differs): that first fast kick
+    // fell after every one of them.
+    for degrees in [5.0, -5.0] {
+        let fell = (0..10)
+            .filter(|k| {
+                let step = 100 + 7 * k;
+                let kick = Event { step, fighter: 0, link: link::TORSO, kind: EventKind::Action(Action::Kick) };
+                let run = eval::play(eval::solo(TerrainKind::Slope { degrees }, step as f32 * 0.01 + 3.0, vec![kick]), |_, _, _| {});
+                run.arena.fighters()[0].falls() > 0
+            })
+            .count();
+        assert_eq!(fell, 0, "{degrees}°: fell after {fell} of 10 kicks");
+    }
 }
 
 #[test]

@@ -48,8 +48,24 @@ const UNLOADED_STEP_BACK_TIME: f32 = 0.5;
 /// Planted legs stretch to at most this fraction of their length.
 const KNEE_SLACK: f32 = 0.998;
 /// The kick's lead foot leaves the ground this long (s) after the action,
-/// once the weight has gone onto the rear foot.
-const KICK_LIFT: f32 = 0.12;
+/// having pushed the hips back towards the rear foot. There is no time to
+/// carry the weight over it: the body falls forward during the kick and
+/// the kicking foot comes down where it catches it (`landing`).
+const KICK_LIFT: f32 = 0.05;
+/// The kicking leg follows the kick's track this far (s) ahead: its servos
+/// lag their target by about that much on the way up.
+const KICK_LEAD: f32 = 0.07;
+/// On one leg under a kick, the stance hip's extra gain on the torso's
+/// tilt error (1/1): the raised leg's swing pitches the torso forward.
+const KICK_TORSO_GAIN: f32 = 0.6;
+/// The stance hip rights the torso only for this long (s) into a kick,
+/// until the pose is reached; then the stance leg carries the hips over its
+/// foot again. Kept on to the landing, the hips are left behind and the
+/// fighter fell after about half the kicks, on flat ground and on −5°.
+const KICK_RIGHTING: f32 = 0.3;
+/// The kicking foot comes down in this long (s): quickly, the body is
+/// falling onto it.
+const KICK_LANDING_TIME: f32 = 0.12;
 /// A deliberate step moves the fighter about one foot length.
 const STEP_LENGTH: f32 = 0.175;
 
@@ -223,7 +239,7 @@ impl Controller {
             Action::Stand => (&[(EASE_IN, &STAND)], true),
             Action::Jab => (&[(0.12, &JAB), (0.22, &JAB), (0.38, &STAND)], false),
             Action::Upper => (&[(0.08, &CROUCH), (0.2, &UPPER), (0.28, &UPPER), (0.46, &STAND)], false),
-            Action::Kick => (&[(KICK_LIFT, &STAND), (0.26, &KICK), (0.4, &KICK), (0.62, &STAND)], false),
+            Action::Kick => (&[(0.13, &KICK), (0.27, &KICK), (0.49, &STAND)], false),
             Action::Protect => (&[(EASE_IN, &PROTECT)], true),
             Action::Duck => (&[(EASE_IN, &DUCK)], true),
             Action::Crouch => (&[(EASE_IN, &CROUCH)], true),
@@ -285,7 +301,14 @@ impl Controller {
                     let t = (now.saturating_sub(start)) as f32 / steps as f32;
                     Some(swing_path(from, to, STEP_LIFT, t))
                 }
-                Leg::Posed => None,
+                Leg::Posed => {
+                    if self.action == Action::Kick {
+                        let ahead = poses::pose(&self.key_pose(now + (KICK_LEAD / DT).round() as u64).0);
+                        out.joints[hip_j] = ahead.joints[hip_j];
+                        out.joints[knee_j] = ahead.joints[knee_j];
+                    }
+                    None
+                }
             };
             let loaded = on_ground(self.legs[leg]) && s.grounded[leg];
             support[leg] = loaded;
@@ -298,7 +321,17 @@ impl Controller {
                 let (_, slope) = ground(ankle.x);
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
                     leg_angles(root, ankle, reference, slope, geo);
+                if loaded && self.legs[1 - leg] == Leg::Posed && self.elapsed(now) < KICK_RIGHTING {
+                    // On one leg under a kick the hips cannot be carried over
+                    // the foot in time, and trying to pitches the torso: the
+                    // stance hip rights the torso only, measured from the leg
+                    // as it stands.
+                    let standing = leg_angles(s.hip, s.ankles[leg], torso, slope, geo)[0];
+                    out.joints[hip_j] = standing + KICK_TORSO_GAIN * (s.torso_angle - torso);
+                }
             } else {
+                // Level for the leg about where it is: a kicking leg lags its
+                // (led) target by about the lead.
                 let thigh = torso - PI + pose.joints[hip_j];
                 let shank = thigh + pose.joints[knee_j];
                 let (_, slope) = ground(s.ankles[leg].x);
@@ -364,7 +397,7 @@ impl Controller {
                 };
                 let mut center = stance.iter().map(|&l| sole(l)).sum::<f32>() / stance.len() as f32;
                 if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT {
-                    // Onto the rear foot before the front one lifts.
+                    // The front foot pushes the hips back before it lifts.
                     center = sole(REAR);
                 }
                 let mut recovering = false;
@@ -433,7 +466,7 @@ impl Controller {
         }
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
-        let kicking = self.action == Action::Kick && (KICK_LIFT..0.52).contains(&t);
+        let kicking = self.action == Action::Kick && (KICK_LIFT..0.39).contains(&t);
         let jumping = self.action == Action::Jump && t >= 0.3 && !(self.airborne && s.grounded.iter().any(|&g| g));
         if self.action == Action::Jump && t >= 0.3 && !s.grounded.iter().any(|&g| g) {
             self.airborne = true;
@@ -451,9 +484,16 @@ impl Controller {
             match (self.legs[leg], posed) {
                 (l, true) if on_ground(l) => self.legs[leg] = Leg::Posed,
                 (Leg::Posed, false) => {
-                    // Back down where it left.
-                    let to = ground_ankle(ground, geo, self.planted_at[leg].x);
-                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: 15, recovery: false };
+                    // Back down where it left, or further on if the body has
+                    // gone on ahead (a kick falls forward onto its foot).
+                    let x = self.planted_at[leg].x.max(within_reach(s, landing(s, geo) + STEP_OVERSHOOT));
+                    let to = ground_ankle(ground, geo, x);
+                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: (KICK_LANDING_TIME / DT) as u64, recovery: false };
+                    // It lands as a deliberate step does: the other foot
+                    // follows it, the weight first carried off that foot (swung
+                    // in loaded from the lunge a kick ends in, it pitched the
+                    // torso back and fell).
+                    self.following = true;
                 }
                 _ => {}
             }
@@ -479,19 +519,15 @@ impl Controller {
         let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
         let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
         // A recovery step lands past the capture point, within the leg's reach.
-        let reach = |x: f32| x.clamp(s.hip.x - MAX_STEP, s.hip.x + MAX_STEP);
-        // Where to land: the capture point as it will be when the foot comes
-        // down, the body having travelled on meanwhile, plus a margin.
-        let landing = capture + s.com_velocity.x * RECOVERY_STEP_TIME;
         // (foot, where, how long its swing takes: none when it waits for the
         // weight to leave it first)
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
             self.following = false;
-            Some((behind, reach(landing + STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
+            Some((behind, within_reach(s, landing(s, geo) + STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
         } else if capture < lo {
             self.following = false;
-            Some((ahead, reach(landing - STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
+            Some((ahead, within_reach(s, landing(s, geo) - STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
         } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
             // Deliberate steps start from both feet down, one at a time.
             None
@@ -629,6 +665,17 @@ fn on_ground(leg: Leg) -> bool {
 fn capture_point(s: &Senses, geo: &Geometry) -> f32 {
     let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
     s.com.x + s.com_velocity.x * (h / 9.81).sqrt()
+}
+
+/// Where a recovery step is aimed, before its margin: the capture point as
+/// it will be when the foot comes down, the body having travelled on meanwhile.
+fn landing(s: &Senses, geo: &Geometry) -> f32 {
+    capture_point(s, geo) + s.com_velocity.x * RECOVERY_STEP_TIME
+}
+
+/// A foot's x kept within the leg's reach of the hips.
+fn within_reach(s: &Senses, x: f32) -> f32 {
+    x.clamp(s.hip.x - MAX_STEP, s.hip.x + MAX_STEP)
 }
 
 /// The pose an action is about: a strike's peak, a hold's pose.
