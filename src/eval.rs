@@ -149,9 +149,14 @@ pub fn perform(action: Action) -> PoseOutcome {
 /// How far (m, forward positive) a step action from guard carries the
 /// centre of mass in 4 s, whether it is still by then, and whether it fell.
 pub fn step_travel(action: Action) -> (f32, bool, bool) {
+    step_travel_on(TerrainKind::Flat, 1.0, action)
+}
+
+/// `step_travel` on any terrain, the action taken at `at` seconds.
+pub fn step_travel_on(terrain: TerrainKind, at_time: f32, action: Action) -> (f32, bool, bool) {
     let mut start = 0.0;
-    let run = play(solo(TerrainKind::Flat, 5.0, vec![at(1.0, EventKind::Action(action))]), |w, f, t| {
-        if (t - 1.0).abs() < 0.005 {
+    let run = play(solo(terrain, at_time + 4.0, vec![at(at_time, EventKind::Action(action))]), |w, f, t| {
+        if (t - at_time).abs() < 0.005 {
             start = f.center_of_mass(w).x;
         }
     });

@@ -127,6 +127,25 @@ fn a_step_action_moves_about_one_foot_length_and_stops() {
 }
 
 #[test]
+fn stepping_back_on_slopes_does_not_fall() {
+    // Down an 8° slope the front foot carries the weight while the rear one
+    // steps up behind; it used to slide downhill and fall every time. It
+    // falls short of a foot length there, but comes back to rest.
+    for at in [1.0, 1.3, 1.6, 1.9, 2.2] {
+        let slope = TerrainKind::Slope { degrees: -8.0 };
+        let (travel, still, fell) = eval::step_travel_on(slope, at, Action::StepBack);
+        assert!(!fell && still, "-8° at {at} s: fell {fell}, still {still}");
+        assert!(travel < -0.04, "-8° at {at} s: moved {travel} m");
+        // Up 15° the hips used to stay high over the uphill front foot and
+        // the step came to nothing.
+        let slope = TerrainKind::Slope { degrees: 15.0 };
+        let (travel, still, fell) = eval::step_travel_on(slope, at, Action::StepBack);
+        assert!(!fell && still, "+15° at {at} s: fell {fell}, still {still}");
+        assert!((-0.3..=-0.1).contains(&travel), "+15° at {at} s: moved {travel} m");
+    }
+}
+
+#[test]
 fn held_poses_are_reached_within_a_third_of_a_second() {
     for action in [
         Action::Protect,

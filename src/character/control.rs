@@ -45,6 +45,9 @@ const UNLOAD_MAX: f32 = 0.6;
 /// ankle at the limit, so that the body has time to come back over it.
 const UNLOADED_STEP_TIME: f32 = 0.4;
 const UNLOADED_STEP_BACK_TIME: f32 = 0.5;
+/// Steepest a weight-bearing leg may lean from the ground's normal, rad:
+/// the feet's friction cone (μ 0.8, 38.7°) less 5°.
+const FRICTION_ANGLE: f32 = 0.59;
 /// Planted legs stretch to at most this fraction of their length.
 const KNEE_SLACK: f32 = 0.998;
 /// The kick's lead foot leaves the ground this long (s) after the action,
@@ -387,7 +390,7 @@ impl Controller {
             [] => s.hip,
             stance => {
                 let spot = |l: usize| ground_ankle(ground, geo, self.planted_at[l].x);
-                let ground_y = stance.iter().map(|&l| spot(l).y).sum::<f32>() / stance.len() as f32;
+                let mut ground_y = stance.iter().map(|&l| spot(l).y).sum::<f32>() / stance.len() as f32;
                 // The height the pose gives the legs, not counting a kick's
                 // raised leg (it says nothing about how high to stand).
                 let height = match self.legs.map(|l| l == Leg::Posed) {
@@ -405,6 +408,11 @@ impl Controller {
                     if let Leg::Unloading { since, .. } = self.legs[leg] {
                         let k = crate::character::ik::ease(now.saturating_sub(since) as f32 * DT / UNLOAD_TIME);
                         center += k * (sole(1 - leg) - center);
+                        // And down (or up) to the pose's height over that foot:
+                        // on a slope, hips left at the mean height over the
+                        // downhill foot straighten its leg, which then
+                        // pushes it down the slope instead of bearing weight.
+                        ground_y += k * (spot(1 - leg).y - ground_y);
                     }
                     if let Leg::Swing { to, recovery, .. } = self.legs[leg] {
                         // A deliberate step carries the body to midway between
@@ -413,11 +421,37 @@ impl Controller {
                         recovering |= recovery;
                     }
                 }
-                let x = if recovering {
+                let mut x = if recovering {
                     s.hip.x
                 } else {
                     s.hip.x + COM_GAIN * (center - s.com.x) - COM_DAMPING * s.com_velocity.x
                 };
+                if !recovering && matches!(self.action, Action::StepForward | Action::StepBack) {
+                    // A foot carrying the body alone, or taking it over, pushes
+                    // along its leg: the hips stay where that push is inside
+                    // the friction cone about the ground's normal, tilted on a
+                    // slope, or the foot slides (downhill when the hips are
+                    // asked to go uphill of it). Only for a step action's
+                    // unhurried steps: the quick ones (the get-up's guard
+                    // steps) need the body carried into them, and the
+                    // get-ups came out worse with it; after a kick the body
+                    // falls onto the kicking foot, and held back it fell on
+                    // −5° after every kick.
+                    for leg in [FRONT, REAR] {
+                        let unhurried = match self.legs[1 - leg] {
+                            Leg::Unloading { .. } => true,
+                            Leg::Swing { steps, .. } => steps >= (UNLOADED_STEP_TIME / DT) as u64,
+                            _ => false,
+                        };
+                        if self.legs[leg] == Leg::Planted && unhurried {
+                            let foot = spot(leg);
+                            let (_, slope) = ground(foot.x);
+                            let tan = |a: f32| crate::math::sin(a) / crate::math::cos(a);
+                            let rise = (s.hip.y - foot.y).max(0.0);
+                            x = x.max(foot.x + rise * tan(-slope - FRICTION_ANGLE)).min(foot.x + rise * tan(-slope + FRICTION_ANGLE));
+                        }
+                    }
+                }
                 // No lower than the pose asks, and low enough that every planted
                 // leg keeps a little bend (the downhill leg on a slope) and a foot
                 // stepping down the slope can reach where it is to land.
