@@ -14,6 +14,7 @@ pub mod physics;
 pub mod play;
 pub mod render;
 pub mod rng;
+pub mod robustness;
 pub mod scenario;
 pub mod snapshot;
 #[cfg(target_arch = "wasm32")]

@@ -1,6 +1,7 @@
 //! The native runner: `knockabout run FILE.json|-`,
 //! `knockabout render FILE.json --out DIR` and
-//! `knockabout bench --fighters N --seconds S`.
+//! `knockabout bench --fighters N --seconds S`, `knockabout eval` and
+//! `knockabout robustness`.
 
 use std::io::Read;
 use std::path::Path;
@@ -17,7 +18,8 @@ const USAGE: &str = "usage:
                                          play it, writing DIR/frame_STEP.png every N steps
                                          (default 10; also the last) and DIR/contact_sheet.png
   knockabout bench --fighters N --seconds S   time N standing fighters
-  knockabout eval                        measure the default fighter: balance, pushes, poses";
+  knockabout eval                        measure the default fighter: balance, pushes, poses
+  knockabout robustness                  the same over families of pushes, start times, slopes and gaps";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -26,6 +28,7 @@ fn main() -> ExitCode {
         Some("render") => render(&args[1..]),
         Some("bench") => bench(&args[1..]),
         Some("eval") if args.len() == 1 => Ok(knockabout::eval::report().trim_end().to_string()),
+        Some("robustness") if args.len() == 1 => Ok(knockabout::robustness::report().trim_end().to_string()),
         _ => Err(USAGE.to_string()),
     };
     match result {

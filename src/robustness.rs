@@ -1,0 +1,128 @@
+//! `knockabout robustness`: the eval's single trials spread over families
+//! of pushes, start times, slopes and gaps. The controller sits on narrow
+//! optima, so one trial can pass or fail by luck; a change to it should
+//! leave these counts no worse. Nothing here is asserted: the tests pin
+//! the parts that hold (tests/balance.rs, the play tests).
+
+use crate::arena::{Arena, Spawn};
+use crate::character::{Action, Proportions};
+use crate::eval::{perform, play, push, solo, step_travel_on};
+use crate::play::{button, Mode, Play};
+use crate::scenario::{Event, EventKind, TerrainKind};
+
+fn terrain(degrees: f32) -> TerrainKind {
+    if degrees == 0.0 {
+        TerrainKind::Flat
+    } else {
+        TerrainKind::Slope { degrees }
+    }
+}
+
+/// Forward and backward torso pushes of 150–320 N every 2 N: how many are
+/// not back in guard within 3 s (the eval's rule), and how many fell.
+fn pushes() -> String {
+    let mut out = String::new();
+    for (name, sign) in [("forward", 1.0), ("backward", -1.0)] {
+        let outcomes: Vec<_> = (150..=320).step_by(2).map(|n| push(sign * n as f32, TerrainKind::Flat)).collect();
+        let short = outcomes.iter().filter(|p| !p.survived()).count();
+        let fell = outcomes.iter().filter(|p| p.fell).count();
+        out += &format!("pushes 150-320 N {name:<8}  {short} of {} not in guard within 3 s, {fell} fell\n", outcomes.len());
+    }
+    out
+}
+
+/// Step actions at 41 start times (1–3 s) on seven slopes: falls, and how
+/// many move a foot length (0.1–0.3 m the right way) and stop.
+fn steps() -> String {
+    let mut out = String::new();
+    for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {
+        let mut row = format!("{:<12} falls/right of 41:", action.name());
+        for degrees in [-15.0, -8.0, -4.0, 0.0, 4.0, 8.0, 15.0] {
+            let (mut falls, mut right) = (0, 0);
+            for k in 0..41 {
+                let (travel, still, fell) = step_travel_on(terrain(degrees), 1.0 + 0.05 * k as f32, action);
+                falls += fell as u32;
+                right += (!fell && still && (lo..=hi).contains(&travel)) as u32;
+            }
+            row += &format!("  {degrees:+}° {falls}/{right}");
+        }
+        out += &row;
+        out.push('\n');
+    }
+    out
+}
+
+/// Kicks at 30 start times per terrain, and into a standing opponent at 37
+/// gaps (0.9–1.62 m between the centres of mass): how many kickers fell.
+fn kicks() -> String {
+    let mut row = String::from("kicks, falls of 30:");
+    for degrees in [0.0, 5.0, -5.0, 15.0, -15.0] {
+        let falls = (0..30)
+            .filter(|k| {
+                let step = 100 + 2 * k;
+                let kick = Event { step, fighter: 0, link: crate::character::link::TORSO, kind: EventKind::Action(Action::Kick) };
+                play(solo(terrain(degrees), step as f32 * 0.01 + 3.0, vec![kick]), |_, _, _| {}).arena.fighters()[0].falls() > 0
+            })
+            .count();
+        row += &format!("  {degrees:+}° {falls}");
+    }
+    let into = (0..37)
+        .filter(|k| {
+            let gap = 0.9 + 0.02 * *k as f32;
+            let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
+            let mut arena = Arena::new(TerrainKind::Flat.build(), &spawns, &Proportions::default());
+            for now in 0..500 {
+                if now == 100 {
+                    arena.act(0, Action::Kick);
+                }
+                arena.step();
+            }
+            arena.fighters()[0].falls() > 0
+        })
+        .count();
+    format!("{row}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n", perform(Action::Kick).best_error_deg)
+}
+
+/// The game's step buttons, player 1 after `settle` ticks: held `hold`
+/// ticks, then 4 s let go. Metres moved in all and after letting go, and
+/// whether it ended standing still.
+fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
+    let mut game = Play::new(Mode::Versus);
+    let x = |game: &Play| game.arena().fighters()[0].center_of_mass(game.arena().world()).x;
+    for _ in 0..settle {
+        game.tick([0, 0]);
+    }
+    let start = x(&game);
+    let mut released = start;
+    for t in 0..hold + 400 {
+        if t == hold {
+            released = x(&game);
+        }
+        game.tick([if t < hold { key } else { 0 }, 0]);
+    }
+    let (world, f) = (game.arena().world(), &game.arena().fighters()[0]);
+    (x(&game) - start, x(&game) - released, f.falls() == 0 && f.center_of_mass_velocity(world).length() < 0.15)
+}
+
+/// Taps of 0.05–1.2 s (one step each), and forward walks held 0.5–4 s,
+/// started 0, 0.5 and 1 s after the spawn, which should stop within 0.4 m
+/// of where they are let go.
+fn buttons() -> String {
+    let taps = [5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120];
+    let mut out = String::new();
+    for (name, key, lo, hi) in [("forward", button::RIGHT, 0.1, 0.3), ("back", button::LEFT, -0.3, -0.1)] {
+        let good = taps.iter().filter(|&&hold| matches!(press(key, 100, hold), (d, _, true) if (lo..=hi).contains(&d))).count();
+        out += &format!("taps {name:<8} {good} of {} one step, then still\n", taps.len());
+    }
+    for settle in [0, 50, 100] {
+        let holds: Vec<u32> = (50..=400).step_by(10).collect();
+        let good = holds.iter().filter(|&&hold| matches!(press(button::RIGHT, settle, hold), (_, after, true) if after < 0.4)).count();
+        out += &format!("walks held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n", settle as f32 * 0.01, holds.len());
+    }
+    out
+}
+
+/// The whole report, as printed by `knockabout robustness`.
+pub fn report() -> String {
+    [pushes(), steps(), kicks(), buttons()].concat()
+}
