@@ -201,11 +201,11 @@ impl Play {
 /// stumbles on (0.55 m forward after 5 s of holding back), so holding back
 /// steps back once.
 fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
-    let done = arena.fighters()[i].controller().steps_done();
-    let walking = action == Action::StepForward && done;
+    let controller = arena.fighters()[i].controller();
+    let walking = action == Action::StepForward && controller.steps_done();
     // Letting go of a step button finishes the step: standing up out of the
     // step's pose halfway through it makes the body walk on.
-    let stepping = matches!(*asked, Action::StepForward | Action::StepBack) && !done;
+    let stepping = matches!(*asked, Action::StepForward | Action::StepBack) && controller.stepping();
     if (action != *asked && !(action == Action::Stand && stepping)) || walking {
         arena.act(i, action);
         *asked = action;

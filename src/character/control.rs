@@ -211,6 +211,14 @@ impl Controller {
         self.pending.is_none() && !self.following && self.legs == [Leg::Planted; 2]
     }
 
+    /// A step action's own steps are under way: one still to come, a foot
+    /// unloading for it, or its swing (recovery steps are not its own).
+    pub fn stepping(&self) -> bool {
+        self.pending.is_some()
+            || self.following
+            || self.legs.iter().any(|l| matches!(l, Leg::Unloading { .. } | Leg::Swing { recovery: false, .. }))
+    }
+
     /// Starts an action; ignored while down (getting up comes first).
     pub fn act(&mut self, action: Action, now: u64) {
         if self.get_up.is_none() {

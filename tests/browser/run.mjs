@@ -231,8 +231,9 @@ async function runInput(url) {
       const stopped = (await ticking()) === 0;
       await page.evaluate(() => delete document.hidden);
       await page.locator('#resume').click();
-      // D was never let go, yet after the pause nothing is held.
-      const released = await becomes(page, () => window.knockabout.state().fighters[0].action === 'stand');
+      // D was never let go, yet after the pause nothing is held: the step
+      // under way is finished (up to two unloadings and swings), then it stands.
+      const released = await becomes(page, () => window.knockabout.state().fighters[0].action === 'stand', null, 4_000);
       const resumed = (await ticking()) > 10;
       await page.keyboard.up('KeyD');
       check(`[input] ${how} pauses, stops the ticks and lets go of held keys`, walking && paused && stopped && released && resumed,
