@@ -185,6 +185,20 @@ pub fn kick_height() -> (f32, bool) {
     (highest, run.arena.fighters()[0].falls() == 0)
 }
 
+/// Does a kick from guard at a standing opponent `gap` m away (between the
+/// centres of mass) floor the kicker within 4 s?
+pub fn kick_floors_kicker(gap: f32) -> bool {
+    let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
+    let mut arena = crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
+    for now in 0..500 {
+        if now == 100 {
+            arena.act(0, Action::Kick);
+        }
+        arena.step();
+    }
+    arena.fighters()[0].falls() > 0
+}
+
 /// How close the lead fist comes, during a jab from guard, to the point
 /// 0.8 m in front of the torso at shoulder height (m).
 pub fn jab_miss() -> f32 {

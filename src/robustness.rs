@@ -4,9 +4,8 @@
 //! leave these counts no worse. Nothing here is asserted: the tests pin
 //! the parts that hold (tests/balance.rs, the play tests).
 
-use crate::arena::{Arena, Spawn};
-use crate::character::{Action, Proportions};
-use crate::eval::{perform, play, push, solo, step_travel_on};
+use crate::character::Action;
+use crate::eval::{kick_floors_kicker, perform, play, push, solo, step_travel_on};
 use crate::play::{button, Mode, Play};
 use crate::scenario::{Event, EventKind, TerrainKind};
 
@@ -66,20 +65,7 @@ fn kicks() -> String {
             .count();
         row += &format!("  {degrees:+}° {falls}");
     }
-    let into = (0..37)
-        .filter(|k| {
-            let gap = 0.9 + 0.02 * *k as f32;
-            let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
-            let mut arena = Arena::new(TerrainKind::Flat.build(), &spawns, &Proportions::default());
-            for now in 0..500 {
-                if now == 100 {
-                    arena.act(0, Action::Kick);
-                }
-                arena.step();
-            }
-            arena.fighters()[0].falls() > 0
-        })
-        .count();
+    let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32)).count();
     format!("{row}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n", perform(Action::Kick).best_error_deg)
 }
 

@@ -1,8 +1,7 @@
 //! The controller's measured behaviour (the figures `knockabout eval`
 //! prints), each with a margin a broken controller would miss.
 
-use knockabout::arena::{Arena, Spawn};
-use knockabout::character::{link, Action, Lying, Proportions};
+use knockabout::character::{link, Action, Lying};
 use knockabout::eval;
 use knockabout::scenario::{Event, EventKind, TerrainKind};
 
@@ -58,20 +57,7 @@ fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
     // jams and the body ends in a wide lunge: a first fast kick (lifting
     // after 0.03 s, the rear foot then swinging in loaded) fell from it at 7
     // of these 13 gaps.
-    let floored: Vec<f32> = (0..13)
-        .map(|k| 0.9 + 0.06 * k as f32)
-        .filter(|&gap| {
-            let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
-            let mut arena = Arena::new(TerrainKind::Flat.build(), &spawns, &Proportions::default());
-            for now in 0..500 {
-                if now == 100 {
-                    arena.act(0, Action::Kick);
-                }
-                arena.step();
-            }
-            arena.fighters()[0].falls() > 0
-        })
-        .collect();
+    let floored: Vec<f32> = (0..13).map(|k| 0.9 + 0.06 * k as f32).filter(|&gap| eval::kick_floors_kicker(gap)).collect();
     assert!(floored.is_empty(), "the kicker fell at gaps {floored:?} m");
 }
 
