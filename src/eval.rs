@@ -185,6 +185,13 @@ pub fn kick_height() -> (f32, bool) {
     (highest, run.arena.fighters()[0].falls() == 0)
 }
 
+/// Does a kick from guard at tick `step` on `terrain` end in a fall within
+/// the 3 s after it?
+pub fn kick_falls(terrain: TerrainKind, step: u64) -> bool {
+    let kick = Event { step, fighter: 0, link: link::TORSO, kind: EventKind::Action(Action::Kick) };
+    play(solo(terrain, step as f32 * DT + 3.0, vec![kick]), |_, _, _| {}).arena.fighters()[0].falls() > 0
+}
+
 /// Does a kick from guard at a standing opponent `gap` m away (between the
 /// centres of mass) floor the kicker within 4 s?
 pub fn kick_floors_kicker(gap: f32) -> bool {

@@ -324,16 +324,9 @@ mod tests {
         // Let go halfway through, the step is still finished, and only one.
         for (key, lo, hi) in [(button::RIGHT, 0.1, 0.3), (button::LEFT, -0.3, -0.1)] {
             for hold in [5, 30, 60] {
-                let mut play = Play::new(Mode::Versus);
-                let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;
-                let start = x(&play);
-                for t in 0..400 {
-                    play.tick([if t < hold { key } else { 0 }, 0]);
-                }
-                let (world, f) = (play.arena().world(), &play.arena().fighters()[0]);
-                let moved = x(&play) - start;
+                let (moved, _, still) = crate::robustness::press(key, 0, hold);
                 assert!((lo..=hi).contains(&moved), "held {hold} ticks: moved {moved} m");
-                assert!(!f.fallen() && f.center_of_mass_velocity(world).length() < 0.15, "held {hold} ticks: not still");
+                assert!(still, "held {hold} ticks: fell or not still");
             }
         }
     }

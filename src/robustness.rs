@@ -5,9 +5,9 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::Action;
-use crate::eval::{kick_floors_kicker, perform, play, push, solo, step_travel_on};
+use crate::eval::{kick_falls, kick_floors_kicker, perform, push, step_travel_on};
 use crate::play::{button, Mode, Play};
-use crate::scenario::{Event, EventKind, TerrainKind};
+use crate::scenario::TerrainKind;
 
 fn terrain(degrees: f32) -> TerrainKind {
     if degrees == 0.0 {
@@ -56,13 +56,7 @@ fn steps() -> String {
 fn kicks() -> String {
     let mut row = String::from("kicks, falls of 30:");
     for degrees in [0.0, 5.0, -5.0, 15.0, -15.0] {
-        let falls = (0..30)
-            .filter(|k| {
-                let step = 100 + 2 * k;
-                let kick = Event { step, fighter: 0, link: crate::character::link::TORSO, kind: EventKind::Action(Action::Kick) };
-                play(solo(terrain(degrees), step as f32 * 0.01 + 3.0, vec![kick]), |_, _, _| {}).arena.fighters()[0].falls() > 0
-            })
-            .count();
+        let falls = (0..30).filter(|k| kick_falls(terrain(degrees), 100 + 2 * k)).count();
         row += &format!("  {degrees:+}° {falls}");
     }
     let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32)).count();
@@ -72,7 +66,7 @@ fn kicks() -> String {
 /// The game's step buttons, player 1 after `settle` ticks: held `hold`
 /// ticks, then 4 s let go. Metres moved in all and after letting go, and
 /// whether it ended standing still.
-fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
+pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
     let mut game = Play::new(Mode::Versus);
     let x = |game: &Play| game.arena().fighters()[0].center_of_mass(game.arena().world()).x;
     for _ in 0..settle {

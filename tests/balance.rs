@@ -1,9 +1,9 @@
 //! The controller's measured behaviour (the figures `knockabout eval`
 //! prints), each with a margin a broken controller would miss.
 
-use knockabout::character::{link, Action, Lying};
+use knockabout::character::{Action, Lying};
 use knockabout::eval;
-use knockabout::scenario::{Event, EventKind, TerrainKind};
+use knockabout::scenario::TerrainKind;
 
 #[test]
 fn stands_a_minute_without_the_feet_sliding() {
@@ -66,14 +66,7 @@ fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
     // Ten start times each (the idle noise differs): that first fast kick
     // fell after every one of them.
     for degrees in [5.0, -5.0] {
-        let fell = (0..10)
-            .filter(|k| {
-                let step = 100 + 7 * k;
-                let kick = Event { step, fighter: 0, link: link::TORSO, kind: EventKind::Action(Action::Kick) };
-                let run = eval::play(eval::solo(TerrainKind::Slope { degrees }, step as f32 * 0.01 + 3.0, vec![kick]), |_, _, _| {});
-                run.arena.fighters()[0].falls() > 0
-            })
-            .count();
+        let fell = (0..10).filter(|k| eval::kick_falls(TerrainKind::Slope { degrees }, 100 + 7 * k)).count();
         assert_eq!(fell, 0, "{degrees}°: fell after {fell} of 10 kicks");
     }
 }
