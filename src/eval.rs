@@ -64,9 +64,14 @@ impl PushOutcome {
 pub fn push(newtons: f32, terrain: TerrainKind) -> PushOutcome {
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: Vec2::new(newtons, 0.0), steps: steps(PUSH_SECONDS) };
+    // Back in guard for good: from the last time it got there, if it is
+    // still there when the trial ends (a push can leave the guard intact
+    // for a moment and the body walking on after).
     let mut recovered = None;
     let run = play(solo(terrain, end + 3.5, vec![at(PUSH_AT, force)]), |w, f, t| {
-        if t > end && recovered.is_none() && in_guard(w, f) {
+        if t <= end || !in_guard(w, f) {
+            recovered = None;
+        } else if recovered.is_none() {
             recovered = Some(t - end);
         }
     });

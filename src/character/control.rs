@@ -205,6 +205,13 @@ impl Controller {
         &self.legs
     }
 
+    /// Standing on both feet, no step under way and not getting up: the
+    /// ankles balance the body. (The get-up's hand-over and the steps' and
+    /// kick's timings are tuned with the ankles compliant.)
+    pub fn balancing(&self) -> bool {
+        self.legs == [Leg::Planted; 2] && self.get_up.is_none()
+    }
+
     /// A step action's steps, and any other step, are over: both feet are
     /// planted and none is due (a held step button then asks for another).
     pub fn steps_done(&self) -> bool {

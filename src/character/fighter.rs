@@ -36,10 +36,31 @@ fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &
     frames
 }
 
+/// Each foot's share of the weight `weight` (N), from where the centre of
+/// mass lies between the ankles, times the lever `toe` (m): the most
+/// torque its ankle can apply before the sole tips.
+fn ankle_caps(s: &Senses, weight: f32, toe: f32) -> [f32; 2] {
+    let [a, b] = s.ankles.map(|a| a.x);
+    let share = if (a - b).abs() < 1e-3 { 0.5 } else { ((s.com.x - b) / (a - b)).clamp(0.0, 1.0) };
+    [share * weight * toe, (1.0 - share) * weight * toe]
+}
+
 /// Fighters are built this far above the ground, so nothing starts inside it.
 const SPAWN_CLEARANCE: f32 = 0.001;
 /// Ankle gains of a foot in the air, relative to a foot on the ground.
 const SWING_ANKLE_SCALE: f32 = 0.2;
+/// The ankles' servo while they balance the body on both feet (the ankle
+/// strategy): the seed's explicit PD, whatever the fighter's torque law.
+/// The stable PD divides its torque by 1 + h·k·(kd + h·kp), k the joint's
+/// inverse inertia as if both links were free; for the light foot that is
+/// about 13, so a planted ankle gave some 10 N·m against a 20° error (the
+/// explicit law: 130) and a pushed body toppled over its front foot. The
+/// ground holds a planted foot, so the explicit law is stable there. Each
+/// ankle's torque is capped at what its sole holds before tipping over its
+/// toe: the foot's share of the weight times the toe's length
+/// (`ankle_caps`); a fixed cap tipped the lighter foot, which then stepped.
+const BALANCING_ANKLE: JointMotor =
+    JointMotor { target_angle: 0.0, kp: 150.0, kd: 7.5, max_torque: 0.0, model: MotorModel::Explicit };
 
 /// How a fighter's body is moved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -237,7 +258,8 @@ impl Fighter {
 
     /// Runs the controller and points every joint servo at its targets
     /// (mirrored when facing −x). Feet on the ground get their full ankle
-    /// stiffness; a foot in the air is only kept level, softly (seed §6).
+    /// stiffness, both planted they balance (`BALANCING_ANKLE`); a foot in
+    /// the air is only kept level, softly (seed §6).
     pub fn control(&mut self, world: &mut World) {
         if self.drive == Drive::Kinematic {
             return self.pose_kinematically(world);
@@ -255,20 +277,21 @@ impl Fighter {
         };
         let (pose, support) = self.controller.update(&senses, &ground, &self.geometry, world.steps());
         self.target = pose;
+        let balancing = support == [true; 2] && self.controller.balancing();
+        let caps = ankle_caps(&senses, 9.81 * self.total_mass(world), self.geometry.toe);
         for (j, spec) in self.plan.joints.iter().enumerate() {
-            let t = spec.tuning;
+            let target_angle = self.facing * pose.joints[j];
+            let ankle = j == joint::ANKLE_L || j == joint::ANKLE_R;
             let airborne_foot = (j == joint::ANKLE_L && !support[0]) || (j == joint::ANKLE_R && !support[1]);
             let soft = if airborne_foot { SWING_ANKLE_SCALE } else { 1.0 };
-            world.set_motor(
-                self.joints[j],
-                JointMotor {
-                    target_angle: self.facing * pose.joints[j],
-                    kp: soft * t.kp,
-                    kd: soft * t.kd,
-                    max_torque: t.max_torque,
-                    model,
-                },
-            );
+            let t = spec.tuning;
+            let motor = if ankle && balancing {
+                let max_torque = caps[if j == joint::ANKLE_L { 0 } else { 1 }];
+                JointMotor { target_angle, max_torque, ..BALANCING_ANKLE }
+            } else {
+                JointMotor { target_angle, kp: soft * t.kp, kd: soft * t.kd, max_torque: t.max_torque, model }
+            };
+            world.set_motor(self.joints[j], motor);
         }
     }
 
