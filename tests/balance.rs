@@ -82,14 +82,11 @@ fn kick_falls_on(degrees: f32) -> usize {
 }
 
 #[test]
-fn kicks_up_a_5_degree_slope_stay_up() {
-    assert_eq!(kick_falls_on(5.0), 0, "fell after some of 10 kicks");
-}
-
-#[test]
-#[ignore = "since the ankles balance a standing fighter, the kick's follow-up step slides its front foot on -5° and 25 of 30 kicks fall (README, Behaviour)"]
-fn kicks_down_a_5_degree_slope_stay_up() {
-    assert_eq!(kick_falls_on(-5.0), 0, "fell after some of 10 kicks");
+fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
+    for degrees in [5.0, -5.0] {
+        let fell = kick_falls_on(degrees);
+        assert_eq!(fell, 0, "{degrees}°: fell after {fell} of 10 kicks");
+    }
 }
 
 #[test]

@@ -441,17 +441,17 @@ impl Controller {
                 } else {
                     s.hip.x + COM_GAIN * (center - s.com.x) - COM_DAMPING * s.com_velocity.x
                 };
-                if !recovering && matches!(self.action, Action::StepForward | Action::StepBack) {
+                if !recovering {
                     // A foot carrying the body alone, or taking it over, pushes
                     // along its leg: the hips stay where that push is inside
                     // the friction cone about the ground's normal, tilted on a
                     // slope, or the foot slides (downhill when the hips are
-                    // asked to go uphill of it). Only for a step action's
-                    // unhurried steps: the quick ones (the get-up's guard
-                    // steps) need the body carried into them, and the
-                    // get-ups came out worse with it; after a kick the body
-                    // falls onto the kicking foot, and held back it fell on
-                    // −5° after every kick.
+                    // asked to go uphill of it). Only while the other foot is
+                    // unloading or on an unhurried swing: the quick steps (the
+                    // get-up's guard steps) need the body carried into them.
+                    // After a kick, too: its follow-up step slid the front
+                    // foot back on −5° and 25 of 30 kicks fell (before the
+                    // ankles balanced the guard, held back it fell instead).
                     for leg in [FRONT, REAR] {
                         let unhurried = match self.legs[1 - leg] {
                             Leg::Unloading { .. } => true,
