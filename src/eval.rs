@@ -48,7 +48,8 @@ pub fn in_guard(world: &World, f: &Fighter) -> bool {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PushOutcome {
     pub fell: bool,
-    /// Seconds from the end of the push until back in guard, if ever.
+    /// Seconds from the end of the push until back in guard for good, if
+    /// ever: the last return, still held when the trial ends.
     pub recovered_after: Option<f32>,
     pub steps_taken: u32,
 }
@@ -64,9 +65,8 @@ impl PushOutcome {
 pub fn push(newtons: f32, terrain: TerrainKind) -> PushOutcome {
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: Vec2::new(newtons, 0.0), steps: steps(PUSH_SECONDS) };
-    // Back in guard for good: from the last time it got there, if it is
-    // still there when the trial ends (a push can leave the guard intact
-    // for a moment and the body walking on after).
+    // A push can leave the guard intact for a moment and the body stepping
+    // on after: the time counts to the last return.
     let mut recovered = None;
     let run = play(solo(terrain, end + 3.5, vec![at(PUSH_AT, force)]), |w, f, t| {
         if t <= end || !in_guard(w, f) {

@@ -450,8 +450,9 @@ impl Controller {
                     // unloading or on an unhurried swing: the quick steps (the
                     // get-up's guard steps) need the body carried into them.
                     // After a kick, too: its follow-up step slid the front
-                    // foot back on −5° and 25 of 30 kicks fell (before the
-                    // ankles balanced the guard, held back it fell instead).
+                    // foot back on −5° and 25 of 30 kicks fell (with the
+                    // ankles compliant in the guard, this limit had made
+                    // every one of them fall).
                     for leg in [FRONT, REAR] {
                         let unhurried = match self.legs[1 - leg] {
                             Leg::Unloading { .. } => true,

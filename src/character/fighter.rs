@@ -278,7 +278,8 @@ impl Fighter {
         let (pose, support) = self.controller.update(&senses, &ground, &self.geometry, world.steps());
         self.target = pose;
         let balancing = support == [true; 2] && self.controller.balancing();
-        let caps = ankle_caps(&senses, 9.81 * self.total_mass(world), self.geometry.toe);
+        let weight = -world.config().gravity.y * self.total_mass(world);
+        let caps = ankle_caps(&senses, weight, self.geometry.toe);
         for (j, spec) in self.plan.joints.iter().enumerate() {
             let target_angle = self.facing * pose.joints[j];
             let ankle = j == joint::ANKLE_L || j == joint::ANKLE_R;
