@@ -391,3 +391,30 @@ impl Fighter {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn standing_over(com_x: f32) -> Senses {
+        Senses {
+            hip: Vec2::new(com_x, 0.9),
+            ankles: [Vec2::new(0.25, 0.075), Vec2::new(-0.25, 0.075)],
+            torso_angle: 0.5 * crate::math::PI,
+            com: Vec2::new(com_x, 0.9),
+            com_velocity: Vec2::ZERO,
+            grounded: [true; 2],
+            down: false,
+        }
+    }
+
+    #[test]
+    fn each_ankle_may_push_with_its_foots_share_of_the_weight() {
+        // Midway between the feet each carries half; over one, it carries all.
+        let [front, rear] = ankle_caps(&standing_over(0.0), 600.0, 0.125);
+        assert!((front - 37.5).abs() < 1e-4 && (rear - 37.5).abs() < 1e-4, "{front} {rear}");
+        assert_eq!(ankle_caps(&standing_over(0.25), 600.0, 0.125), [75.0, 0.0]);
+        // Beyond the front foot the rear one still gets nothing to push with.
+        assert_eq!(ankle_caps(&standing_over(0.4), 600.0, 0.125), [75.0, 0.0]);
+    }
+}
