@@ -277,16 +277,18 @@ impl Fighter {
         };
         let (pose, support) = self.controller.update(&senses, &ground, &self.geometry, world.steps());
         self.target = pose;
-        let balancing = support == [true; 2] && self.controller.balancing();
-        let weight = -world.config().gravity.y * self.total_mass(world);
-        let caps = ankle_caps(&senses, weight, self.geometry.toe);
+        // Ankle caps while balancing, none otherwise.
+        let caps = (support == [true; 2] && self.controller.balancing()).then(|| {
+            let weight = -world.config().gravity.y * self.plan.total_mass();
+            ankle_caps(&senses, weight, self.geometry.toe)
+        });
         for (j, spec) in self.plan.joints.iter().enumerate() {
             let target_angle = self.facing * pose.joints[j];
             let ankle = j == joint::ANKLE_L || j == joint::ANKLE_R;
             let airborne_foot = (j == joint::ANKLE_L && !support[0]) || (j == joint::ANKLE_R && !support[1]);
             let soft = if airborne_foot { SWING_ANKLE_SCALE } else { 1.0 };
             let t = spec.tuning;
-            let motor = if ankle && balancing {
+            let motor = if let Some(caps) = caps.filter(|_| ankle) {
                 let max_torque = caps[if j == joint::ANKLE_L { 0 } else { 1 }];
                 JointMotor { target_angle, max_torque, ..BALANCING_ANKLE }
             } else {
