@@ -30,20 +30,24 @@ fn pushes() -> String {
     out
 }
 
-/// Step actions at 41 start times (1–3 s) on seven slopes: falls, and how
-/// many move a foot length (0.1–0.3 m the right way) and stop.
+/// Step actions at 41 start times (1–3 s) on seven slopes: falls, how many
+/// move a foot length (0.1–0.3 m the right way) and stop, and how many go
+/// astray: still moving after 4 s, or ending the wrong way or past 0.3 m
+/// (a step that runs on into more steps). The rest fall short.
 fn steps() -> String {
     let mut out = String::new();
-    for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {
-        let mut row = format!("{:<12} falls/right of 41:", action.name());
+    for (action, sign) in [(Action::StepForward, 1.0), (Action::StepBack, -1.0)] {
+        let mut row = format!("{:<12} falls/right/astray of 41:", action.name());
         for degrees in [-15.0, -8.0, -4.0, 0.0, 4.0, 8.0, 15.0] {
-            let (mut falls, mut right) = (0, 0);
+            let (mut falls, mut right, mut astray) = (0, 0, 0);
             for k in 0..41 {
                 let (travel, still, fell) = step_travel_on(terrain(degrees), 1.0 + 0.05 * k as f32, action);
+                let travel = sign * travel;
                 falls += fell as u32;
-                right += (!fell && still && (lo..=hi).contains(&travel)) as u32;
+                right += (!fell && still && (0.1..=0.3).contains(&travel)) as u32;
+                astray += (!fell && (!still || !(0.0..=0.3).contains(&travel))) as u32;
             }
-            row += &format!("  {degrees:+}° {falls}/{right}");
+            row += &format!("  {degrees:+}° {falls}/{right}/{astray}");
         }
         out += &row;
         out.push('\n');
@@ -84,9 +88,9 @@ pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
     (x(&game) - start, x(&game) - released, f.falls() == 0 && f.center_of_mass_velocity(world).length() < 0.15)
 }
 
-/// Taps of 0.05–1.2 s (one step each), and forward walks held 0.5–4 s,
+/// Taps of 0.05–1.2 s (one step each), forward walks held 0.5–4 s,
 /// started 0, 0.5 and 1 s after the spawn, which should stop within 0.4 m
-/// of where they are let go.
+/// of where they are let go, and how far a 4 s walk goes each way.
 fn buttons() -> String {
     let taps = [5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120];
     let mut out = String::new();
@@ -99,6 +103,11 @@ fn buttons() -> String {
         let good = holds.iter().filter(|&&hold| matches!(press(button::RIGHT, settle, hold), (_, after, true) if after < 0.4)).count();
         out += &format!("walks held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n", settle as f32 * 0.01, holds.len());
     }
+    // How fast it walks: slower weight shifts that steadied the steps on
+    // slopes cost a third of this, which no count above shows. (Held back,
+    // it steps back once: see `play::ask`.)
+    let (forward, ..) = press(button::RIGHT, 100, 400);
+    out += &format!("walk held 4 s  {forward:+.2} m\n");
     out
 }
 
