@@ -159,8 +159,20 @@ pub fn step_travel(action: Action) -> (f32, bool, bool) {
 
 /// `step_travel` on any terrain, the action taken at `at` seconds.
 pub fn step_travel_on(terrain: TerrainKind, at_time: f32, action: Action) -> (f32, bool, bool) {
+    travel_after(terrain, at_time, vec![at(at_time, EventKind::Action(action))])
+}
+
+/// `step_travel` with a `stand` `after` seconds into the step.
+pub fn interrupted_step_travel(action: Action, after: f32) -> (f32, bool, bool) {
+    let events = vec![at(1.0, EventKind::Action(action)), at(1.0 + after, EventKind::Action(Action::Stand))];
+    travel_after(TerrainKind::Flat, 1.0, events)
+}
+
+/// Metres the fighter moves (facing-wise) from `at_time` to 4 s after it,
+/// whether it is still then, and whether it fell.
+fn travel_after(terrain: TerrainKind, at_time: f32, events: Vec<Event>) -> (f32, bool, bool) {
     let mut start = 0.0;
-    let run = play(solo(terrain, at_time + 4.0, vec![at(at_time, EventKind::Action(action))]), |w, f, t| {
+    let run = play(solo(terrain, at_time + 4.0, events), |w, f, t| {
         if (t - at_time).abs() < 0.005 {
             start = f.center_of_mass(w).x;
         }

@@ -199,14 +199,11 @@ impl Play {
 /// so a held forward button asks for another once it is done: holding walks.
 /// Not yet backward: back steps in a row drift the body forward until it
 /// stumbles on (0.55 m forward after 5 s of holding back), so holding back
-/// steps back once.
+/// steps back once. Letting go of a step button finishes the step (the
+/// controller holds a `stand` until then).
 fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
-    let controller = arena.fighters()[i].controller();
-    let walking = action == Action::StepForward && controller.steps_done();
-    // Letting go of a step button finishes the step: standing up out of the
-    // step's pose halfway through it makes the body walk on.
-    let stepping = matches!(*asked, Action::StepForward | Action::StepBack) && controller.stepping();
-    if (action != *asked && !(action == Action::Stand && stepping)) || walking {
+    let walking = action == Action::StepForward && arena.fighters()[i].controller().steps_done();
+    if action != *asked || walking {
         arena.act(i, action);
         *asked = action;
     }

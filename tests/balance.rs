@@ -124,6 +124,20 @@ fn a_step_action_moves_about_one_foot_length_and_stops() {
 }
 
 #[test]
+fn a_stand_during_a_step_lets_it_finish_one_foot_length() {
+    // Standing up out of the step's pose halfway through it made the body
+    // walk on (0.7–5.7 m) and sometimes fall, for most times up to 0.65 s.
+    for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {
+        for k in 1..=16 {
+            let after = 0.05 * k as f32;
+            let (travel, still, fell) = eval::interrupted_step_travel(action, after);
+            assert!(!fell && still, "{} stood at {after} s: fell {fell}, still {still}", action.name());
+            assert!((lo..=hi).contains(&travel), "{} stood at {after} s: moved {travel} m", action.name());
+        }
+    }
+}
+
+#[test]
 fn stepping_back_on_slopes_does_not_fall() {
     // Down an 8° slope the front foot carries the weight while the rear one
     // steps up behind; it used to slide downhill and fall every time. It

@@ -170,6 +170,10 @@ pub struct Controller {
     airborne: bool,
     /// Down, and getting up.
     get_up: Option<GetUp>,
+    /// A `stand` came while a step action's own steps were under way: it
+    /// waits for them (standing up out of the step's pose halfway through
+    /// made the body walk on, 0.7–5.7 m in 5 s, and sometimes fall).
+    stand_after_steps: bool,
 }
 
 pub const FRONT: usize = 0;
@@ -192,6 +196,7 @@ impl Controller {
             idle,
             airborne: false,
             get_up: None,
+            stand_after_steps: false,
         }
     }
 
@@ -218,17 +223,22 @@ impl Controller {
         self.pending.is_none() && !self.following && self.legs == [Leg::Planted; 2]
     }
 
-    /// A step action's own steps are under way: one still to come, a foot
-    /// unloading for it, or its swing (recovery steps are not its own).
-    pub fn stepping(&self) -> bool {
-        self.pending.is_some()
-            || self.following
-            || self.legs.iter().any(|l| matches!(l, Leg::Unloading { .. } | Leg::Swing { recovery: false, .. }))
+    /// A step action's own steps are under way: a foot unloading for one,
+    /// its swing, or the other foot still to follow (recovery steps are not
+    /// its own; nor is a step not yet begun, which a `stand` still cancels).
+    fn stepping(&self) -> bool {
+        matches!(self.action, Action::StepForward | Action::StepBack)
+            && (self.following || self.legs.iter().any(|l| matches!(l, Leg::Unloading { .. } | Leg::Swing { recovery: false, .. })))
     }
 
-    /// Starts an action; ignored while down (getting up comes first).
+    /// Starts an action; ignored while down (getting up comes first). A
+    /// `stand` during a step action's steps waits for them to finish.
     pub fn act(&mut self, action: Action, now: u64) {
-        if self.get_up.is_none() {
+        if self.get_up.is_some() {
+            return;
+        }
+        self.stand_after_steps = action == Action::Stand && self.stepping();
+        if !self.stand_after_steps {
             self.begin(action, now);
         }
     }
@@ -301,6 +311,10 @@ impl Controller {
     pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
         if let Some(pose) = self.get_up(s, geo, now) {
             return (pose, s.grounded);
+        }
+        if self.stand_after_steps && !self.stepping() {
+            self.stand_after_steps = false;
+            self.begin(Action::Stand, now);
         }
         let pose = self.key_pose_now(now);
 
@@ -655,6 +669,7 @@ impl Controller {
         if let Some(g) = &self.get_up {
             g.write(w);
         }
+        w.bool(self.stand_after_steps);
     }
 
     /// Reads the state written by `write`; the idle noise is configuration
@@ -701,6 +716,7 @@ impl Controller {
             idle: self.idle,
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
+            stand_after_steps: r.bool()?,
         })
     }
 }
