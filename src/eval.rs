@@ -2,7 +2,7 @@
 //! with its target. `make test` asserts the same figures (tests/balance.rs).
 
 use crate::arena::Spawn;
-use crate::character::{key_pose, link, Action, Fighter, Lying, REST_SPEED, REST_TICKS};
+use crate::character::{key_pose, link, upside_down, Action, Fighter, Lying, REST_SPEED, REST_TICKS};
 use crate::math::{Vec2, PI};
 use crate::physics::{Shape, World};
 use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
@@ -246,8 +246,9 @@ pub const KNOCKDOWNS: u64 = 20;
 pub struct GetUpOutcome {
     pub push: Vec2,
     pub fell: bool,
-    /// How it lay when it came to rest.
+    /// How it lay when it came to rest, and whether upside down.
     pub lying: Option<Lying>,
+    pub upside_down: bool,
     /// Seconds from the end of the push until at rest on the ground.
     pub rested_after: Option<f32>,
     /// Seconds from coming to rest until standing in guard.
@@ -271,7 +272,7 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
     let push = newtons * Vec2::new(direction * crate::math::cos(angle), crate::math::sin(angle));
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
-    let (mut fell, mut still, mut rested, mut up, mut lying) = (false, 0u32, None, None, None);
+    let (mut fell, mut still, mut rested, mut up, mut lying, mut inverted) = (false, 0u32, None, None, None, false);
     play(solo(TerrainKind::Flat, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
         fell |= f.fallen();
         if !fell || t <= end {
@@ -283,13 +284,14 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
                 if still >= REST_TICKS {
                     rested = Some(t);
                     lying = Some(Lying::of(f.torso_angle(w)));
+                    inverted = upside_down(f.torso_angle(w));
                 }
             }
             Some(r) if up.is_none() && in_guard(w, f) => up = Some(t - r),
             Some(_) => {}
         }
     });
-    GetUpOutcome { push, fell, lying, rested_after: rested.map(|r| r - end), up_after: up }
+    GetUpOutcome { push, fell, lying, upside_down: inverted, rested_after: rested.map(|r| r - end), up_after: up }
 }
 
 /// The whole table, as printed by `knockabout eval`.

@@ -195,3 +195,13 @@ fn knocked_down_face_up_it_rolls_over_and_gets_up() {
     let up = face_up.iter().filter(|k| k.up_after.is_some()).count();
     assert!(up * 10 >= face_up.len() * 8, "only {up} of {} got up at all: {face_up:?}", face_up.len());
 }
+
+#[test]
+fn come_to_rest_upside_down_it_topples_over_and_gets_up() {
+    // On its head and shoulders, hips up: 15 of 160 seeded knockdowns came
+    // to rest so, and not one got up until it stretched out to topple over.
+    let upside_down: Vec<_> = (21..=100).map(eval::knockdown).filter(|k| k.upside_down).collect();
+    assert!(upside_down.len() >= 5, "too few knockdowns rest upside down: {}", upside_down.len());
+    let up = upside_down.iter().filter(|k| k.up_after.is_some()).count();
+    assert!(up * 10 >= upside_down.len() * 8, "only {up} of {} got up at all: {upside_down:?}", upside_down.len());
+}

@@ -1,6 +1,7 @@
 //! Getting up. A fighter that is down (head, torso or a thigh on the
 //! ground) braces until it comes to rest, sees whether it lies on its back
-//! or its front, and works through a sequence of poses to a squat over its
+//! or its front (come to rest upside down, it first stretches out and
+//! topples over), and works through a sequence of poses to a squat over its
 //! feet, where the balance controller takes over. Nothing but its own joint
 //! torques and the ground lifts it (the seed's stated limitation, fixed).
 
@@ -10,6 +11,15 @@ use crate::snapshot::{Reader, SnapshotError, Writer};
 
 /// Bracing while falling: into `BRACE` over 0.15 s.
 const BRACING: &[(f32, &[f32; 12])] = &[(0.15, &poses::BRACE)];
+/// Come to rest upside down (on the head and shoulders, the hips above
+/// them), stretching out over 0.3 s: straight, the body topples over.
+const UNFOLDING: &[(f32, &[f32; 12])] = &[(0.3, &poses::FLAT)];
+/// Upside down: the torso points more than 30° below the horizontal. No
+/// rise starts from there; 15 of 160 seeded knockdowns came to rest so
+/// (torso 75–107° below it), and not one of them got up.
+pub fn upside_down(torso_angle: f32) -> bool {
+    crate::math::sin(torso_angle) < -0.5
+}
 /// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
 pub const REST_SPEED: f32 = 0.25;
 pub const REST_TICKS: u32 = 30;
@@ -66,9 +76,23 @@ impl Lying {
 pub enum Phase {
     /// Down and still moving, braced; `still` counts ticks at rest so far.
     Falling { still: u32 },
+    /// At rest upside down, stretching out until it has toppled over and
+    /// come to rest the right way up.
+    Unfolding { still: u32 },
     Rising(Lying),
     /// Feet planted, the balance controller raising the body in a crouch.
     Standing,
+}
+
+impl Phase {
+    /// The same resting phase with its count of ticks at rest set.
+    fn with_still(self, still: u32) -> Phase {
+        match self {
+            Phase::Falling { .. } => Phase::Falling { still },
+            Phase::Unfolding { .. } => Phase::Unfolding { still },
+            other => other,
+        }
+    }
 }
 
 /// What the controller should do this tick.
@@ -102,14 +126,17 @@ impl GetUp {
     pub fn update(&mut self, s: &Senses, support: (f32, f32), now: u64) -> Order {
         let t = self.elapsed(now);
         match self.phase {
-            Phase::Falling { still } => {
+            Phase::Falling { still } | Phase::Unfolding { still } => {
+                let track = if matches!(self.phase, Phase::Falling { .. }) { BRACING } else { UNFOLDING };
                 let still = if s.com_velocity.length() < REST_SPEED { still + 1 } else { 0 };
-                if still >= REST_TICKS {
-                    self.restart(Phase::Rising(Lying::of(s.torso_angle)), now);
-                } else {
-                    self.phase = Phase::Falling { still };
+                match self.phase {
+                    _ if still < REST_TICKS => self.phase = self.phase.with_still(still),
+                    // Still upside down: stretched out it should topple; wait.
+                    Phase::Unfolding { .. } if upside_down(s.torso_angle) => self.phase = self.phase.with_still(REST_TICKS),
+                    Phase::Falling { .. } if upside_down(s.torso_angle) => self.restart(Phase::Unfolding { still: 0 }, now),
+                    _ => self.restart(Phase::Rising(Lying::of(s.torso_angle)), now),
                 }
-                Order::Hold(sample(&self.from, BRACING, t).0)
+                Order::Hold(sample(&self.from, track, t).0)
             }
             Phase::Rising(lying) => {
                 let keys = lying.track();
@@ -150,6 +177,7 @@ impl GetUp {
         let t = self.elapsed(now);
         self.from = match self.phase {
             Phase::Falling { .. } => sample(&self.from, BRACING, t).0,
+            Phase::Unfolding { .. } => sample(&self.from, UNFOLDING, t).0,
             Phase::Rising(lying) => sample(&self.from, lying.track(), t).0,
             Phase::Standing => self.from,
         };
@@ -168,6 +196,10 @@ impl GetUp {
                 w.bool(lying == Lying::Front);
             }
             Phase::Standing => w.u8(2),
+            Phase::Unfolding { still } => {
+                w.u8(3);
+                w.u32(still);
+            }
         }
         w.u64(self.start);
         for &v in &self.from {
@@ -180,6 +212,7 @@ impl GetUp {
             0 => Phase::Falling { still: r.u32()? },
             1 => Phase::Rising(if r.bool()? { Lying::Front } else { Lying::Back }),
             2 => Phase::Standing,
+            3 => Phase::Unfolding { still: r.u32()? },
             k => return Err(SnapshotError(format!("unknown get-up phase {k}"))),
         };
         let start = r.u64()?;

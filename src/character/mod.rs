@@ -14,7 +14,7 @@ mod skeleton;
 pub use action::Action;
 pub use control::{key_pose, Controller, Leg};
 pub use fighter::{Drive, Fighter};
-pub use getup::{Lying, REST_SPEED, REST_TICKS};
+pub use getup::{upside_down, Lying, REST_SPEED, REST_TICKS};
 pub use pose::{facing_to_world, forward_kinematics, world_angles, Pose};
 pub use skeleton::{
     link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES,
