@@ -188,6 +188,37 @@ fn implicit_servo_is_stable_where_explicit_explodes() {
 }
 
 #[test]
+fn a_limit_at_half_a_turn_stops_the_link_instead_of_whipping_it_round() {
+    // A shoulder's range, −60° to 180°: its upper limit sits where the
+    // angle wraps. A link swung past it read as −175° and the lower limit
+    // drove it on round the wrong way (a fighter was thrown 4 m up).
+    let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
+    let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
+    let start = 170f32.to_radians();
+    let mut def = BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0), start);
+    def.angular_velocity = 4.0;
+    let link = world.add_body(&def);
+    let joint = world.add_joint(JointDef {
+        body_a: anchor,
+        body_b: link,
+        local_anchor_a: Vec2::ZERO,
+        local_anchor_b: Vec2::ZERO,
+        reference_angle: 0.0,
+        limits: Some((-60f32.to_radians(), 180f32.to_radians())),
+    });
+    let (mut lowest, mut highest, mut fastest) = (f32::MAX, f32::MIN, 0f32);
+    for _ in 0..100 {
+        world.step();
+        // Read in 0°…360°, where the range does not wrap.
+        let a = world.joint(joint).angle(world.bodies()).rem_euclid(std::f32::consts::TAU).to_degrees();
+        (lowest, highest) = (lowest.min(a), highest.max(a));
+        fastest = fastest.max(world.body(link).angular_velocity().abs());
+    }
+    assert!(highest < 185.0 && lowest > 160.0, "swung to {lowest}°…{highest}°");
+    assert!(fastest <= 4.0 + 1e-3, "sped up to {fastest} rad/s");
+}
+
+#[test]
 fn jointed_and_grouped_bodies_do_not_collide_but_strangers_do() {
     let overlapping = |group_a, group_b, jointed| {
         let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));

@@ -1,7 +1,7 @@
 //! Revolute joints: a point constraint, optional angle limits, and an
 //! optional PD servo, solved as soft velocity constraints (Box2D v3).
 
-use crate::math::{cross, cross_sv, wrap_angle, Vec2};
+use crate::math::{cross, cross_sv, wrap_angle, Vec2, PI};
 use crate::physics::body::{Body, BodyId};
 use crate::physics::soft::Softness;
 use crate::physics::world::StepContext;
@@ -155,6 +155,7 @@ impl Joint {
         let (mut vb, mut wb) = (bodies[b].v, bodies[b].w);
 
         if let Some((lower, upper)) = self.def.limits {
+            let angle = unwrapped_about(angle, 0.5 * (lower + upper));
             let axial_mass = if ia + ib > 0.0 { 1.0 / (ia + ib) } else { 0.0 };
             // Lower limit: C = angle − lower ≥ 0. Upper: C = upper − angle ≥ 0.
             for (c, sign, acc) in [
@@ -222,6 +223,20 @@ impl Joint {
         bodies[b].p += mb * p;
         bodies[b].q = bodies[b].q.integrate(ib * cross(rb, p));
         separation
+    }
+}
+
+/// `angle` (in −π…π) taken within π of `mid`, the middle of a joint's
+/// range, so that the wrap lies opposite the range. A shoulder may rise to
+/// 180°, where the angle wraps: an arm swung 5° past it read as −175°, far
+/// below the lower limit, and the limit drove it 240° the wrong way round
+/// in a few substeps (a fighter getting up was thrown 4 m into the air).
+/// Unchanged, to the bit, for angles already within π of `mid`.
+fn unwrapped_about(angle: f32, mid: f32) -> f32 {
+    if (angle - mid).abs() > PI {
+        mid + wrap_angle(angle - mid)
+    } else {
+        angle
     }
 }
 
