@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::Action;
-use crate::eval::{kick_falls, kick_floors_kicker, perform, push, step_travel_on};
+use crate::eval::{kick_floors_kicker, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -55,13 +55,16 @@ fn steps() -> String {
     out
 }
 
-/// Kicks at 30 start times per terrain, and into a standing opponent at 37
-/// gaps (0.9–1.62 m between the centres of mass): how many kickers fell.
+/// Kicks at 30 start times per terrain (how many fell, and how many more
+/// are not standing tall and still 3 s after), and into a standing opponent at 37 gaps
+/// (0.9–1.62 m between the centres of mass): how many kickers fell.
 fn kicks() -> String {
-    let mut row = String::from("kicks, falls of 30:");
+    let mut row = String::from("kicks, falls/not standing of 30:");
     for degrees in [0.0, 5.0, -5.0, 15.0, -15.0] {
-        let falls = (0..30).filter(|k| kick_falls(terrain(degrees), 100 + 2 * k)).count();
-        row += &format!("  {degrees:+}° {falls}");
+        let outcomes: Vec<_> = (0..30).map(|k| kick_outcome(terrain(degrees), 100 + 2 * k)).collect();
+        let falls = outcomes.iter().filter(|o| o.0).count();
+        let unsettled = outcomes.iter().filter(|o| !o.0 && !o.1).count();
+        row += &format!("  {degrees:+}° {falls}/{unsettled}");
     }
     let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32)).count();
     format!("{row}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n", perform(Action::Kick).best_error_deg)

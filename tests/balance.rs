@@ -90,6 +90,16 @@ fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
 }
 
 #[test]
+fn a_kick_on_flat_ground_ends_standing_still() {
+    // Not falling is not enough: on −5° every kick runs on downhill
+    // (README, Kick), which only standing tall and still rules out.
+    for k in 0..10 {
+        let (fell, standing) = eval::kick_outcome(TerrainKind::Flat, 100 + 7 * k);
+        assert!(!fell && standing, "kick at tick {}: fell {fell}, standing {standing}", 100 + 7 * k);
+    }
+}
+
+#[test]
 fn a_jab_reaches_a_point_80_cm_ahead_at_shoulder_height() {
     let miss = eval::jab_miss();
     assert!(miss <= 0.05, "the fist passed {miss} m from the point");
