@@ -383,6 +383,7 @@ impl Controller {
             }
             self.get_up = Some(GetUp::new(self.target, now));
             self.pending = None;
+            self.stand_after_steps = false;
         }
         let [a, b] = s.ankles.map(|a| a.x);
         let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
