@@ -56,8 +56,9 @@ fn steps() -> String {
 }
 
 /// Kicks at 30 start times per terrain (how many fell, and how many more
-/// are not standing tall and still 3 s after), and into a standing opponent at 37 gaps
-/// (0.9–1.62 m between the centres of mass): how many kickers fell.
+/// are not standing tall and still 3 s after), and into a standing
+/// opponent at 37 gaps (0.9–1.62 m between the centres of mass): how many
+/// kickers fell.
 fn kicks() -> String {
     let mut row = String::from("kicks, falls/not standing of 30:");
     for degrees in [0.0, 5.0, -5.0, 15.0, -15.0] {
@@ -93,7 +94,7 @@ pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
 
 /// Taps of 0.05–1.2 s (one step each), forward walks held 0.5–4 s,
 /// started 0, 0.5 and 1 s after the spawn, which should stop within 0.4 m
-/// of where they are let go, and how far a 4 s walk goes each way.
+/// of where they are let go, and how far a 4 s forward walk goes.
 fn buttons() -> String {
     let taps = [5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120];
     let mut out = String::new();

@@ -155,23 +155,31 @@ fn joints_hold_together_under_violent_motion() {
     assert!(worst < 1e-3, "joint drift reached {worst} m");
 }
 
+/// A light link (1 kg, I ≈ 0.009 kg·m²) at `angle`, spinning at `spin`
+/// rad/s, pinned at its centre to a static anchor, without gravity.
+fn pinned_link(angle: f32, spin: f32, limits: Option<(f32, f32)>) -> (World, BodyId, JointId) {
+    let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
+    let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
+    let mut def = BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0), angle);
+    def.angular_velocity = spin;
+    let link = world.add_body(&def);
+    let joint = world.add_joint(JointDef {
+        body_a: anchor,
+        body_b: link,
+        local_anchor_a: Vec2::ZERO,
+        local_anchor_b: Vec2::ZERO,
+        reference_angle: 0.0,
+        limits,
+    });
+    (world, link, joint)
+}
+
 #[test]
 fn implicit_servo_is_stable_where_explicit_explodes() {
-    // A light link (1 kg, I ≈ 0.009 kg·m²) pinned at its centre to a static
-    // anchor, on a stiff, strongly damped servo: kd·h/I ≫ 2, past the
-    // explicit law's stability limit.
+    // A pinned link on a stiff, strongly damped servo: kd·h/I ≫ 2, past
+    // the explicit law's stability limit.
     let run = |model| {
-        let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
-        let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
-        let link = world.add_body(&BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0), 0.0));
-        let joint = world.add_joint(JointDef {
-            body_a: anchor,
-            body_b: link,
-            local_anchor_a: Vec2::ZERO,
-            local_anchor_b: Vec2::ZERO,
-            reference_angle: 0.0,
-            limits: None,
-        });
+        let (mut world, link, joint) = pinned_link(0.0, 0.0, None);
         world.set_motor(joint, JointMotor { target_angle: 1.0, kp: 3000.0, kd: 200.0, max_torque: 1e4, model });
         let mut fastest: f32 = 0.0;
         for _ in 0..200 {
@@ -192,20 +200,8 @@ fn a_limit_at_half_a_turn_stops_the_link_instead_of_whipping_it_round() {
     // A shoulder's range, −60° to 180°: its upper limit sits where the
     // angle wraps. A link swung past it read as −175° and the lower limit
     // drove it on round the wrong way (a fighter was thrown 4 m up).
-    let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
-    let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
-    let start = 170f32.to_radians();
-    let mut def = BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0), start);
-    def.angular_velocity = 4.0;
-    let link = world.add_body(&def);
-    let joint = world.add_joint(JointDef {
-        body_a: anchor,
-        body_b: link,
-        local_anchor_a: Vec2::ZERO,
-        local_anchor_b: Vec2::ZERO,
-        reference_angle: 0.0,
-        limits: Some((-60f32.to_radians(), 180f32.to_radians())),
-    });
+    let limits = Some((-60f32.to_radians(), 180f32.to_radians()));
+    let (mut world, link, joint) = pinned_link(170f32.to_radians(), 4.0, limits);
     let (mut lowest, mut highest, mut fastest) = (f32::MAX, f32::MIN, 0f32);
     for _ in 0..100 {
         world.step();
