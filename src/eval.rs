@@ -223,11 +223,11 @@ pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
 }
 
 /// Does a kick from guard at a standing opponent `gap` m away (between the
-/// centres of mass) floor the kicker within 4 s?
-pub fn kick_floors_kicker(gap: f32) -> bool {
+/// centres of mass) floor the kicker within `seconds` of it?
+pub fn kick_floors_kicker(gap: f32, seconds: f32) -> bool {
     let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
     let mut arena = crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
-    for now in 0..500 {
+    for now in 0..100 + steps(seconds) {
         if now == 100 {
             arena.act(0, Action::Kick);
         }

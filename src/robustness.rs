@@ -58,7 +58,7 @@ fn steps() -> String {
 /// Kicks at 30 start times per terrain (how many fell, and how many more
 /// are not standing tall and still 3 s after), and into a standing
 /// opponent at 37 gaps (0.9–1.62 m between the centres of mass): how many
-/// kickers fell.
+/// kickers fell within 4 s.
 fn kicks() -> String {
     let mut row = String::from("kicks, falls/not standing of 30:");
     for degrees in [0.0, 5.0, -5.0, 15.0, -15.0] {
@@ -67,7 +67,7 @@ fn kicks() -> String {
         let unsettled = outcomes.iter().filter(|o| !o.0 && !o.1).count();
         row += &format!("  {degrees:+}° {falls}/{unsettled}");
     }
-    let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32)).count();
+    let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32, 4.0)).count();
     format!("{row}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n", perform(Action::Kick).best_error_deg)
 }
 

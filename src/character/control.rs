@@ -82,7 +82,7 @@ pub struct Senses {
     pub com_velocity: Vec2,
     /// Is each foot on the ground?
     pub grounded: [bool; 2],
-    /// Is the head, torso or a thigh on the ground?
+    /// Is the fighter down (`Fighter::fallen`)?
     pub down: bool,
 }
 

@@ -12,6 +12,10 @@ use crate::snapshot::{Reader, SnapshotError, Writer};
 
 /// How close (m) a link must be to the ground to count as touching it.
 const TOUCH_TOLERANCE: f32 = 0.01;
+/// A head nearer the ground than this (m, centre above the ground under
+/// it) is down though it touches nothing there: lying across the other
+/// fighter. No move takes a standing head below 1.2 m on flat ground.
+const HEAD_DOWN_HEIGHT: f32 = 0.5;
 /// Each link's world frame for `pose` (facing frame) with the hips above
 /// `x`, lowered or raised until the lower sole rests on the ground.
 fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &Terrain) -> [Transform; LINK_COUNT] {
@@ -318,11 +322,14 @@ impl Fighter {
     }
 
     /// Updates what the fighter knows after a step: fallen means the head,
-    /// torso or a thigh touches the ground; `falls` counts each new fall.
+    /// torso or a thigh touches the ground, or the head is within
+    /// `HEAD_DOWN_HEIGHT` of it; `falls` counts each new fall.
     pub fn observe(&mut self, world: &World) {
+        let head = world.body(self.bodies[link::HEAD]).position();
         let down = [link::HEAD, link::TORSO, link::THIGH_L, link::THIGH_R]
             .iter()
-            .any(|&l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE));
+            .any(|&l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE))
+            || head.y - world.terrain().height_at(head.x) < HEAD_DOWN_HEIGHT;
         // Touches while already getting up are part of the same fall.
         if down && !self.fallen && !self.controller.getting_up() {
             self.falls += 1;

@@ -1,9 +1,10 @@
 //! Getting up. A fighter that is down (head, torso or a thigh on the
-//! ground) braces until it comes to rest, sees whether it lies on its back
-//! or its front (come to rest upside down, it first stretches out and
-//! topples over), and works through a sequence of poses to a squat over its
-//! feet, where the balance controller takes over. Nothing but its own joint
-//! torques and the ground lifts it (the seed's stated limitation, fixed).
+//! ground, or lying across the other fighter) braces until it comes to
+//! rest, sees whether it lies on its back or its front (come to rest upside
+//! down, it first stretches out and topples over), and works through a
+//! sequence of poses to a squat over its feet, where the balance controller
+//! takes over. Nothing but its own joint torques and the ground lifts it
+//! (the seed's stated limitation, fixed).
 
 use crate::character::control::{Senses, DT};
 use crate::character::poses::{self, sample};
