@@ -202,17 +202,12 @@ pub fn kick_height() -> (f32, bool) {
     (highest, run.arena.fighters()[0].falls() == 0)
 }
 
-/// Does a kick from guard at tick `step` on `terrain` end in a fall within
-/// the 3 s after it?
-pub fn kick_falls(terrain: TerrainKind, step: u64) -> bool {
-    kick_outcome(terrain, step).0
-}
-
-/// A kick as in `kick_falls`: whether it fell, and whether 3 s after it
-/// stands tall and still (some that never fall end squatting, the feet
-/// slid wide). Tall: the centre of mass at least 0.8 m above the ground
-/// (0.9 in the guard; the guard's pose error is over 5° on ±15° standing
-/// still, so `in_guard` cannot tell).
+/// A kick from guard at tick `step` on `terrain`: whether it ends in a
+/// fall within the 3 s after it, and whether it then stands tall and still
+/// (some that never fall end squatting, the feet slid wide). Tall: the
+/// centre of mass at least 0.8 m above the ground (0.9 in the guard; the
+/// guard's pose error is over 5° on ±15° standing still, so `in_guard`
+/// cannot tell).
 pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
     let kick = Event { step, fighter: 0, link: link::TORSO, kind: EventKind::Action(Action::Kick) };
     let run = play(solo(terrain, step as f32 * DT + 3.0, vec![kick]), |_, _, _| {});

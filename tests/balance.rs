@@ -80,7 +80,7 @@ fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
 /// Kicks from ten start times (the idle noise differs) on a slope: how
 /// many end in a fall. A first fast kick fell after every one of them.
 fn kick_falls_on(degrees: f32) -> usize {
-    (0..10).filter(|k| eval::kick_falls(TerrainKind::Slope { degrees }, 100 + 7 * k)).count()
+    (0..10).filter(|k| eval::kick_outcome(TerrainKind::Slope { degrees }, 100 + 7 * k).0).count()
 }
 
 #[test]
