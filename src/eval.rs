@@ -38,7 +38,7 @@ pub fn play(scenario: Scenario, mut watch: impl FnMut(&World, &Fighter, f32)) ->
 
 /// Is the fighter upright, both feet down, still, and holding its guard?
 pub fn in_guard(world: &World, f: &Fighter) -> bool {
-    f.action() == Action::Stand
+    f.controller().guard_held()
         && !f.fallen()
         && f.controller().legs().iter().all(|l| *l == crate::character::Leg::Planted)
         && f.center_of_mass_velocity(world).length() < 0.15

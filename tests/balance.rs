@@ -185,6 +185,27 @@ fn held_poses_are_reached_within_a_third_of_a_second() {
     }
 }
 
+#[test]
+fn a_stand_is_not_the_guard_until_its_pose_has_eased_in() {
+    // The first ticks of a `stand` still hold nearly the last pose: a
+    // get-up handing over from a crouch with a small pose error read as
+    // standing in guard at once (`eval::in_guard` asks for the guard held).
+    use knockabout::scenario::{Event, EventKind};
+    let act = |t: f32, action| Event { step: (t * 100.0) as u64, fighter: 0, link: 0, kind: EventKind::Action(action) };
+    let events = vec![act(0.5, Action::Crouch), act(2.0, Action::Stand)];
+    let (mut easing, mut held) = (0, 0);
+    eval::play(eval::solo(TerrainKind::Flat, 3.0, events), |_, f, t| {
+        let guard = f.controller().guard_held();
+        if (0.6..2.0).contains(&t) || (2.0..2.14).contains(&t) {
+            easing += guard as u32;
+        } else if t > 2.2 {
+            held += !guard as u32;
+        }
+    });
+    assert_eq!(easing, 0, "ticks read as holding the guard while crouched or easing out of it");
+    assert_eq!(held, 0, "ticks not holding the guard after the stand had eased in");
+}
+
 /// The seeded knockdowns that leave the fighter lying this way; at least five.
 fn knockdowns_lying(lying: Lying) -> Vec<eval::GetUpOutcome> {
     let them: Vec<_> = (1..=eval::KNOCKDOWNS).map(eval::knockdown).filter(|k| k.lying == Some(lying)).collect();

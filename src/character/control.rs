@@ -205,6 +205,12 @@ impl Controller {
         self.get_up.is_some()
     }
 
+    /// In the guard with its pose fully eased in: not on the way into it
+    /// (the first ticks of a `stand` still hold nearly the last pose).
+    pub fn guard_held(&self) -> bool {
+        self.action == Action::Stand && self.target == poses::STAND
+    }
+
     /// What each leg is doing (the debug overlay draws step targets from it).
     pub fn legs(&self) -> &[Leg; 2] {
         &self.legs
