@@ -329,6 +329,16 @@ mod tests {
     }
 
     #[test]
+    fn a_walk_begun_at_the_spawn_stops_when_let_go() {
+        // Let go after 1.4-2.6 s, these walks used to go on 0.5-0.8 m: the
+        // guard's last correction lifted a foot bearing half the weight.
+        for hold in (140..=260).step_by(20) {
+            let (_, after, still) = crate::robustness::press(button::RIGHT, 0, hold);
+            assert!(still && after < 0.4, "held {hold} ticks: {after} m on after letting go, still {still}");
+        }
+    }
+
+    #[test]
     fn in_cpu_mode_player_2s_buttons_are_ignored() {
         let mut play = Play::new(Mode::Cpu);
         play.tick([0, button::JAB]);

@@ -169,6 +169,20 @@ fn stepping_back_on_slopes_does_not_fall() {
 }
 
 #[test]
+fn a_step_forward_down_4_degrees_moves_one_foot_length() {
+    // With the guard's far-off corrections unloaded first too (`TIDY_UP`
+    // unbounded), every one of these ended 0.31-0.33 m on.
+    let slope = TerrainKind::Slope { degrees: -4.0 };
+    let right = (0..10)
+        .filter(|k| {
+            let (travel, still, fell) = eval::step_travel_on(slope, 1.0 + 0.2 * *k as f32, Action::StepForward);
+            !fell && still && (0.1..=0.3).contains(&travel)
+        })
+        .count();
+    assert!(right >= 8, "only {right} of 10 steps forward down -4° moved 0.1-0.3 m and stopped");
+}
+
+#[test]
 fn held_poses_are_reached_within_a_third_of_a_second() {
     for action in [
         Action::Protect,
@@ -215,10 +229,14 @@ fn knockdowns_lying(lying: Lying) -> Vec<eval::GetUpOutcome> {
 
 #[test]
 fn knocked_down_face_down_it_gets_up_into_guard() {
-    let face_down = knockdowns_lying(Lying::Front);
+    // Over the first hundred seeds, not just the eval's twenty: with guard
+    // corrections unloaded first just after the rise (`RISING` at 0), the
+    // eval's face-down ten lost one, and these 44 lost 13.
+    let face_down: Vec<_> = (1..=100).map(eval::knockdown).filter(|k| k.lying == Some(Lying::Front)).collect();
+    assert!(face_down.len() >= 30, "too few of the seeded pushes leave it face down: {}", face_down.len());
     assert!(face_down.iter().all(|k| k.fell && k.rested_after.is_some()), "{face_down:?}");
     let up = face_down.iter().filter(|k| k.got_up()).count();
-    assert!(up * 10 >= face_down.len() * 9, "only {up} of {} got up within 4 s: {face_down:?}", face_down.len());
+    assert!(up * 20 >= face_down.len() * 19, "only {up} of {} got up within 4 s", face_down.len());
 }
 
 #[test]
@@ -243,14 +261,15 @@ fn come_to_rest_upside_down_it_topples_over_and_gets_up() {
 fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
     // Lying across the other fighter, nothing but the feet touches the
     // ground: 3 % of CPU-against-CPU time a fighter lay so, balancing and
-    // stepping as if it stood. Where it lands is chaotic, so nine gaps.
+    // stepping as if it stood. Where it lands is chaotic (a change to the
+    // guard's corrections moved which gaps drape), so seventeen gaps.
     use knockabout::arena::{Arena, Spawn};
     use knockabout::character::{link, Proportions};
     use knockabout::math::Vec2;
     use knockabout::physics::Terrain;
     let (mut draped, mut ups) = (0, 0);
-    for k in 0..9 {
-        let gap = 0.6 + 0.05 * k as f32;
+    for k in 0..17 {
+        let gap = 0.6 + 0.025 * k as f32;
         let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
         let mut arena = Arena::new(Terrain::flat(8.0), &spawns, &Proportions::default());
         let (mut across, mut standing_so, mut got_up) = (0, 0, false);
@@ -276,6 +295,6 @@ fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
             ups += got_up as u32;
         }
     }
-    assert!(draped >= 3, "only {draped} of 9 gaps left it lying across the other");
+    assert!(draped >= 3, "only {draped} of 17 gaps left it lying across the other");
     assert!(ups * 4 >= draped * 3, "only {ups} of {draped} got up again within 15 s");
 }

@@ -29,6 +29,24 @@ const MAX_STEP: f32 = 0.55;
 const STEP_OVERSHOOT: f32 = 0.08;
 /// A foot further than this from its place in the guard steps back to it, m.
 const GUARD_TOLERANCE: f32 = 0.08;
+/// A guard correction of less than this (m) tidies a stance that is nearly
+/// the guard: nothing is urgent, so the foot unloads first unless the body
+/// is already over the other one (lifted at once, a foot bearing half the
+/// weight let the body fall into recovery steps: 13 of 36 walks begun at
+/// the spawn walked on when let go). A foot further out is part of a
+/// recovery and steps at once (unloaded first, −4° forward steps ran on and
+/// kicks on +5° were still moving 3 s after).
+const TIDY_UP: f32 = 0.12;
+/// For this long (s) after a get-up the body is still rising out of its
+/// crouch, and every guard correction steps at once: unloading a foot then
+/// (the hips carried over the other foot and lowered to its reach) fought
+/// the rise and lifted the light front foot, and 11 of 42 face-down rises
+/// ran off and fell.
+const RISING: f32 = 0.5;
+/// Steeper than this (rad, 6°) under the staying foot, a tidy-up steps at
+/// once too: the weight carried onto a foot on a slope slides it downhill
+/// (8 cm on −8°, where a step back then came to nothing).
+const LEVEL: f32 = 0.105;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
@@ -174,6 +192,8 @@ pub struct Controller {
     /// waits for them (standing up out of the step's pose halfway through
     /// made the body walk on, 0.7–5.7 m in 5 s, and sometimes fall).
     stand_after_steps: bool,
+    /// When the last get-up ended.
+    risen_at: Option<u64>,
 }
 
 pub const FRONT: usize = 0;
@@ -197,6 +217,7 @@ impl Controller {
             airborne: false,
             get_up: None,
             stand_after_steps: false,
+            risen_at: None,
         }
     }
 
@@ -407,6 +428,7 @@ impl Controller {
             Order::Balance => {}
             Order::Done => {
                 self.get_up = None;
+                self.risen_at = Some(now);
                 self.begin(Action::Stand, now);
             }
         }
@@ -526,9 +548,7 @@ impl Controller {
         for leg in [FRONT, REAR] {
             if let Leg::Unloading { to, since } = self.legs[leg] {
                 // Lift once the body could come to rest over the other foot.
-                let stance = s.ankles[1 - leg].x;
-                let over = (stance - geo.heel..=stance + geo.toe).contains(&capture_point(s, geo));
-                if over || now >= since + (UNLOAD_MAX / DT) as u64 {
+                if on_sole(geo, s.ankles[1 - leg].x, capture_point(s, geo)) || now >= since + (UNLOAD_MAX / DT) as u64 {
                     let time = if to.x < s.ankles[leg].x { UNLOADED_STEP_BACK_TIME } else { UNLOADED_STEP_TIME };
                     let steps = (time / DT) as u64;
                     self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
@@ -621,7 +641,14 @@ impl Controller {
             let other = 1 - stay;
             let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
             let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
-            ((s.ankles[other].x - place).abs() > GUARD_TOLERANCE).then_some((other, place, (!following).then_some(DELIBERATE_STEP_TIME)))
+            let off = (s.ankles[other].x - place).abs();
+            (off > GUARD_TOLERANCE).then(|| {
+                let rising = self.risen_at.is_some_and(|t| now < t + (RISING / DT) as u64);
+                let sloped = ground(s.ankles[stay].x).1.abs() > LEVEL;
+                let over = on_sole(geo, s.ankles[stay].x, capture);
+                let quick = !following && (off >= TIDY_UP || over || rising || sloped);
+                (other, place, quick.then_some(DELIBERATE_STEP_TIME))
+            })
         };
         if let Some((leg, x, time)) = step {
             let to = ground_ankle(ground, geo, x);
@@ -677,6 +704,10 @@ impl Controller {
             g.write(w);
         }
         w.bool(self.stand_after_steps);
+        w.bool(self.risen_at.is_some());
+        if let Some(t) = self.risen_at {
+            w.u64(t);
+        }
     }
 
     /// Reads the state written by `write`; the idle noise is configuration
@@ -724,6 +755,7 @@ impl Controller {
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
             stand_after_steps: r.bool()?,
+            risen_at: if r.bool()? { Some(r.u64()?) } else { None },
         })
     }
 }
@@ -738,6 +770,11 @@ fn on_ground(leg: Leg) -> bool {
 fn capture_point(s: &Senses, geo: &Geometry) -> f32 {
     let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
     s.com.x + s.com_velocity.x * (h / 9.81).sqrt()
+}
+
+/// Is `x` over the sole of the foot whose ankle is at `ankle`?
+fn on_sole(geo: &Geometry, ankle: f32, x: f32) -> bool {
+    (ankle - geo.heel..=ankle + geo.toe).contains(&x)
 }
 
 /// Where a recovery step is aimed, before its margin: the capture point as
