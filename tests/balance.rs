@@ -220,31 +220,34 @@ fn a_stand_is_not_the_guard_until_its_pose_has_eased_in() {
     assert_eq!(held, 0, "ticks not holding the guard after the stand had eased in");
 }
 
-/// The knockdowns of seeds 1 to `seeds` that leave the fighter lying this
-/// way; at least `at_least` of them.
-fn knockdowns_lying(lying: Lying, seeds: u64, at_least: usize) -> Vec<eval::GetUpOutcome> {
-    let them: Vec<_> = (1..=seeds).map(eval::knockdown).filter(|k| k.lying == Some(lying)).collect();
+/// The knockdowns of seeds 1 to 100 that leave the fighter lying this way
+/// and the right way up; at least `at_least` of them.
+fn knockdowns_lying(lying: Lying, at_least: usize) -> Vec<eval::GetUpOutcome> {
+    let them: Vec<_> = (1..=100).map(eval::knockdown).filter(|k| k.lying == Some(lying) && !k.upside_down).collect();
     assert!(them.len() >= at_least, "too few of the seeded pushes leave it {lying:?}: {}", them.len());
     them
 }
 
-#[test]
-fn knocked_down_face_down_it_gets_up_into_guard() {
-    // Over the first hundred seeds, not just the eval's twenty: with guard
-    // corrections unloaded first just after the rise (`RISING` at 0), the
-    // eval's face-down ten lost one, and these 44 lost 13.
-    let face_down = knockdowns_lying(Lying::Front, 100, 30);
-    assert!(face_down.iter().all(|k| k.fell && k.rested_after.is_some()), "{face_down:?}");
-    let up = face_down.iter().filter(|k| k.got_up()).count();
-    assert!(up * 20 >= face_down.len() * 19, "only {up} of {} got up within 4 s", face_down.len());
+/// At least 95 % of these knockdowns are up in guard within 4 s of coming to rest.
+fn assert_up_within_4_s(knockdowns: &[eval::GetUpOutcome]) {
+    assert!(knockdowns.iter().all(|k| k.fell && k.rested_after.is_some()), "{knockdowns:?}");
+    let up = knockdowns.iter().filter(|k| k.got_up()).count();
+    assert!(up * 20 >= knockdowns.len() * 19, "only {up} of {} got up within 4 s", knockdowns.len());
 }
 
 #[test]
-fn knocked_down_face_up_it_rolls_over_and_gets_up() {
-    let face_up = knockdowns_lying(Lying::Back, eval::KNOCKDOWNS, 5);
-    // Not yet within the 4 s a face-down rise takes: within the 10 s watched.
-    let up = face_up.iter().filter(|k| k.up_after.is_some()).count();
-    assert!(up * 10 >= face_up.len() * 8, "only {up} of {} got up at all: {face_up:?}", face_up.len());
+fn knocked_down_face_down_it_gets_up_into_guard() {
+    // Over the first hundred seeds, not just the eval's twenty. Kneeling up
+    // straight from the hands, without sitting back first, the body tipped
+    // forward onto its hands again as the front leg lifted: 29 of 42.
+    assert_up_within_4_s(&knockdowns_lying(Lying::Front, 30));
+}
+
+#[test]
+fn knocked_down_face_up_it_rolls_over_and_gets_up_into_guard() {
+    // With guard corrections stepping from the crouch at the end of the
+    // rise, none of these was up within 4 s.
+    assert_up_within_4_s(&knockdowns_lying(Lying::Back, 30));
 }
 
 #[test]

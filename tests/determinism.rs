@@ -18,9 +18,9 @@ fn two_runs_of_one_scenario_give_one_hash() {
 
 #[test]
 fn restoring_a_snapshot_continues_bit_for_bit() {
-    // Mid-push (contacts, forces and servos all live), mid get-up, and
-    // just after it (the guard's corrections then remember when it ended).
-    for (name, k) in [("two_fighters.json", 150), ("knockdown.json", 320), ("knockdown.json", 560)] {
+    // Mid-push (contacts, forces and servos all live), mid get-up, and in
+    // the crouch at its end (planted feet, the get-up still waiting).
+    for (name, k) in [("two_fighters.json", 150), ("knockdown.json", 320), ("knockdown.json", 490)] {
         let s = scenario(name);
         let mut straight = Run::new(s.clone());
         for _ in 0..k {

@@ -37,12 +37,6 @@ const GUARD_TOLERANCE: f32 = 0.08;
 /// recovery and steps at once (unloaded first, −4° forward steps ran on and
 /// kicks on +5° were still moving 3 s after).
 const TIDY_UP: f32 = 0.12;
-/// For this long (s) after a get-up the body is still rising out of its
-/// crouch, and every guard correction steps at once: unloading a foot then
-/// (the hips carried over the other foot and lowered to its reach) fought
-/// the rise and lifted the light front foot, and 11 of 42 face-down rises
-/// ran off and fell.
-const RISING: f32 = 0.5;
 /// Steeper than this (rad, 6°) under the staying foot, a tidy-up steps at
 /// once too: the weight carried onto a foot on a slope slides it downhill
 /// (8 cm on −8°, where a step back then came to nothing).
@@ -192,8 +186,6 @@ pub struct Controller {
     /// waits for them (standing up out of the step's pose halfway through
     /// made the body walk on, 0.7–5.7 m in 5 s, and sometimes fall).
     stand_after_steps: bool,
-    /// When the last get-up ended.
-    risen_at: Option<u64>,
 }
 
 pub const FRONT: usize = 0;
@@ -217,7 +209,6 @@ impl Controller {
             airborne: false,
             get_up: None,
             stand_after_steps: false,
-            risen_at: None,
         }
     }
 
@@ -428,7 +419,6 @@ impl Controller {
             Order::Balance => {}
             Order::Done => {
                 self.get_up = None;
-                self.risen_at = Some(now);
                 self.begin(Action::Stand, now);
             }
         }
@@ -622,6 +612,12 @@ impl Controller {
         } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
             // Deliberate steps start from both feet down, one at a time.
             None
+        } else if self.get_up.is_some() {
+            // Crouched at the end of a get-up, the feet stay where the rise
+            // put them until the guard returns: a step towards the guard's
+            // spread from there slid the loaded foot and chained into more
+            // (face up, none of 107 rises was then up within 4 s).
+            None
         } else if let Some((leg, by)) = self.pending.take() {
             self.following = true;
             Some((leg, s.ankles[leg].x + by, None))
@@ -643,10 +639,9 @@ impl Controller {
             let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
             let off = (s.ankles[other].x - place).abs();
             (off > GUARD_TOLERANCE).then(|| {
-                let rising = self.risen_at.is_some_and(|t| now < t + (RISING / DT) as u64);
                 let sloped = ground(s.ankles[stay].x).1.abs() > LEVEL;
                 let over = on_sole(geo, s.ankles[stay].x, capture);
-                let quick = !following && (off >= TIDY_UP || over || rising || sloped);
+                let quick = !following && (off >= TIDY_UP || over || sloped);
                 (other, place, quick.then_some(DELIBERATE_STEP_TIME))
             })
         };
@@ -704,10 +699,6 @@ impl Controller {
             g.write(w);
         }
         w.bool(self.stand_after_steps);
-        w.bool(self.risen_at.is_some());
-        if let Some(t) = self.risen_at {
-            w.u64(t);
-        }
     }
 
     /// Reads the state written by `write`; the idle noise is configuration
@@ -755,7 +746,6 @@ impl Controller {
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
             stand_after_steps: r.bool()?,
-            risen_at: if r.bool()? { Some(r.u64()?) } else { None },
         })
     }
 }

@@ -26,8 +26,9 @@ pub const REST_SPEED: f32 = 0.25;
 pub const REST_TICKS: u32 = 30;
 /// A rise that has not handed over this long after its last key starts again.
 const RETRY_AFTER: f32 = 1.0;
-/// Crouched on its feet at least this long (s) before the guard returns.
-const SETTLE: f32 = 0.5;
+/// Crouched on its feet at least this long (s) before the guard returns
+/// (and still: the speed, not this, decides it from 0.2 to 0.35 s).
+const SETTLE: f32 = 0.3;
 /// The balance controller takes over with both feet down and the centre of
 /// mass within this distance (m) of them: it moves the hips over the feet.
 const REACH: f32 = 0.3;
@@ -52,22 +53,26 @@ impl Lying {
     /// The key poses of the rise. Face up there is no way to the feet in a
     /// plane with these hips (flexion stops at 120°, so sitting up never
     /// brings the centre of mass over the feet): the body rolls back over
-    /// its shoulders instead, stretches out face down, and rises from there
-    /// as from the front (a little quicker: the roll has used time).
+    /// its shoulders instead, comes down onto its hands and knees, and rises
+    /// from there as from the front. It comes out of the roll still moving
+    /// back over its knees, so it needs no sitting back and kneels upright
+    /// sooner. The face-up times are a narrow working point, found by search
+    /// over seeds 1–100: 0.05 s either way on any key from the plough to
+    /// hands and knees and no face-up rise is up within 4 s (README, get-up).
     fn track(self) -> &'static [(f32, &'static [f32; 12])] {
         use poses::*;
         match self {
-            Lying::Front => &[(0.35, &HANDS_AND_KNEES), (0.8, &KNEEL), (1.3, &LUNGE), (1.9, &SQUAT)],
+            Lying::Front => &[(0.35, &HANDS_AND_KNEES), (0.6, &SIT_BACK), (1.0, &KNEEL), (1.5, &LUNGE), (2.1, &SQUAT)],
             Lying::Back => &[
-                (0.25, &PRESS),
-                (0.6, &PLOW),
-                (0.9, &OVER),
-                (1.1, &OVER),
-                (1.4, &FLAT),
+                (0.3, &PRESS),
+                (0.65, &PLOW),
+                (0.95, &OVER),
+                (1.15, &OVER),
+                (1.45, &FLAT),
                 (1.7, &HANDS_AND_KNEES),
                 (2.1, &KNEEL),
-                (2.6, &LUNGE),
-                (3.2, &SQUAT),
+                (2.45, &LUNGE),
+                (2.9, &SQUAT),
             ],
         }
     }

@@ -42,10 +42,16 @@ pub const CROUCH: [f32; 12] = deg([0.0, 5.0, 5.0, 135.0, 0.0, 140.0, 45.0, -55.0
 pub const BRACE: [f32; 12] = deg([0.0, 20.0, 70.0, 90.0, 70.0, 90.0, 40.0, -50.0, 0.0, 40.0, -50.0, 0.0]);
 /// Face down: hands under the shoulders, knees drawn under the hips.
 pub const HANDS_AND_KNEES: [f32; 12] = deg([0.0, 20.0, 90.0, 20.0, 90.0, 20.0, 100.0, -100.0, -30.0, 100.0, -100.0, -30.0]);
+/// From hands and knees, the hips sat back towards the heels, the hands
+/// still down: the centre of mass goes behind the knees, so that the body
+/// rises onto them upright instead of tipping forward (face down, without
+/// it the kneel came up 18° short, fell onto the hands as the front leg
+/// lifted, and the rear leg flew up behind).
+pub const SIT_BACK: [f32; 12] = deg([0.0, 20.0, 130.0, 0.0, 130.0, 0.0, 100.0, -140.0, -30.0, 100.0, -140.0, -30.0]);
 /// Pushed back upright onto the knees.
 pub const KNEEL: [f32; 12] = deg([0.0, 0.0, 160.0, 0.0, 160.0, 0.0, 10.0, -100.0, -40.0, 10.0, -100.0, -40.0]);
-/// One knee down, the front foot flat ahead.
-pub const LUNGE: [f32; 12] = deg([0.0, 0.0, 60.0, 90.0, 60.0, 90.0, 90.0, -90.0, 0.0, 0.0, -100.0, -40.0]);
+/// One knee down, the front foot ahead, its shank reaching forward.
+pub const LUNGE: [f32; 12] = deg([0.0, 0.0, 60.0, 90.0, 60.0, 90.0, 90.0, -80.0, -10.0, 0.0, -100.0, -40.0]);
 /// Face up: palms pressed to the ground by the hips, knees drawn up.
 pub const PRESS: [f32; 12] = deg([0.0, -40.0, -50.0, 0.0, -50.0, 0.0, 30.0, -60.0, 0.0, 30.0, -60.0, 0.0]);
 /// The legs swung over the head, the palms still pressing: the body rolls
