@@ -261,6 +261,9 @@ pub struct GetUpOutcome {
     pub rested_after: Option<f32>,
     /// Seconds from coming to rest until standing in guard.
     pub up_after: Option<f32>,
+    /// Seconds from coming to rest until the get-up ended on its feet (the
+    /// guard may take longer: on a slope its tidy-up steps are slow).
+    pub risen_after: Option<f32>,
 }
 
 impl GetUpOutcome {
@@ -270,9 +273,14 @@ impl GetUpOutcome {
     }
 }
 
+/// Knockdown `seed` on flat ground (`knockdown_on`).
+pub fn knockdown(seed: u64) -> GetUpOutcome {
+    knockdown_on(TerrainKind::Flat, seed)
+}
+
 /// Knockdown `seed`: a torso push of 700–1400 N for 0.2 s, forward or
 /// backward, up to 20° off the horizontal; then ten seconds to get up.
-pub fn knockdown(seed: u64) -> GetUpOutcome {
+pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
     let mut rng = crate::rng::Rng::new(seed);
     let newtons = rng.range(700.0, 1400.0);
     let angle = rng.range(-20.0, 20.0).to_radians();
@@ -280,8 +288,8 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
     let push = newtons * Vec2::new(direction * crate::math::cos(angle), crate::math::sin(angle));
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
-    let (mut fell, mut still, mut rested, mut up, mut lying, mut inverted) = (false, 0u32, None, None, None, false);
-    play(solo(TerrainKind::Flat, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
+    let (mut fell, mut still, mut rested, mut up, mut risen, mut lying, mut inverted) = (false, 0u32, None, None, None, None, false);
+    play(solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
         fell |= f.fallen();
         if !fell || t <= end {
             return;
@@ -295,11 +303,17 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
                     inverted = upside_down(f.torso_angle(w));
                 }
             }
-            Some(r) if up.is_none() && in_guard(w, f) => up = Some(t - r),
-            Some(_) => {}
+            Some(r) => {
+                if risen.is_none() && !f.fallen() && !f.controller().getting_up() {
+                    risen = Some(t - r);
+                }
+                if up.is_none() && in_guard(w, f) {
+                    up = Some(t - r);
+                }
+            }
         }
     });
-    GetUpOutcome { push, fell, lying, upside_down: inverted, rested_after: rested.map(|r| r - end), up_after: up }
+    GetUpOutcome { push, fell, lying, upside_down: inverted, rested_after: rested.map(|r| r - end), up_after: up, risen_after: risen }
 }
 
 /// The whole table, as printed by `knockabout eval`.

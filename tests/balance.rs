@@ -251,6 +251,22 @@ fn knocked_down_face_up_it_rolls_over_and_gets_up_into_guard() {
 }
 
 #[test]
+fn knocked_down_on_a_5_degree_slope_it_gets_back_on_its_feet() {
+    // The rise's poses are for flat ground: without `level_knees`, a kneel
+    // facing up the slope fell over backwards and one facing down it
+    // forwards, and not one of these got up. (Face up and facing down the
+    // slope, the backward roll goes uphill and sticks: not asserted.)
+    let rest = |degrees: f32| (1..=20).map(move |s| eval::knockdown_on(TerrainKind::Slope { degrees }, s)).filter(|k| k.rested_after.is_some() && !k.upside_down);
+    let up_slope: Vec<_> = rest(5.0).collect();
+    let down_slope: Vec<_> = rest(-5.0).filter(|k| k.lying == Some(Lying::Front)).collect();
+    for (name, knockdowns) in [("facing up", &up_slope), ("facing down, face down", &down_slope)] {
+        let risen = knockdowns.iter().filter(|k| k.risen_after.is_some()).count();
+        assert!(knockdowns.len() >= 4, "{name}: too few knockdowns ({})", knockdowns.len());
+        assert!(risen * 10 >= knockdowns.len() * 9, "{name}: only {risen} of {} got back on their feet", knockdowns.len());
+    }
+}
+
+#[test]
 fn come_to_rest_upside_down_it_topples_over_and_gets_up() {
     // On its head and shoulders, hips up: 15 of 160 seeded knockdowns came
     // to rest so, and not one got up until it stretched out to topple over.

@@ -327,7 +327,7 @@ impl Controller {
     /// One tick: returns the target pose (radians, facing frame) and which
     /// legs bear weight (their ankles get full stiffness).
     pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
-        if let Some(pose) = self.get_up(s, geo, now) {
+        if let Some(pose) = self.get_up(s, ground, geo, now) {
             return (pose, s.grounded);
         }
         if self.stand_after_steps && !self.stepping() {
@@ -394,7 +394,7 @@ impl Controller {
     /// While down: the get-up's pose, every leg following it. Once the feet
     /// are under the body they are planted, the balance controller raises
     /// it in a crouch, and the guard eases back in.
-    fn get_up(&mut self, s: &Senses, geo: &Geometry, now: u64) -> Option<Pose> {
+    fn get_up(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> Option<Pose> {
         if self.get_up.is_none() {
             if !s.down {
                 return None;
@@ -409,7 +409,7 @@ impl Controller {
             Order::Hold(target) => {
                 self.target = target;
                 self.legs = [Leg::Posed; 2];
-                return Some(poses::pose(&target));
+                return Some(level_knees(poses::pose(&target), s, ground));
             }
             Order::Plant => {
                 self.legs = [Leg::Planted; 2];
@@ -753,6 +753,18 @@ impl Controller {
 /// On the ground where it was put, and bearing weight if it touches.
 fn on_ground(leg: Leg) -> bool {
     matches!(leg, Leg::Planted | Leg::Unloading { .. })
+}
+
+/// The get-up's poses are for flat ground. On a slope the shanks lie along
+/// it, so each knee opens or closes by the slope under its foot and the
+/// thighs and torso keep their angle to the vertical: without this, a
+/// kneel facing up a 5° slope fell over backwards (knockdowns of seeds
+/// 1–60 up within 12 s: 0, with it 60), and facing down it forwards (1, 18).
+fn level_knees(mut pose: Pose, s: &Senses, ground: Ground) -> Pose {
+    for (leg, knee) in [(FRONT, 6), (REAR, 9)] {
+        pose.joints[knee] += ground(s.ankles[leg].x).1;
+    }
+    pose
 }
 
 /// Where the body would come to rest over a single point of support: the
