@@ -251,6 +251,14 @@ fn knocked_down_face_up_it_rolls_over_and_gets_up_into_guard() {
 }
 
 #[test]
+fn the_evals_twenty_knockdowns_are_up_in_guard_within_4_s() {
+    // The eval's own row, upside-down rests included (none of these twenty
+    // rests so; they take 5.1-5.2 s, README).
+    let up = (1..=eval::KNOCKDOWNS).map(eval::knockdown).filter(|k| k.got_up()).count() as u64;
+    assert!(up * 20 >= eval::KNOCKDOWNS * 19, "only {up} of {} up within 4 s", eval::KNOCKDOWNS);
+}
+
+#[test]
 fn knocked_down_on_a_5_degree_slope_it_gets_back_on_its_feet() {
     // The rise's poses are for flat ground: without `level_knees`, a kneel
     // facing up the slope fell over backwards and one facing down it
