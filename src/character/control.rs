@@ -759,7 +759,8 @@ fn on_ground(leg: Leg) -> bool {
 /// it, so each knee opens or closes by the slope under its foot and the
 /// thighs and torso keep their angle to the vertical: without this, a
 /// kneel facing up a 5° slope fell over backwards (knockdowns of seeds
-/// 1–60 up within 12 s: 0, with it 60), and facing down it forwards (1, 18).
+/// 1–60 back on their feet within 12 s: 0, with it 60), and facing down it
+/// forwards (1, 18).
 fn level_knees(mut pose: Pose, s: &Senses, ground: Ground) -> Pose {
     for (leg, knee) in [(FRONT, 6), (REAR, 9)] {
         pose.joints[knee] += ground(s.ankles[leg].x).1;
