@@ -190,11 +190,12 @@ impl Scenario {
             let drive = match f.controller.as_deref() {
                 None | Some("stable_pd") => Drive::Servos(MotorModel::Implicit),
                 Some("explicit_pd") => Drive::Servos(MotorModel::Explicit),
+                Some("joint_spring") => Drive::Servos(MotorModel::Spring),
                 Some("kinematic") => Drive::Kinematic,
                 Some(other) => {
                     return err(
                         format!("fighters[{i}].controller"),
-                        format!("unknown controller {other:?}; controllers are stable_pd, explicit_pd, kinematic"),
+                        format!("unknown controller {other:?}; controllers are stable_pd, explicit_pd, joint_spring, kinematic"),
                     )
                 }
             };

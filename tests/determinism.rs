@@ -18,9 +18,10 @@ fn two_runs_of_one_scenario_give_one_hash() {
 
 #[test]
 fn restoring_a_snapshot_continues_bit_for_bit() {
-    // Mid-push (contacts, forces and servos all live), mid get-up, and in
-    // the crouch at its end (planted feet, the get-up still waiting).
-    for (name, k) in [("two_fighters.json", 150), ("knockdown.json", 320), ("knockdown.json", 490)] {
+    // Mid-push (contacts, forces and servos all live), mid-push on the
+    // joint spring (its warm-started impulse), mid get-up, and in the
+    // crouch at its end (planted feet, the get-up still waiting).
+    for (name, k) in [("two_fighters.json", 150), ("spring.json", 110), ("knockdown.json", 320), ("knockdown.json", 490)] {
         let s = scenario(name);
         let mut straight = Run::new(s.clone());
         for _ in 0..k {

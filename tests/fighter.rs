@@ -91,3 +91,21 @@ fn a_kinematic_fighter_follows_its_key_poses_and_ignores_shoves() {
     assert!(kinematic_error < 0.01, "kinematic pose error {kinematic_error}°");
     assert!(physical_shift.abs() > 0.05, "the physical body should give way ({physical_shift} m)");
 }
+
+#[test]
+fn on_the_joint_spring_the_guard_stands_still_on_a_steep_slope() {
+    // Facing down −15° for 30 s. Under the one-joint stable PD (the
+    // default) the uphill knee, loaded, keeps a ninth of its stiffness: it
+    // sags 20–25° past its target, the torso leans 16–20° back and the
+    // fighter shuffles, 19 steps. The joint spring holds the guard.
+    use knockabout::scenario::{Run, Scenario};
+    let scenario = r#"{"seconds": 30, "terrain": {"kind": "slope", "degrees": -15},
+                       "fighters": [{"x": 0, "facing": 1, "controller": "joint_spring"}]}"#;
+    let mut run = Run::new(Scenario::parse(scenario).unwrap());
+    let report = run.finish();
+    let f = &report.fighters[0];
+    let lean = (run.arena.fighters()[0].torso_angle(run.arena.world()).to_degrees() - 90.0).abs();
+    assert!(!f.fallen && f.steps_taken == 0, "fell {} or stepped {} times", f.fallen, f.steps_taken);
+    assert!(f.pose_error_deg < 2.0, "joints {}° off their targets", f.pose_error_deg);
+    assert!(lean < 3.0, "torso {lean}° off upright");
+}

@@ -118,11 +118,17 @@ fn undriven_pendulum_chain_does_not_gain_energy_in_a_minute() {
 
 #[test]
 fn joints_hold_together_under_violent_motion() {
+    for model in [MotorModel::Implicit, MotorModel::Spring] {
+        thrown_about(model);
+    }
+}
+
+fn thrown_about(model: MotorModel) {
     // A fighter thrown about: every 0.2 s each servo slams to a random
     // target at full strength and a random limb takes a kick of up to
     // 40 N·s (a forearm leaves at 20 m/s); it tumbles onto the ground.
     let mut world = flat_world();
-    let fighter = Fighter::spawn(&mut world, &Proportions::default(), 0.0, 1.0, 1, Drive::Servos(MotorModel::Implicit), None);
+    let fighter = Fighter::spawn(&mut world, &Proportions::default(), 0.0, 1.0, 1, Drive::Servos(model), None);
     let plan = BodyPlan::new(&Proportions::default());
     let mut rng = Rng::new(11);
     let (mut worst, mut fastest): (f32, f32) = (0.0, 0.0);
@@ -135,7 +141,7 @@ fn joints_hold_together_under_violent_motion() {
                     kp: spec.tuning.kp,
                     kd: spec.tuning.kd,
                     max_torque: spec.tuning.max_torque,
-                    model: MotorModel::Implicit,
+                    model,
                 };
                 world.set_motor(JointId(j as u32), motor);
             }
@@ -151,23 +157,24 @@ fn joints_hold_together_under_violent_motion() {
             fastest = fastest.max(world.body(id).velocity().length());
         }
     }
-    assert!(fastest > 10.0, "the motion must actually be violent ({fastest} m/s)");
-    assert!(worst < 1e-3, "joint drift reached {worst} m");
+    assert!(fastest > 10.0, "{model:?}: the motion must actually be violent ({fastest} m/s)");
+    assert!(worst < 1e-3, "{model:?}: joint drift reached {worst} m");
 }
 
-/// A light link (1 kg, I ≈ 0.009 kg·m²) at `angle`, spinning at `spin`
-/// rad/s, pinned at its centre to a static anchor, without gravity.
-fn pinned_link(angle: f32, spin: f32, limits: Option<(f32, f32)>) -> (World, BodyId, JointId) {
-    let mut world = World::new(WorldConfig { gravity: Vec2::ZERO, ..WorldConfig::default() }, Terrain::flat(5.0));
+/// A light link (1 kg, 0.3 m long) at `angle`, spinning at `spin` rad/s,
+/// pinned to a static anchor at `pin` (in the link's frame: zero is its
+/// centre), under `gravity`.
+fn pinned_link(gravity: Vec2, pin: Vec2, angle: f32, spin: f32, limits: Option<(f32, f32)>) -> (World, BodyId, JointId) {
+    let mut world = World::new(WorldConfig { gravity, ..WorldConfig::default() }, Terrain::flat(5.0));
     let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
-    let mut def = BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0), angle);
+    let mut def = BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0) - pin, angle);
     def.angular_velocity = spin;
     let link = world.add_body(&def);
     let joint = world.add_joint(JointDef {
         body_a: anchor,
         body_b: link,
         local_anchor_a: Vec2::ZERO,
-        local_anchor_b: Vec2::ZERO,
+        local_anchor_b: pin,
         reference_angle: 0.0,
         limits,
     });
@@ -175,11 +182,11 @@ fn pinned_link(angle: f32, spin: f32, limits: Option<(f32, f32)>) -> (World, Bod
 }
 
 #[test]
-fn implicit_servo_is_stable_where_explicit_explodes() {
-    // A pinned link on a stiff, strongly damped servo: kd·h/I ≫ 2, past
-    // the explicit law's stability limit.
+fn implicit_servos_are_stable_where_explicit_explodes() {
+    // A link pinned at its centre on a stiff, strongly damped servo:
+    // kd·h/I ≫ 2, past the explicit law's stability limit.
     let run = |model| {
-        let (mut world, link, joint) = pinned_link(0.0, 0.0, None);
+        let (mut world, link, joint) = pinned_link(Vec2::ZERO, Vec2::ZERO, 0.0, 0.0, None);
         world.set_motor(joint, JointMotor { target_angle: 1.0, kp: 3000.0, kd: 200.0, max_torque: 1e4, model });
         let mut fastest: f32 = 0.0;
         for _ in 0..200 {
@@ -189,10 +196,34 @@ fn implicit_servo_is_stable_where_explicit_explodes() {
         (fastest, world.joint(joint).angle(world.bodies()))
     };
     let (explicit_speed, _) = run(MotorModel::Explicit);
-    let (implicit_speed, implicit_angle) = run(MotorModel::Implicit);
     assert!(explicit_speed > 50.0, "explicit PD should blow up here ({explicit_speed} rad/s)");
-    assert!(implicit_speed < 20.0, "implicit PD spun at {implicit_speed} rad/s");
-    assert!((implicit_angle - 1.0).abs() < 0.02, "implicit PD settled at {implicit_angle}");
+    for model in [MotorModel::Implicit, MotorModel::Spring] {
+        let (speed, angle) = run(model);
+        assert!(speed < 20.0, "{model:?} spun at {speed} rad/s");
+        assert!((angle - 1.0).abs() < 0.02, "{model:?} settled at {angle}");
+    }
+}
+
+#[test]
+fn the_joint_spring_holds_a_load_with_its_full_stiffness() {
+    // A link held level by its end against gravity: the load, m·g·r =
+    // 1.47 N·m, should sag the servo by load / kp. The one-joint stable
+    // PD divides its torque by 1 + h·k·(kd + h·kp) (about 4 here): it
+    // sags 3.5 times as far. The spring, solved with gravity acting, meets
+    // the load with the full kp.
+    let sag = |model| {
+        let (mut world, _, joint) = pinned_link(Vec2::new(0.0, -9.81), Vec2::new(-0.15, 0.0), 0.0, 0.0, None);
+        world.set_motor(joint, JointMotor { target_angle: 0.0, kp: 100.0, kd: 10.0, max_torque: 1e3, model });
+        for _ in 0..300 {
+            world.step();
+        }
+        -world.joint(joint).angle(world.bodies())
+    };
+    let expected = 9.81 * 0.15 / 100.0;
+    let spring = sag(MotorModel::Spring);
+    assert!((spring - expected).abs() < 0.1 * expected, "the spring sagged {spring} rad, the load calls for {expected}");
+    let one_joint = sag(MotorModel::Implicit);
+    assert!(one_joint > 3.0 * expected, "the one-joint stable PD sagged only {one_joint} rad");
 }
 
 #[test]
@@ -201,7 +232,7 @@ fn a_limit_at_half_a_turn_stops_the_link_instead_of_whipping_it_round() {
     // angle wraps. A link swung past it read as −175° and the lower limit
     // drove it on round the wrong way (a fighter was thrown 4 m up).
     let limits = Some((-60f32.to_radians(), 180f32.to_radians()));
-    let (mut world, link, joint) = pinned_link(170f32.to_radians(), 4.0, limits);
+    let (mut world, link, joint) = pinned_link(Vec2::ZERO, Vec2::ZERO, 170f32.to_radians(), 4.0, limits);
     let (mut lowest, mut highest, mut fastest) = (f32::MAX, f32::MIN, 0f32);
     for _ in 0..100 {
         world.step();

@@ -28,13 +28,24 @@ pub struct JointDef {
 pub enum MotorModel {
     /// The seed's eq. 7-1 at the current state: τ = kp·(q̄ − q) − kd·q̇.
     Explicit,
-    /// Stable PD (Tan, Liu, Turk 2011) for one joint: the same law evaluated
-    /// at the end of the substep, τ = kp·(q̄ − q − h·q̇′) − kd·q̇′ with
-    /// q̇′ = q̇ + h·k·τ and k the joint's axial inverse inertia. Solving for τ:
+    /// Stable PD (Tan, Liu, Turk 2011) for one joint alone: the same law
+    /// evaluated at the end of the substep, τ = kp·(q̄ − q − h·q̇′) − kd·q̇′
+    /// with q̇′ = q̇ + h·k·τ and k the joint's axial inverse inertia, as if
+    /// its two links were free. Solving for τ:
     ///   τ = (kp·(q̄ − q) − (kd + h·kp)·q̇) / (1 + h·k·(kd + h·kp)).
-    /// It stays stable at gains where the explicit law explodes.
+    /// It stays stable at gains where the explicit law explodes, but a
+    /// joint under load keeps only 1 / (1 + h·k·(kd + h·kp)) of its
+    /// stiffness: about a ninth for a planted knee, a third for a hip.
     #[default]
     Implicit,
+    /// The same law with q̇′ the speed that everything acting on the links
+    /// leaves (gravity, contacts, the other joints): an implicit joint
+    /// spring, solved as a soft angular constraint among the others
+    /// (Catto's soft constraints; Box2D v3's joint spring, with absolute
+    /// gains). Per substep its impulse P satisfies
+    ///   Ċ′ + kp/(kd + h·kp)·C + P/(h·(kd + h·kp)) = 0,  C = q − q̄,
+    /// clamped to ±max_torque·h. As stable, and a load meets the full kp.
+    Spring,
 }
 
 /// A PD servo evaluated at every substep, clamped to ±max_torque and
@@ -51,8 +62,9 @@ pub struct JointMotor {
 }
 
 impl JointMotor {
-    /// The torque for joint angle `q`, speed `q_dot`, substep `h` and axial
-    /// inverse inertia `k` (1/I_parent + 1/I_child).
+    /// The torque of the explicit and one-joint laws for joint angle `q`,
+    /// speed `q_dot`, substep `h` and axial inverse inertia `k`
+    /// (1/I_parent + 1/I_child); the spring has none ahead of the solve.
     pub fn torque(&self, q: f32, q_dot: f32, h: f32, k: f32) -> f32 {
         let error = wrap_angle(self.target_angle - q);
         let tau = match self.model {
@@ -61,6 +73,7 @@ impl JointMotor {
                 let d = self.kd + h * self.kp;
                 (self.kp * error - d * q_dot) / (1.0 + h * k * d)
             }
+            MotorModel::Spring => 0.0,
         };
         tau.clamp(-self.max_torque, self.max_torque)
     }
@@ -74,6 +87,8 @@ pub struct Joint {
     pub(crate) linear_impulse: Vec2,
     pub(crate) lower_impulse: f32,
     pub(crate) upper_impulse: f32,
+    /// The joint spring's impulse this substep (warm started).
+    pub(crate) spring_impulse: f32,
 }
 
 impl Joint {
@@ -84,6 +99,7 @@ impl Joint {
             linear_impulse: Vec2::ZERO,
             lower_impulse: 0.0,
             upper_impulse: 0.0,
+            spring_impulse: 0.0,
         }
     }
 
@@ -125,7 +141,7 @@ impl Joint {
 
     /// `angle` is this joint's current angle (computed once per substep).
     pub(crate) fn apply_motor(&self, bodies: &mut [Body], angle: f32, h: f32) {
-        if self.motor.max_torque <= 0.0 {
+        if self.motor.max_torque <= 0.0 || self.motor.model == MotorModel::Spring {
             return;
         }
         let (a, b) = self.ids();
@@ -140,7 +156,7 @@ impl Joint {
         let ra = bodies[a].q.rotate(self.def.local_anchor_a);
         let rb = bodies[b].q.rotate(self.def.local_anchor_b);
         let p = self.linear_impulse;
-        let axial = self.lower_impulse - self.upper_impulse;
+        let axial = self.lower_impulse - self.upper_impulse + self.spring_impulse;
         let (ma, ia, mb, ib) = masses(bodies, a, b);
         bodies[a].v -= ma * p;
         bodies[a].w -= ia * (cross(ra, p) + axial);
@@ -153,6 +169,22 @@ impl Joint {
         let (ma, ia, mb, ib) = masses(bodies, a, b);
         let (mut va, mut wa) = (bodies[a].v, bodies[a].w);
         let (mut vb, mut wb) = (bodies[b].v, bodies[b].w);
+
+        let m = self.motor;
+        let damping = m.kd + ctx.h * m.kp;
+        if m.model == MotorModel::Spring && m.max_torque > 0.0 && damping > 0.0 && ia + ib > 0.0 {
+            let compliance = 1.0 / (ctx.h * damping);
+            let c = -wrap_angle(m.target_angle - angle);
+            let impulse = -(wb - wa + m.kp / damping * c + compliance * self.spring_impulse) / (ia + ib + compliance);
+            let cap = m.max_torque * ctx.h;
+            let total = (self.spring_impulse + impulse).clamp(-cap, cap);
+            let applied = total - self.spring_impulse;
+            self.spring_impulse = total;
+            wa -= ia * applied;
+            wb += ib * applied;
+        } else {
+            self.spring_impulse = 0.0;
+        }
 
         if let Some((lower, upper)) = self.def.limits {
             let angle = unwrapped_about(angle, 0.5 * (lower + upper));

@@ -440,10 +440,15 @@ impl World {
             for v in [m.target_angle, m.kp, m.kd, m.max_torque] {
                 w.f32(v);
             }
-            w.bool(m.model == MotorModel::Implicit);
+            w.u8(match m.model {
+                MotorModel::Explicit => 0,
+                MotorModel::Implicit => 1,
+                MotorModel::Spring => 2,
+            });
             w.vec2(j.linear_impulse);
             w.f32(j.lower_impulse);
             w.f32(j.upper_impulse);
+            w.f32(j.spring_impulse);
         }
         // Contacts are rebuilt each step, but queries between steps and the
         // warm start read them, so they are saved whole.
@@ -555,11 +560,17 @@ impl World {
                 kp: r.f32()?,
                 kd: r.f32()?,
                 max_torque: r.f32()?,
-                model: if r.bool()? { MotorModel::Implicit } else { MotorModel::Explicit },
+                model: match r.u8()? {
+                    0 => MotorModel::Explicit,
+                    1 => MotorModel::Implicit,
+                    2 => MotorModel::Spring,
+                    k => return Err(SnapshotError(format!("unknown servo law {k}"))),
+                },
             };
             joint.linear_impulse = r.vec2()?;
             joint.lower_impulse = r.f32()?;
             joint.upper_impulse = r.f32()?;
+            joint.spring_impulse = r.f32()?;
         }
         let contacts = r.len(12)?;
         let mut list = Vec::with_capacity(contacts);
