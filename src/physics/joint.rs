@@ -61,24 +61,6 @@ pub struct JointMotor {
     pub model: MotorModel,
 }
 
-impl JointMotor {
-    /// The torque of the explicit and one-joint laws for joint angle `q`,
-    /// speed `q_dot`, substep `h` and axial inverse inertia `k`
-    /// (1/I_parent + 1/I_child); the spring has none ahead of the solve.
-    pub fn torque(&self, q: f32, q_dot: f32, h: f32, k: f32) -> f32 {
-        let error = wrap_angle(self.target_angle - q);
-        let tau = match self.model {
-            MotorModel::Explicit => self.kp * error - self.kd * q_dot,
-            MotorModel::Implicit => {
-                let d = self.kd + h * self.kp;
-                (self.kp * error - d * q_dot) / (1.0 + h * k * d)
-            }
-            MotorModel::Spring => 0.0,
-        };
-        tau.clamp(-self.max_torque, self.max_torque)
-    }
-}
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
     pub(crate) def: JointDef,
@@ -139,14 +121,28 @@ impl Joint {
         (pb - pa).length()
     }
 
-    /// `angle` is this joint's current angle (computed once per substep).
+    /// Applies the explicit and one-joint laws' torque ahead of the solve
+    /// (the spring is solved in it); `angle` is this joint's current angle
+    /// (computed once per substep).
     pub(crate) fn apply_motor(&self, bodies: &mut [Body], angle: f32, h: f32) {
-        if self.motor.max_torque <= 0.0 || self.motor.model == MotorModel::Spring {
+        let m = &self.motor;
+        if m.max_torque <= 0.0 {
             return;
         }
         let (a, b) = self.ids();
-        let k = bodies[a].inv_inertia + bodies[b].inv_inertia;
-        let tau = self.motor.torque(angle, self.angular_speed(bodies), h, k);
+        let error = wrap_angle(m.target_angle - angle);
+        let q_dot = self.angular_speed(bodies);
+        let tau = match m.model {
+            MotorModel::Explicit => m.kp * error - m.kd * q_dot,
+            MotorModel::Implicit => {
+                // k: the axial inverse inertia, 1/I_parent + 1/I_child.
+                let k = bodies[a].inv_inertia + bodies[b].inv_inertia;
+                let d = m.kd + h * m.kp;
+                (m.kp * error - d * q_dot) / (1.0 + h * k * d)
+            }
+            MotorModel::Spring => return,
+        }
+        .clamp(-m.max_torque, m.max_torque);
         bodies[a].w -= h * bodies[a].inv_inertia * tau;
         bodies[b].w += h * bodies[b].inv_inertia * tau;
     }
