@@ -2,7 +2,7 @@
 //! with its target. `make test` asserts the same figures (tests/balance.rs).
 
 use crate::arena::Spawn;
-use crate::character::{key_pose, link, upside_down, Action, Fighter, Lying, REST_SPEED, REST_TICKS};
+use crate::character::{key_pose, link, upside_down, Action, Drive, Fighter, Lying, REST_SPEED, REST_TICKS};
 use crate::math::{Vec2, PI};
 use crate::physics::{Shape, World};
 use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
@@ -278,9 +278,15 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
     knockdown_on(TerrainKind::Flat, seed)
 }
 
-/// Knockdown `seed`: a torso push of 700–1400 N for 0.2 s, forward or
-/// backward, up to 20° off the horizontal; then ten seconds to get up.
+/// Knockdown `seed` of the default fighter on `terrain` (`knockdown_by`).
 pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
+    knockdown_by(Spawn::new(0.0, 1.0).drive, terrain, seed)
+}
+
+/// Knockdown `seed` of a fighter on `drive`: a torso push of 700–1400 N for
+/// 0.2 s, forward or backward, up to 20° off the horizontal; then ten
+/// seconds to get up.
+pub fn knockdown_by(drive: Drive, terrain: TerrainKind, seed: u64) -> GetUpOutcome {
     let mut rng = crate::rng::Rng::new(seed);
     let newtons = rng.range(700.0, 1400.0);
     let angle = rng.range(-20.0, 20.0).to_radians();
@@ -289,7 +295,9 @@ pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
     let (mut fell, mut still, mut rested, mut up, mut risen, mut lying, mut inverted) = (false, 0u32, None, None, None, None, false);
-    play(solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
+    let mut scenario = solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]);
+    scenario.spawns[0].drive = drive;
+    play(scenario, |w, f, t| {
         fell |= f.fallen();
         if !fell || t <= end {
             return;

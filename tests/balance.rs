@@ -259,6 +259,17 @@ fn the_evals_twenty_knockdowns_are_up_in_guard_within_4_s() {
 }
 
 #[test]
+fn on_the_joint_spring_too_the_evals_knockdowns_are_up_within_4_s() {
+    // Risen on the spring itself, none of these was up within 4 s; on the
+    // one-joint law but with the lunge not waiting for its front foot, 16.
+    use knockabout::character::Drive;
+    use knockabout::physics::MotorModel;
+    let spring = Drive::Servos(MotorModel::Spring);
+    let up = (1..=eval::KNOCKDOWNS).map(|s| eval::knockdown_by(spring, TerrainKind::Flat, s)).filter(|k| k.got_up()).count() as u64;
+    assert!(up * 20 >= eval::KNOCKDOWNS * 19, "only {up} of {} up within 4 s", eval::KNOCKDOWNS);
+}
+
+#[test]
 fn knocked_down_on_a_5_degree_slope_it_gets_back_on_its_feet() {
     // The rise's poses are for flat ground: without `level_knees`, a kneel
     // facing up the slope fell over backwards and one facing down it

@@ -269,6 +269,12 @@ impl Fighter {
             return self.pose_kinematically(world);
         }
         let model = match self.drive {
+            // Down, the joint spring's body follows the get-up's open-loop
+            // keys exactly, and none of the eval's 20 knockdowns was up
+            // within 4 s: it rises on the one-joint law, whose give under
+            // load lets the body settle into its contacts (19 of 20, and
+            // 191 of seeds 1–200, the other 9 come to rest upside down).
+            Drive::Servos(MotorModel::Spring) if self.controller.getting_up() => MotorModel::Implicit,
             Drive::Servos(model) => model,
             Drive::Kinematic => unreachable!("handled above"),
         };

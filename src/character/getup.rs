@@ -6,7 +6,7 @@
 //! takes over. Nothing but its own joint torques and the ground lifts it
 //! (the seed's stated limitation, fixed).
 
-use crate::character::control::{Senses, DT};
+use crate::character::control::{Senses, DT, FRONT};
 use crate::character::poses::{self, sample};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
@@ -32,6 +32,20 @@ const SETTLE: f32 = 0.3;
 /// The balance controller takes over with both feet down and the centre of
 /// mass within this distance (m) of them: it moves the hips over the feet.
 const REACH: f32 = 0.3;
+/// The lunge holds while its front foot is on its way to this far (m)
+/// ahead of the centre of mass (gaining at least `LUNGE_GAIN` m a tick), at
+/// most `LUNGE_WAIT` (s). Eased on into the squat short of that, the bending
+/// knee drew the foot back under the body, which pitched forward over it
+/// and ran off on recovery steps. Knockdowns of seeds 1–200 up within 4 s,
+/// without the wait → with it: the joint spring 154 → 191, the one-joint
+/// law 184 → 185; facing up a 5° slope, seeds 1–60 in guard 31 → 47. Face
+/// up the foot reaches only some 0.06 m there: at 0.07 m the wait runs
+/// out, and 9 of the 20 rises in tests/balance.rs get back on their feet.
+/// A foot that has stopped short (on the other fighter) is not waited for:
+/// waiting, 2 of 7 lying across the other stayed down.
+const LUNGE_REACH: f32 = 0.05;
+const LUNGE_GAIN: f32 = 0.001;
+const LUNGE_WAIT: f32 = 0.3;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Lying {
@@ -121,11 +135,15 @@ pub struct GetUp {
     pub phase: Phase,
     start: u64,
     from: [f32; 12],
+    /// Ticks the lunge has held for its front foot (`LUNGE_REACH`), and
+    /// that foot's lead over the centre of mass at the last of them.
+    waited: u32,
+    lead: f32,
 }
 
 impl GetUp {
     pub fn new(from: [f32; 12], now: u64) -> GetUp {
-        GetUp { phase: Phase::Falling { still: 0 }, start: now, from }
+        GetUp { phase: Phase::Falling { still: 0 }, start: now, from, waited: 0, lead: 0.0 }
     }
 
     /// One tick of getting up.
@@ -146,6 +164,7 @@ impl GetUp {
             }
             Phase::Rising(lying) => {
                 let keys = lying.track();
+                let t = self.hold_lunge(s, keys, t, now);
                 let (pose, done) = sample(&self.from, keys, t);
                 let (lo, hi) = support;
                 let over_feet = s.grounded.iter().all(|&g| g) && (lo - REACH..hi + REACH).contains(&s.com.x);
@@ -175,6 +194,21 @@ impl GetUp {
         }
     }
 
+    /// The track's time `t`, held at the lunge key (the track's start
+    /// moved on a tick) while its front foot comes on short of `LUNGE_REACH`.
+    fn hold_lunge(&mut self, s: &Senses, keys: &[(f32, &[f32; 12])], t: f32, now: u64) -> f32 {
+        let at_lunge = keys.iter().any(|&(at, pose)| *pose == poses::LUNGE && (t - at).abs() < 0.5 * DT);
+        let lead = s.ankles[FRONT].x - s.com.x;
+        let coming = self.waited == 0 || lead > self.lead + LUNGE_GAIN;
+        if at_lunge && lead < LUNGE_REACH && coming && (self.waited as f32 * DT) < LUNGE_WAIT {
+            self.waited += 1;
+            self.lead = lead;
+            self.start += 1;
+            return self.elapsed(now);
+        }
+        t
+    }
+
     fn elapsed(&self, now: u64) -> f32 {
         now.saturating_sub(self.start) as f32 * DT
     }
@@ -189,6 +223,8 @@ impl GetUp {
         };
         self.phase = phase;
         self.start = now;
+        self.waited = 0;
+        self.lead = 0.0;
     }
 
     pub fn write(&self, w: &mut Writer) {
@@ -211,6 +247,8 @@ impl GetUp {
         for &v in &self.from {
             w.f32(v);
         }
+        w.u32(self.waited);
+        w.f32(self.lead);
     }
 
     pub fn read(r: &mut Reader) -> Result<GetUp, SnapshotError> {
@@ -226,6 +264,6 @@ impl GetUp {
         for v in &mut from {
             *v = r.f32()?;
         }
-        Ok(GetUp { phase, start, from })
+        Ok(GetUp { phase, start, from, waited: r.u32()?, lead: r.f32()? })
     }
 }

@@ -151,8 +151,14 @@ impl World {
         JointId(self.joints.len() as u32 - 1)
     }
 
+    /// Sets a joint's servo; a change of torque law drops the joint
+    /// spring's accumulated impulse (it warm-starts only the spring).
     pub fn set_motor(&mut self, id: JointId, motor: JointMotor) {
-        self.joints[id.0 as usize].motor = motor;
+        let joint = &mut self.joints[id.0 as usize];
+        if joint.motor.model != motor.model {
+            joint.spring_impulse = 0.0;
+        }
+        joint.motor = motor;
     }
 
     /// Adds a force at a world point for the coming step.
