@@ -1,10 +1,12 @@
 //! `knockabout eval`: the default fighter's measured behaviour, each figure
 //! with its target. `make test` asserts the same figures (tests/balance.rs).
+//! `with_servos` measures a fighter on another servo law instead.
 
 use crate::arena::Spawn;
 use crate::character::{key_pose, link, upside_down, Action, Drive, Fighter, Lying, REST_SPEED, REST_TICKS};
 use crate::math::{Vec2, PI};
-use crate::physics::{Shape, World};
+use crate::physics::{MotorModel, Shape, World};
+use std::cell::Cell;
 use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
 
 const DT: f32 = 0.01;
@@ -18,7 +20,33 @@ fn steps(t: f32) -> u64 {
 
 /// One fighter at the origin facing +x, with these inputs.
 pub fn solo(terrain: TerrainKind, seconds: f32, events: Vec<Event>) -> Scenario {
-    Scenario { steps: steps(seconds), terrain, spawns: vec![Spawn::new(0.0, 1.0)], events }
+    Scenario { steps: steps(seconds), terrain, spawns: vec![fighter(0.0, 1.0)], events }
+}
+
+thread_local! {
+    /// The servo law of the fighters measured on this thread, if not the
+    /// default fighter's (`with_servos`).
+    static SERVOS: Cell<Option<MotorModel>> = const { Cell::new(None) };
+}
+
+/// Runs `measure` with every fighter it builds on servo law `model`
+/// instead of the default fighter's (`knockabout eval --controller`).
+pub fn with_servos<T>(model: MotorModel, measure: impl FnOnce() -> T) -> T {
+    let before = SERVOS.with(|s| s.replace(Some(model)));
+    let out = measure();
+    SERVOS.with(|s| s.set(before));
+    out
+}
+
+/// The servo law under measurement, if not the default fighter's.
+pub fn servos() -> Option<MotorModel> {
+    SERVOS.with(Cell::get)
+}
+
+/// The fighter under measurement, at `x` facing `facing`.
+fn fighter(x: f32, facing: f32) -> Spawn {
+    let spawn = Spawn::new(x, facing);
+    servos().map_or(spawn, |model| Spawn { drive: Drive::Servos(model), ..spawn })
 }
 
 fn at(t: f32, kind: EventKind) -> Event {
@@ -220,7 +248,7 @@ pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
 /// Does a kick from guard at a standing opponent `gap` m away (between the
 /// centres of mass) floor the kicker within `seconds` of it?
 pub fn kick_floors_kicker(gap: f32, seconds: f32) -> bool {
-    let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
+    let spawns = [fighter(-0.5 * gap, 1.0), fighter(0.5 * gap, -1.0)];
     let mut arena = crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
     for now in 0..100 + steps(seconds) {
         if now == 100 {
@@ -278,15 +306,9 @@ pub fn knockdown(seed: u64) -> GetUpOutcome {
     knockdown_on(TerrainKind::Flat, seed)
 }
 
-/// Knockdown `seed` of the default fighter on `terrain` (`knockdown_by`).
+/// Knockdown `seed`: a torso push of 700–1400 N for 0.2 s, forward or
+/// backward, up to 20° off the horizontal; then ten seconds to get up.
 pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
-    knockdown_by(Spawn::new(0.0, 1.0).drive, terrain, seed)
-}
-
-/// Knockdown `seed` of a fighter on `drive`: a torso push of 700–1400 N for
-/// 0.2 s, forward or backward, up to 20° off the horizontal; then ten
-/// seconds to get up.
-pub fn knockdown_by(drive: Drive, terrain: TerrainKind, seed: u64) -> GetUpOutcome {
     let mut rng = crate::rng::Rng::new(seed);
     let newtons = rng.range(700.0, 1400.0);
     let angle = rng.range(-20.0, 20.0).to_radians();
@@ -295,9 +317,7 @@ pub fn knockdown_by(drive: Drive, terrain: TerrainKind, seed: u64) -> GetUpOutco
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
     let (mut fell, mut still, mut rested, mut up, mut risen, mut lying, mut inverted) = (false, 0u32, None, None, None, None, false);
-    let mut scenario = solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]);
-    scenario.spawns[0].drive = drive;
-    play(scenario, |w, f, t| {
+    play(solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
         fell |= f.fallen();
         if !fell || t <= end {
             return;

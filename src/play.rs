@@ -67,6 +67,8 @@ pub struct Play {
     /// The seed's comparison: every fighter set from its key poses by
     /// forward kinematics, with no physics feedback.
     kinematic: bool,
+    /// The fighters' drive when not kinematic.
+    physics: Drive,
     debug: bool,
     /// What each player's buttons last asked for, so that `Arena::act` is
     /// told only about changes.
@@ -78,7 +80,16 @@ pub struct Play {
 
 impl Play {
     pub fn new(mode: Mode) -> Play {
-        let arena = arena(START.map(|(x, facing)| Spawn::new(x, facing)));
+        Play::driven(mode, Spawn::new(0.0, 1.0).drive)
+    }
+
+    /// A session whose fighters' joint servos follow `model`.
+    pub fn with_servos(mode: Mode, model: MotorModel) -> Play {
+        Play::driven(mode, Drive::Servos(model))
+    }
+
+    fn driven(mode: Mode, physics: Drive) -> Play {
+        let arena = arena(START.map(|(x, facing)| Spawn { drive: physics, ..Spawn::new(x, facing) }));
         let current = Scene::of(&arena);
         Play {
             arena,
@@ -86,6 +97,7 @@ impl Play {
             cpu: Cpu::new(CPU_SEED),
             ticks: 0,
             kinematic: false,
+            physics,
             debug: false,
             asked: [Action::Stand; 2],
             last_buttons: [0; 2],
@@ -111,8 +123,8 @@ impl Play {
         self.cpu = Cpu::new(seed);
     }
 
-    /// Switches every fighter between physics control (joint servos, stable
-    /// PD) and kinematic control. The body cannot change its nature in place,
+    /// Switches every fighter between physics control (its joint servos)
+    /// and kinematic control. The body cannot change its nature in place,
     /// so each fighter is built anew where it stands (its centre of mass
     /// above the same x), upright in its key pose, and goes on with the
     /// action it was asked for; velocities and a fall are not carried over.
@@ -121,7 +133,7 @@ impl Play {
             return;
         }
         self.kinematic = on;
-        let drive = if on { Drive::Kinematic } else { Drive::Servos(MotorModel::Implicit) };
+        let drive = if on { Drive::Kinematic } else { self.physics };
         let world = self.arena.world();
         let spawns: Vec<Spawn> = self
             .arena

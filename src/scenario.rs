@@ -18,6 +18,20 @@ pub const ARENA_HALF_WIDTH: f64 = 20.0;
 const TERRAIN_HALF_WIDTH: f32 = 2.0 * ARENA_HALF_WIDTH as f32;
 pub const DT: f64 = 0.01;
 
+/// The scenario's `controller` names, as listed in errors.
+pub const CONTROLLERS: &str = "stable_pd, explicit_pd, joint_spring, kinematic";
+
+/// A fighter's drive by its `controller` name (`CONTROLLERS`).
+pub fn controller(name: &str) -> Option<Drive> {
+    match name {
+        "stable_pd" => Some(Drive::Servos(MotorModel::Implicit)),
+        "explicit_pd" => Some(Drive::Servos(MotorModel::Explicit)),
+        "joint_spring" => Some(Drive::Servos(MotorModel::Spring)),
+        "kinematic" => Some(Drive::Kinematic),
+        _ => None,
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ScenarioError(pub String);
 
@@ -188,16 +202,16 @@ impl Scenario {
                 return err(format!("fighters[{i}].facing"), format!("must be 1 or -1, got {}", f.facing));
             }
             let drive = match f.controller.as_deref() {
-                None | Some("stable_pd") => Drive::Servos(MotorModel::Implicit),
-                Some("explicit_pd") => Drive::Servos(MotorModel::Explicit),
-                Some("joint_spring") => Drive::Servos(MotorModel::Spring),
-                Some("kinematic") => Drive::Kinematic,
-                Some(other) => {
-                    return err(
-                        format!("fighters[{i}].controller"),
-                        format!("unknown controller {other:?}; controllers are stable_pd, explicit_pd, joint_spring, kinematic"),
-                    )
-                }
+                None => Drive::Servos(MotorModel::Implicit),
+                Some(name) => match controller(name) {
+                    Some(drive) => drive,
+                    None => {
+                        return err(
+                            format!("fighters[{i}].controller"),
+                            format!("unknown controller {name:?}; controllers are {CONTROLLERS}"),
+                        )
+                    }
+                },
             };
             spawns.push(Spawn { x, facing: f.facing as f32, drive, idle: f.idle });
         }

@@ -264,8 +264,12 @@ fn on_the_joint_spring_too_the_evals_knockdowns_are_up_within_4_s() {
     // one-joint law but with the lunge not waiting for its front foot, 16.
     use knockabout::character::Drive;
     use knockabout::physics::MotorModel;
-    let spring = Drive::Servos(MotorModel::Spring);
-    let up = (1..=eval::KNOCKDOWNS).map(|s| eval::knockdown_by(spring, TerrainKind::Flat, s)).filter(|k| k.got_up()).count() as u64;
+    let drive = || eval::solo(TerrainKind::Flat, 1.0, vec![]).spawns[0].drive;
+    let up = eval::with_servos(MotorModel::Spring, || {
+        assert_eq!(drive(), Drive::Servos(MotorModel::Spring));
+        (1..=eval::KNOCKDOWNS).map(eval::knockdown).filter(|k| k.got_up()).count() as u64
+    });
+    assert_eq!(drive(), Drive::Servos(MotorModel::Implicit), "with_servos must restore the default");
     assert!(up * 20 >= eval::KNOCKDOWNS * 19, "only {up} of {} up within 4 s", eval::KNOCKDOWNS);
 }
 

@@ -79,3 +79,14 @@ fn bench_prints_its_figures() {
     assert_eq!(report["steps"], 20);
     assert!(report["us_per_step"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn eval_takes_only_a_servo_law_for_its_controller() {
+    for args in [&["eval", "--controller", "kinematic"][..], &["robustness", "--controller", "stiff"], &["eval", "--controller"]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_knockabout")).args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?} printed a report");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("servo law") || err.contains("usage"), "{args:?}: {err}");
+    }
+}

@@ -1,13 +1,14 @@
 //! The native runner: `knockabout run FILE.json|-`,
 //! `knockabout render FILE.json --out DIR` and
 //! `knockabout bench --fighters N --seconds S`, `knockabout eval` and
-//! `knockabout robustness`.
+//! `knockabout robustness` (each optionally `--controller LAW`).
 
 use std::io::Read;
 use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
 
+use knockabout::character::Drive;
 use knockabout::render::{contact_sheet, rasterize, Scene};
 use knockabout::scenario::{Run, Scenario};
 use tiny_skia::Pixmap;
@@ -18,8 +19,9 @@ const USAGE: &str = "usage:
                                          play it, writing DIR/frame_STEP.png every N steps
                                          (default 10; also the last) and DIR/contact_sheet.png
   knockabout bench --fighters N --seconds S   time N standing fighters
-  knockabout eval                        measure the default fighter: balance, pushes, poses
-  knockabout robustness                  the same over families of pushes, start times, slopes and gaps";
+  knockabout eval [--controller LAW]     measure the default fighter (or one on servo law LAW:
+                                         stable_pd, explicit_pd, joint_spring): balance, pushes, poses
+  knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -27,8 +29,8 @@ fn main() -> ExitCode {
         Some("run") => run(&args[1..]),
         Some("render") => render(&args[1..]),
         Some("bench") => bench(&args[1..]),
-        Some("eval") if args.len() == 1 => Ok(knockabout::eval::report().trim_end().to_string()),
-        Some("robustness") if args.len() == 1 => Ok(knockabout::robustness::report().trim_end().to_string()),
+        Some("eval") => measure(&args[1..], knockabout::eval::report),
+        Some("robustness") => measure(&args[1..], knockabout::robustness::report),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -41,6 +43,20 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// `eval` and `robustness`: the default fighter, or with
+/// `--controller NAME` one on that servo law.
+fn measure(args: &[String], report: fn() -> String) -> Result<String, String> {
+    let out = match args {
+        [] => report(),
+        [flag, name] if flag == "--controller" => match knockabout::scenario::controller(name) {
+            Some(Drive::Servos(model)) => knockabout::eval::with_servos(model, report),
+            _ => return Err(format!("--controller: {name:?} is not a servo law; they are stable_pd, explicit_pd, joint_spring")),
+        },
+        _ => return Err(USAGE.to_string()),
+    };
+    Ok(out.trim_end().to_string())
 }
 
 fn read_input(path: &str) -> Result<String, String> {
