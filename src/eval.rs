@@ -6,8 +6,8 @@ use crate::arena::Spawn;
 use crate::character::{key_pose, link, upside_down, Action, Drive, Fighter, Lying, REST_SPEED, REST_TICKS};
 use crate::math::{Vec2, PI};
 use crate::physics::{MotorModel, Shape, World};
-use std::cell::Cell;
 use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
+use std::cell::Cell;
 
 const DT: f32 = 0.01;
 /// Pushes start at this time, once the fighter has settled.
@@ -38,15 +38,14 @@ pub fn with_servos<T>(model: MotorModel, measure: impl FnOnce() -> T) -> T {
     out
 }
 
-/// The servo law under measurement, if not the default fighter's.
-pub fn servos() -> Option<MotorModel> {
-    SERVOS.with(Cell::get)
+/// The drive of the fighters under measurement.
+pub fn drive() -> Drive {
+    SERVOS.with(Cell::get).map_or(Spawn::new(0.0, 1.0).drive, Drive::Servos)
 }
 
 /// The fighter under measurement, at `x` facing `facing`.
 fn fighter(x: f32, facing: f32) -> Spawn {
-    let spawn = Spawn::new(x, facing);
-    servos().map_or(spawn, |model| Spawn { drive: Drive::Servos(model), ..spawn })
+    Spawn { drive: drive(), ..Spawn::new(x, facing) }
 }
 
 fn at(t: f32, kind: EventKind) -> Event {

@@ -7,7 +7,6 @@ mod cpu;
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, Action, Drive, Proportions};
 use crate::math::Vec2;
-use crate::physics::MotorModel;
 use crate::render::Scene;
 use crate::scenario::TerrainKind;
 pub use cpu::Cpu;
@@ -83,12 +82,9 @@ impl Play {
         Play::driven(mode, Spawn::new(0.0, 1.0).drive)
     }
 
-    /// A session whose fighters' joint servos follow `model`.
-    pub fn with_servos(mode: Mode, model: MotorModel) -> Play {
-        Play::driven(mode, Drive::Servos(model))
-    }
-
-    fn driven(mode: Mode, physics: Drive) -> Play {
+    /// A session whose fighters are driven by `physics` (and by it again
+    /// after kinematic control).
+    pub fn driven(mode: Mode, physics: Drive) -> Play {
         let arena = arena(START.map(|(x, facing)| Spawn { drive: physics, ..Spawn::new(x, facing) }));
         let current = Scene::of(&arena);
         Play {

@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::Action;
-use crate::eval::{kick_floors_kicker, kick_outcome, perform, push, servos, step_travel_on};
+use crate::eval::{drive, kick_floors_kicker, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -75,10 +75,7 @@ fn kicks() -> String {
 /// ticks, then 4 s let go. Metres moved in all and after letting go, and
 /// whether it ended standing still.
 pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
-    let mut game = match servos() {
-        Some(model) => Play::with_servos(Mode::Versus, model),
-        None => Play::new(Mode::Versus),
-    };
+    let mut game = Play::driven(Mode::Versus, drive());
     let x = |game: &Play| game.arena().fighters()[0].center_of_mass(game.arena().world()).x;
     for _ in 0..settle {
         game.tick([0, 0]);
