@@ -50,6 +50,16 @@ fn a_shove_too_hard_to_absorb_is_met_with_steps() {
 }
 
 #[test]
+fn a_stumble_comes_to_rest_before_the_feet_are_tidied_against_it() {
+    // Shoved forward this hard, the body is still moving on when a recovery
+    // step lands. Stepping a foot back to the guard then left it over one
+    // foot and it ran on into more steps: 24 of these 36 were back in guard
+    // within 3 s; waiting until it slows (`STILL_ENOUGH`), 27.
+    let good = (250..=320).step_by(2).filter(|&n| eval::push(n as f32, TerrainKind::Flat).survived()).count();
+    assert!(good >= 26, "only {good} of 36 forward shoves of 250-320 N back in guard within 3 s");
+}
+
+#[test]
 fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
     for action in [Action::Jab, Action::Upper, Action::Kick] {
         let p = eval::perform(action);

@@ -37,6 +37,14 @@ const GUARD_TOLERANCE: f32 = 0.08;
 /// recovery and steps at once (unloaded first, −4° forward steps ran on and
 /// kicks on +5° were still moving 3 s after).
 const TIDY_UP: f32 = 0.12;
+/// While the centre of mass moves faster than this (m/s), a tidy-up that
+/// would move a foot against the motion waits for it to slow (a step
+/// action's own follow-up does not). Taken at once, it left the body
+/// running on over one foot into more recovery steps: of forward pushes of
+/// 150–320 N, 12 of 86 were not back in guard within 3 s, now 9, and of 41
+/// steps back down an 8° slope 20 fell, now none (0.2–0.3 m/s do as well;
+/// at 0.18, 9 of 41 steps back down 15° fall short of a foot length).
+const STILL_ENOUGH: f32 = 0.25;
 /// Steeper than this (rad, 6°) under the staying foot, a tidy-up steps at
 /// once too: the weight carried onto a foot on a slope slides it downhill
 /// (8 cm on −8°, where a step back then came to nothing).
@@ -638,7 +646,9 @@ impl Controller {
             let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
             let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
             let off = (s.ankles[other].x - place).abs();
-            (off > GUARD_TOLERANCE).then(|| {
+            let against = (place - s.ankles[other].x) * s.com_velocity.x < 0.0;
+            let wait = !following && against && s.com_velocity.x.abs() > STILL_ENOUGH;
+            (off > GUARD_TOLERANCE && !wait).then(|| {
                 let sloped = ground(s.ankles[stay].x).1.abs() > LEVEL;
                 let over = on_sole(geo, s.ankles[stay].x, capture);
                 let quick = !following && (off >= TIDY_UP || over || sloped);
