@@ -230,14 +230,15 @@ pub fn kick_height() -> (f32, bool) {
 }
 
 /// A kick from guard at tick `step` on `terrain`: whether it ends in a
-/// fall within the 3 s after it, and whether it then stands tall and still
+/// fall within the 6 s after it, and whether it then stands tall and still
 /// (some that never fall end squatting, the feet slid wide). Tall: the
 /// centre of mass at least 0.8 m above the ground (0.9 in the guard; the
 /// guard's pose error is over 5° on ±15° standing still, so `in_guard`
-/// cannot tell).
+/// cannot tell). Watched for 3 s, every kick on −5° passed as up: each was
+/// running on down the slope, and fell 3–4 s after it.
 pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
     let kick = Event { step, fighter: 0, link: link::TORSO, kind: EventKind::Action(Action::Kick) };
-    let run = play(solo(terrain, step as f32 * DT + 3.0, vec![kick]), |_, _, _| {});
+    let run = play(solo(terrain, step as f32 * DT + 6.0, vec![kick]), |_, _, _| {});
     let (w, f) = (run.arena.world(), &run.arena.fighters()[0]);
     let com = f.center_of_mass(w);
     let tall = com.y - w.terrain().height_at(com.x) >= 0.8;

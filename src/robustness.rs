@@ -56,7 +56,7 @@ fn steps() -> String {
 }
 
 /// Kicks at 30 start times per terrain (how many fell, and how many more
-/// are not standing tall and still 3 s after), and into a standing
+/// are not standing tall and still 6 s after), and into a standing
 /// opponent at 37 gaps (0.9–1.62 m between the centres of mass): how many
 /// kickers fell within 4 s.
 fn kicks() -> String {

@@ -102,13 +102,18 @@ fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
 }
 
 #[test]
-fn a_kick_on_flat_ground_ends_standing_still() {
-    // Not falling is not enough: on −5° every kick runs on downhill
-    // (README, Kick), which only standing tall and still rules out.
-    for k in 0..10 {
-        let (fell, standing) = eval::kick_outcome(TerrainKind::Flat, 100 + 7 * k);
-        assert!(!fell && standing, "kick at tick {}: fell {fell}, standing {standing}", 100 + 7 * k);
-    }
+fn a_kick_ends_standing_still_on_flat_ground_and_mostly_down_5_degrees() {
+    // Not falling within a few seconds is not enough: down 5° every kick
+    // used to run on downhill from its closing lunge and fall 3–4 s after
+    // it; standing tall and still 6 s after rules that out. (Down 5°, 2 of
+    // these 10 end still moving or low, and 1 of the robustness report's 30
+    // falls.)
+    let standing = |terrain: TerrainKind| {
+        (0..10).filter(|k| matches!(eval::kick_outcome(terrain, 100 + 7 * k), (false, true))).count()
+    };
+    assert_eq!(standing(TerrainKind::Flat), 10, "flat: not every kick ends standing still");
+    let down = standing(TerrainKind::Slope { degrees: -5.0 });
+    assert!(down >= 7, "-5°: only {down} of 10 kicks end standing still");
 }
 
 #[test]

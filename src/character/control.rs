@@ -37,6 +37,15 @@ const GUARD_TOLERANCE: f32 = 0.08;
 /// recovery and steps at once (unloaded first, −4° forward steps ran on and
 /// kicks on +5° were still moving 3 s after).
 const TIDY_UP: f32 = 0.12;
+/// A tidy-up of `TIDY_UP` or more steps at once only while the capture
+/// point is within this (m) of the middle of the staying foot's sole;
+/// further off, the foot unloads first. Lifted at once from the wide lunge
+/// a kick down a 5° slope ends in (feet 0.8 m apart, the body midway), it
+/// left the body 0.4 m from its one foot to fall forward into recovery
+/// steps that ran on down the slope: every one of 30 such kicks fell 3–4 s
+/// after, now 1 within 6 s (at 0.25 m, 21 of 41 forward steps down 4° went
+/// astray; from 0.35 m, 8 or more of the kicks fell).
+const TIDY_REACH: f32 = 0.3;
 /// While the centre of mass moves faster than this (m/s), a tidy-up that
 /// would move a foot against the motion waits for it to slow (a step
 /// action's own follow-up does not). Taken at once, it left the body
@@ -651,7 +660,8 @@ impl Controller {
             (off > GUARD_TOLERANCE && !wait).then(|| {
                 let sloped = ground(s.ankles[stay].x).1.abs() > LEVEL;
                 let over = on_sole(geo, s.ankles[stay].x, capture);
-                let quick = !following && (off >= TIDY_UP || over || sloped);
+                let near = (capture - s.ankles[stay].x - geo.sole_offset()).abs() < TIDY_REACH;
+                let quick = !following && ((off >= TIDY_UP && near) || over || sloped);
                 (other, place, quick.then_some(DELIBERATE_STEP_TIME))
             })
         };
