@@ -277,6 +277,9 @@ pub fn jab_miss() -> f32 {
 
 /// Knockdowns for the get-up figure: this many seeded pushes.
 pub const KNOCKDOWNS: u64 = 20;
+/// Most steps a fighter may take standing 30 s on a slope: it stands, not
+/// shuffles (down 15° it used to re-step its sliding front foot 19 times).
+pub const SLOPE_STAND_STEPS: u32 = 2;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GetUpOutcome {
@@ -346,8 +349,8 @@ pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
 
 /// The whole table, as printed by `knockabout eval`.
 pub fn report() -> String {
-    let mut rows: Vec<(String, String, &str, bool)> = Vec::new();
-    let mut row = |name: &str, value: String, target: &'static str, pass: bool| rows.push((name.into(), value, target, pass));
+    let mut rows: Vec<(String, String, String, bool)> = Vec::new();
+    let mut row = |name: &str, value: String, target: &str, pass: bool| rows.push((name.into(), value, target.into(), pass));
 
     let s = stand(TerrainKind::Flat, 60.0, &[]);
     row("stand 60 s, flat", if s.fell { "fell".into() } else { "standing".into() }, "standing", !s.fell);
@@ -368,7 +371,8 @@ pub fn report() -> String {
     for degrees in [15.0, -15.0] {
         let terrain = TerrainKind::Slope { degrees };
         let s = stand(terrain, 30.0, &[]);
-        row(&format!("stand 30 s on {degrees:+}°"), if s.fell { "fell".into() } else { "standing".into() }, "standing", !s.fell);
+        let value = if s.fell { "fell".into() } else { format!("standing, {} step{}", s.steps_taken, if s.steps_taken == 1 { "" } else { "s" }) };
+        row(&format!("stand 30 s on {degrees:+}°"), value, &format!("standing, ≤ {SLOPE_STAND_STEPS} steps"), !s.fell && s.steps_taken <= SLOPE_STAND_STEPS);
         let s = stand(terrain, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
         let ok = !s.fell && s.steps_taken >= 4;
         row(&format!("step forward and back on {degrees:+}°"), format!("{}, {} steps", if s.fell { "fell" } else { "standing" }, s.steps_taken), "standing, ≥ 4 steps", ok);

@@ -141,6 +141,19 @@ fn stands_and_steps_on_15_degree_slopes_up_and_down() {
 }
 
 #[test]
+fn facing_down_13_to_15_degrees_it_stands_still() {
+    // The stance's bent uphill knee gave under load until the centre of
+    // mass sat behind the middle of the feet; the straight downhill leg
+    // then slid its foot down the slope and it was stepped back, over and
+    // over: 11-19 steps in 30 s, now at most one (`SLOPE_LEAN_RATE`).
+    for degrees in [-13.0, -14.0, -15.0] {
+        let s = eval::stand(TerrainKind::Slope { degrees }, 30.0, &[]);
+        assert!(!s.fell, "{degrees}°: fell standing");
+        assert!(s.steps_taken <= eval::SLOPE_STAND_STEPS, "{degrees}°: took {} steps standing 30 s", s.steps_taken);
+    }
+}
+
+#[test]
 fn a_step_action_moves_about_one_foot_length_and_stops() {
     // A foot is 0.175 m long; walking on covers metres in the 4 s watched.
     for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {

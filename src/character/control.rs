@@ -58,6 +58,25 @@ const STILL_ENOUGH: f32 = 0.25;
 /// once too: the weight carried onto a foot on a slope slides it downhill
 /// (8 cm on −8°, where a step back then came to nothing).
 const LEVEL: f32 = 0.105;
+/// Standing still in the guard on a slope steeper than `LEVEL` under both
+/// feet, the hips' placement learns a lean: it integrates, at this rate
+/// (1/s), how far the centre of mass sits from the middle of the support
+/// beyond `SLOPE_LEAN_BAND` (m), up to `SLOPE_LEAN_MAX` (m). The stable PD
+/// gives under load (`MotorModel::Implicit`), and facing down 15° the bent
+/// uphill knee sagged until the centre of mass sat 0.12–0.15 m behind the
+/// middle: the straight downhill leg then slid its foot down the slope and
+/// the fighter re-stepped it every 1.4 s (19 steps in 30 s standing, now 1).
+/// The lean is kept while balancing and fades while a foot steps
+/// (`SLOPE_LEAN_FADE` a tick; dropped at once as a step began, the eval's
+/// step down and back up 15° fell). (Without the band it leant the body facing up 15°
+/// too, where little was off: 5 of 30 kicks fell there, and 19 of 41 back
+/// steps fell short.)
+const SLOPE_LEAN_RATE: f32 = 1.0;
+const SLOPE_LEAN_BAND: f32 = 0.08;
+const SLOPE_LEAN_MAX: f32 = 0.15;
+const SLOPE_LEAN_FADE: f32 = 0.97;
+/// Below this speed (m/s) the body is still enough to learn the lean from.
+const SLOPE_LEAN_STILL: f32 = 0.05;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
@@ -203,6 +222,8 @@ pub struct Controller {
     /// waits for them (standing up out of the step's pose halfway through
     /// made the body walk on, 0.7–5.7 m in 5 s, and sometimes fall).
     stand_after_steps: bool,
+    /// The lean learnt standing on a slope (m, facing-wise; `SLOPE_LEAN_RATE`).
+    slope_lean: f32,
 }
 
 pub const FRONT: usize = 0;
@@ -226,6 +247,7 @@ impl Controller {
             airborne: false,
             get_up: None,
             stand_after_steps: false,
+            slope_lean: 0.0,
         }
     }
 
@@ -356,7 +378,8 @@ impl Controller {
         self.update_legs(s, ground, geo, now);
         let mut out = pose;
         let torso = 0.5 * PI + pose.root;
-        let hip = self.hip_target(s, ground, geo, &pose, now);
+        self.learn_slope_lean(s, ground, geo);
+        let hip = self.hip_target(s, ground, geo, &pose, now) + Vec2::new(self.slope_lean, 0.0);
         let mut support = [false; 2];
         for leg in [FRONT, REAR] {
             let (hip_j, knee_j, ankle_j) = if leg == FRONT { (5, 6, 7) } else { (8, 9, 10) };
@@ -440,6 +463,23 @@ impl Controller {
             }
         }
         None
+    }
+
+    /// Updates `slope_lean`: learnt standing still in the guard on a slope,
+    /// kept while balancing, faded while stepping, gone on level ground or
+    /// once down.
+    fn learn_slope_lean(&mut self, s: &Senses, ground: Ground, geo: &Geometry) {
+        let sloped = self.planted_at.iter().all(|a| ground(a.x).1.abs() > LEVEL);
+        if self.get_up.is_some() || !sloped {
+            self.slope_lean = 0.0;
+        } else if self.balancing() && self.pending.is_none() && self.action == Action::Stand && s.com_velocity.x.abs() < SLOPE_LEAN_STILL {
+            let middle = 0.5 * (self.planted_at[FRONT].x + self.planted_at[REAR].x) + geo.sole_offset();
+            let off = middle - s.com.x;
+            let beyond = off.signum() * (off.abs() - SLOPE_LEAN_BAND).max(0.0);
+            self.slope_lean = (self.slope_lean + SLOPE_LEAN_RATE * DT * beyond).clamp(-SLOPE_LEAN_MAX, SLOPE_LEAN_MAX);
+        } else if !self.balancing() {
+            self.slope_lean *= SLOPE_LEAN_FADE;
+        }
     }
 
     /// Where the hips should go: over the support, at the pose's height.
@@ -719,6 +759,7 @@ impl Controller {
             g.write(w);
         }
         w.bool(self.stand_after_steps);
+        w.f32(self.slope_lean);
     }
 
     /// Reads the state written by `write`; the idle noise is configuration
@@ -766,6 +807,7 @@ impl Controller {
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
             stand_after_steps: r.bool()?,
+            slope_lean: r.f32()?,
         })
     }
 }
