@@ -145,11 +145,27 @@ fn facing_down_13_to_15_degrees_it_stands_still() {
     // The stance's bent uphill knee gave under load until the centre of
     // mass sat behind the middle of the feet; the straight downhill leg
     // then slid its foot down the slope and it was stepped back, over and
-    // over: 11-19 steps in 30 s, now at most one (`SLOPE_LEAN_RATE`).
+    // over: 11-19 steps in 30 s, now none (`SLOPE_LEAN_RATE`).
     for degrees in [-13.0, -14.0, -15.0] {
         let s = eval::stand(TerrainKind::Slope { degrees }, 30.0, &[]);
         assert!(!s.fell, "{degrees}°: fell standing");
         assert!(s.steps_taken <= eval::SLOPE_STAND_STEPS, "{degrees}°: took {} steps standing 30 s", s.steps_taken);
+    }
+}
+
+#[test]
+fn steps_down_and_up_15_degrees_do_not_fall_whenever_they_begin() {
+    // Before the slope lean 22 of 41 forward and 12 of 41 back steps fell
+    // (start times 1-3 s, `knockabout robustness`); learnt only below
+    // 0.05 m/s, it missed the stance's drift after the spawn and 11 and 11
+    // still fell; now none (`SLOPE_LEAN_STILL`).
+    let slope = TerrainKind::Slope { degrees: -15.0 };
+    for k in 0..9 {
+        let at = 1.0 + 0.25 * k as f32;
+        for action in [Action::StepForward, Action::StepBack] {
+            let (_, _, fell) = eval::step_travel_on(slope, at, action);
+            assert!(!fell, "{} at {at} s down 15° fell", action.name());
+        }
     }
 }
 

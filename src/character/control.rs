@@ -65,7 +65,7 @@ const LEVEL: f32 = 0.105;
 /// gives under load (`MotorModel::Implicit`), and facing down 15° the bent
 /// uphill knee sagged until the centre of mass sat 0.12–0.15 m behind the
 /// middle: the straight downhill leg then slid its foot down the slope and
-/// the fighter re-stepped it every 1.4 s (19 steps in 30 s standing, now 1).
+/// the fighter re-stepped it every 1.4 s (19 steps in 30 s standing, now 0).
 /// The lean is kept while balancing and fades while a foot steps
 /// (`SLOPE_LEAN_FADE` a tick; dropped at once as a step began, the eval's
 /// step down and back up 15° fell). (Without the band it leant the body facing up 15°
@@ -76,7 +76,11 @@ const SLOPE_LEAN_BAND: f32 = 0.08;
 const SLOPE_LEAN_MAX: f32 = 0.15;
 const SLOPE_LEAN_FADE: f32 = 0.97;
 /// Below this speed (m/s) the body is still enough to learn the lean from.
-const SLOPE_LEAN_STILL: f32 = 0.05;
+/// At 0.05 the drift back after the spawn (0.07–0.15 m/s for 1.5 s) went
+/// unlearnt until the front foot had slid and been stepped back once, and
+/// steps begun in that time fell: 11 of 41 each way down 15°, now none
+/// (0.1–0.2 do as well).
+const SLOPE_LEAN_STILL: f32 = 0.1;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
