@@ -68,9 +68,9 @@ const LEVEL: f32 = 0.105;
 /// the fighter re-stepped it every 1.4 s (19 steps in 30 s standing, now 0).
 /// The lean is kept while balancing and fades while a foot steps
 /// (`SLOPE_LEAN_FADE` a tick; dropped at once as a step began, the eval's
-/// step down and back up 15° fell). (Without the band it leant the body facing up 15°
-/// too, where little was off: 5 of 30 kicks fell there, and 19 of 41 back
-/// steps fell short.)
+/// step down and back up 15° fell). Without the band it leant the body
+/// facing up 15° too, where little was off: 5 of 30 kicks fell there, and
+/// 19 of 41 back steps fell short.
 const SLOPE_LEAN_RATE: f32 = 1.0;
 const SLOPE_LEAN_BAND: f32 = 0.08;
 const SLOPE_LEAN_MAX: f32 = 0.15;
@@ -811,7 +811,7 @@ impl Controller {
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
             stand_after_steps: r.bool()?,
-            slope_lean: r.f32()?,
+            slope_lean: r.f32()?.clamp(-SLOPE_LEAN_MAX, SLOPE_LEAN_MAX),
         })
     }
 }
