@@ -32,7 +32,12 @@ pub const JUMP_PUSH: [f32; 12] = deg([0.0, 0.0, 80.0, 60.0, 70.0, 70.0, 5.0, 0.0
 /// Tucked in the air.
 pub const JUMP: [f32; 12] = deg([0.0, 0.0, 40.0, 110.0, 30.0, 120.0, 70.0, -90.0, 0.0, 40.0, -90.0, 0.0]);
 pub const STEP_FORWARD: [f32; 12] = deg([-5.0, 8.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
-pub const STEP_BACK: [f32; 12] = deg([5.0, 3.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
+/// The torso leans 6° forward, so that the rear hip has the range to reach
+/// back: leant 5° back, it met its 40° extension limit, the foot came down
+/// about 10 cm short, and steps back ended 0.6-1.3 m *forward* facing up
+/// 8° (41 of 41) and short facing down 8° (39). Any lean 3-7° forward does
+/// as well; from 4° back the step on flat ground falls short every time.
+pub const STEP_BACK: [f32; 12] = deg([-6.0, 3.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
 pub const LEAN_FORWARD: [f32; 12] = deg([-22.0, 18.0, 10.0, 135.0, 5.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
 pub const LEAN_BACK: [f32; 12] = deg([16.0, -10.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0]);
 /// Knees deep, torso upright.
