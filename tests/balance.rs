@@ -102,18 +102,25 @@ fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
 }
 
 #[test]
+fn kicks_facing_down_15_degrees_stay_up_about_half_the_time() {
+    // The stance foot is the uphill one there: with the hips raised to its
+    // height as the kicking foot lifted, every one of these kicks fell.
+    let fell = kick_falls_on(-15.0);
+    assert!(fell <= 6, "fell after {fell} of 10 kicks");
+}
+
+#[test]
 fn a_kick_ends_standing_still_on_flat_ground_and_mostly_down_5_degrees() {
     // Not falling within a few seconds is not enough: down 5° every kick
     // used to run on downhill from its closing lunge and fall 3–4 s after
-    // it; standing tall and still 6 s after rules that out. (Down 5°, 2 of
-    // these 10 end still moving or low, and 1 of the robustness report's 30
-    // falls.)
+    // it; standing tall and still 6 s after rules that out. (Down 5°, all
+    // 10 end standing still, and 1 of the robustness report's 30 does not.)
     let standing = |terrain: TerrainKind| {
         (0..10).filter(|k| matches!(eval::kick_outcome(terrain, 100 + 7 * k), (false, true))).count()
     };
     assert_eq!(standing(TerrainKind::Flat), 10, "flat: not every kick ends standing still");
     let down = standing(TerrainKind::Slope { degrees: -5.0 });
-    assert!(down >= 7, "-5°: only {down} of 10 kicks end standing still");
+    assert!(down >= 9, "-5°: only {down} of 10 kicks end standing still");
 }
 
 #[test]

@@ -500,6 +500,16 @@ impl Controller {
             stance => {
                 let spot = |l: usize| ground_ankle(ground, geo, self.planted_at[l].x);
                 let mut ground_y = stance.iter().map(|&l| spot(l).y).sum::<f32>() / stance.len() as f32;
+                if self.legs.contains(&Leg::Posed) {
+                    // A kick's raised foot comes back down where it left, so
+                    // the hips stand no higher over the ground than over both
+                    // feet. Facing down a slope, the stance foot is the uphill
+                    // one: risen to its height, the stance leg launched the
+                    // body down the slope (every one of 30 kicks on −15° fell,
+                    // now 15). Facing up, the stance foot's lower height is
+                    // kept: at the mean, 16 of 30 kicks on +15° fell.
+                    ground_y = ground_y.min(0.5 * (spot(FRONT).y + spot(REAR).y));
+                }
                 // The height the pose gives the legs, not counting a kick's
                 // raised leg (it says nothing about how high to stand).
                 let height = match self.legs.map(|l| l == Leg::Posed) {
