@@ -102,11 +102,12 @@ fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
 }
 
 #[test]
-fn kicks_facing_down_15_degrees_stay_up_about_half_the_time() {
-    // The stance foot is the uphill one there: with the hips raised to its
-    // height as the kicking foot lifted, every one of these kicks fell.
+fn most_kicks_facing_down_15_degrees_stay_up() {
+    // Every one of these fell: the hips rose to the uphill stance foot's
+    // height as the kicking foot lifted (then 5 did), and were pulled down
+    // for its landing down the slope (3 do).
     let fell = kick_falls_on(-15.0);
-    assert!(fell <= 6, "fell after {fell} of 10 kicks");
+    assert!(fell <= 4, "fell after {fell} of 10 kicks");
 }
 
 #[test]
@@ -114,7 +115,7 @@ fn a_kick_ends_standing_still_on_flat_ground_and_mostly_down_5_degrees() {
     // Not falling within a few seconds is not enough: down 5° every kick
     // used to run on downhill from its closing lunge and fall 3–4 s after
     // it; standing tall and still 6 s after rules that out. (Down 5°, all
-    // 10 end standing still, and 1 of the robustness report's 30 does not.)
+    // 10 end standing still, as do the robustness report's 30.)
     let standing = |terrain: TerrainKind| {
         (0..10).filter(|k| matches!(eval::kick_outcome(terrain, 100 + 7 * k), (false, true))).count()
     };

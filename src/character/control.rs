@@ -575,9 +575,13 @@ impl Controller {
                 // No lower than the pose asks, and low enough that every planted
                 // leg keeps a little bend (the downhill leg on a slope) and a foot
                 // stepping down the slope can reach where it is to land.
+                // (Not for a swing quicker than a recovery step: the kick's
+                // landing catches a body already falling onto it, and hips
+                // pulled down 20 cm for it in 0.12 s folded the stance knee:
+                // of 30 kicks facing down 15°, 15 fell, now 6.)
                 let reach = KNEE_SLACK * (geo.thigh + geo.shank);
                 let downhill = self.legs.iter().filter_map(|l| match *l {
-                    Leg::Swing { to, recovery: false, .. } if to.y < ground_y => Some(to),
+                    Leg::Swing { to, recovery: false, steps, .. } if to.y < ground_y && steps >= (RECOVERY_STEP_TIME / DT) as u64 => Some(to),
                     _ => None,
                 });
                 // A step forward up the slope raises the body halfway to where it lands.
