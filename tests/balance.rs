@@ -227,17 +227,22 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
 }
 
 #[test]
-fn a_step_forward_down_4_degrees_moves_one_foot_length() {
-    // With the guard's far-off corrections unloaded first too (`TIDY_UP`
-    // unbounded), every one of these ended 0.31-0.33 m on.
-    let slope = TerrainKind::Slope { degrees: -4.0 };
-    let right = (0..10)
-        .filter(|k| {
-            let (travel, still, fell) = eval::step_travel_on(slope, 1.0 + 0.2 * *k as f32, Action::StepForward);
-            !fell && still && (0.1..=0.3).contains(&travel)
-        })
-        .count();
-    assert!(right >= 8, "only {right} of 10 steps forward down -4° moved 0.1-0.3 m and stopped");
+fn steps_forward_down_4_and_8_degrees_move_one_foot_length() {
+    // Down 4°, with the guard's far-off corrections unloaded first too
+    // (`TIDY_UP` unbounded), every one of these ended 0.31-0.33 m on. Down
+    // 8°, before the hips righted a torso pitched back on a slope
+    // (`TORSO_GAIN`), the front foot slid downhill and 8 of them ended
+    // 0.36-2.6 m on (9 of 10 are right now).
+    for degrees in [-4.0, -8.0] {
+        let slope = TerrainKind::Slope { degrees };
+        let right = (0..10)
+            .filter(|k| {
+                let (travel, still, fell) = eval::step_travel_on(slope, 1.0 + 0.2 * *k as f32, Action::StepForward);
+                !fell && still && (0.1..=0.3).contains(&travel)
+            })
+            .count();
+        assert!(right >= 8, "only {right} of 10 steps forward down {degrees}° moved 0.1-0.3 m and stopped");
+    }
 }
 
 #[test]

@@ -81,6 +81,19 @@ const SLOPE_LEAN_FADE: f32 = 0.97;
 /// steps begun in that time fell: 11 of 41 each way down 15°, now none
 /// (0.1–0.2 do as well).
 const SLOPE_LEAN_STILL: f32 = 0.1;
+/// On a slope steeper than `LEVEL`, a loaded leg's hip also rights a torso
+/// pitched back more than `TORSO_BAND` (rad, 12°) past its target, at this
+/// gain (1/1) on the excess. Under the stable PD a loaded hip keeps a third
+/// of its stiffness, and stepping down 8° the stance knee sagged and the
+/// torso pitched 20–35° back: the front foot landed, slid 0.3–0.4 m down
+/// the slope, and 36 of 41 forward steps there went 0.5 m instead of one
+/// foot length (now 1). Only backward pitch: righted forward too, 6 of 30
+/// kicks on +15° fell. Only on slopes: on level ground too, a 4 s walk
+/// went 0.14 m instead of 0.71 and the eval's 300 N forward push was never
+/// back in guard. (From a band of 11° or a gain of 0.45 the eval's step
+/// down and back up 15° fell.)
+const TORSO_GAIN: f32 = 0.35;
+const TORSO_BAND: f32 = 0.2094;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
@@ -415,6 +428,9 @@ impl Controller {
                 let (_, slope) = ground(ankle.x);
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
                     leg_angles(root, ankle, reference, slope, geo);
+                if loaded && slope.abs() > LEVEL {
+                    out.joints[hip_j] += TORSO_GAIN * (s.torso_angle - torso - TORSO_BAND).max(0.0);
+                }
                 if loaded && self.legs[1 - leg] == Leg::Posed && self.elapsed(now) < KICK_RIGHTING {
                     // On one leg under a kick the hips cannot be carried over
                     // the foot in time, and trying to pitches the torso: the
