@@ -85,9 +85,9 @@ const SLOPE_LEAN_STILL: f32 = 0.1;
 /// pitched back more than `TORSO_BAND` (rad, 12°) past its target, at this
 /// gain (1/1) on the excess. Under the stable PD a loaded hip keeps a third
 /// of its stiffness, and stepping down 8° the stance knee sagged and the
-/// torso pitched 20–35° back: the front foot landed, slid 0.3–0.4 m down
-/// the slope, and 36 of 41 forward steps there went 0.5 m instead of one
-/// foot length (now 1). Only backward pitch: righted forward too, 6 of 30
+/// torso pitched up to 34° back: the front foot landed, slid 0.3–0.4 m down
+/// the slope, and 36 of 41 forward steps there went 0.36–2.6 m instead of
+/// one foot length (now 1). Only backward pitch: righted forward too, 6 of 30
 /// kicks on +15° fell. Only on slopes: on level ground too, a 4 s walk
 /// went 0.14 m instead of 0.71 and the eval's 300 N forward push was never
 /// back in guard. (From a band of 11° or a gain of 0.45 the eval's step
@@ -521,9 +521,9 @@ impl Controller {
                     // the hips stand no higher over the ground than over both
                     // feet. Facing down a slope, the stance foot is the uphill
                     // one: risen to its height, the stance leg launched the
-                    // body down the slope (every one of 30 kicks on −15° fell,
-                    // now 15). Facing up, the stance foot's lower height is
-                    // kept: at the mean, 16 of 30 kicks on +15° fell.
+                    // body down the slope (every one of 30 kicks on −15° fell;
+                    // 15 with this alone). Facing up, the stance foot's lower
+                    // height is kept: at the mean, 16 of 30 kicks on +15° fell.
                     ground_y = ground_y.min(0.5 * (spot(FRONT).y + spot(REAR).y));
                 }
                 // The height the pose gives the legs, not counting a kick's
@@ -594,7 +594,7 @@ impl Controller {
                 // (Not for a swing quicker than a recovery step: the kick's
                 // landing catches a body already falling onto it, and hips
                 // pulled down 20 cm for it in 0.12 s folded the stance knee:
-                // of 30 kicks facing down 15°, 15 fell, now 6.)
+                // of 30 kicks facing down 15°, 15 fell, 6 without it.)
                 let reach = KNEE_SLACK * (geo.thigh + geo.shank);
                 let downhill = self.legs.iter().filter_map(|l| match *l {
                     Leg::Swing { to, recovery: false, steps, .. } if to.y < ground_y && steps >= (RECOVERY_STEP_TIME / DT) as u64 => Some(to),
