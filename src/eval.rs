@@ -220,11 +220,17 @@ pub fn jump() -> (bool, bool) {
 }
 
 /// How high (m above the ground) the lead foot rises during a kick from
-/// guard, and whether the fighter is still up two seconds later.
+/// guard on flat ground, and whether the fighter is still up two seconds later.
 pub fn kick_height() -> (f32, bool) {
+    kick_height_on(TerrainKind::Flat)
+}
+
+/// The same on `terrain`: the lead foot's height over the ground under it.
+pub fn kick_height_on(terrain: TerrainKind) -> (f32, bool) {
     let mut highest = 0.0f32;
-    let run = play(solo(TerrainKind::Flat, 3.0, vec![at(1.0, EventKind::Action(Action::Kick))]), |w, f, _| {
-        highest = highest.max(w.body(f.body(link::FOOT_L)).position().y);
+    let run = play(solo(terrain, 3.0, vec![at(1.0, EventKind::Action(Action::Kick))]), |w, f, _| {
+        let foot = w.body(f.body(link::FOOT_L)).position();
+        highest = highest.max(foot.y - w.terrain().height_at(foot.x));
     });
     (highest, run.arena.fighters()[0].falls() == 0)
 }

@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::Action;
-use crate::eval::{drive, kick_floors_kicker, kick_outcome, perform, push, step_travel_on};
+use crate::eval::{drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -56,7 +56,8 @@ fn steps() -> String {
 }
 
 /// Kicks at 30 start times per terrain (how many fell, and how many more
-/// are not standing tall and still 6 s after), and into a standing
+/// are not standing tall and still 6 s after), how high the lead foot
+/// rises in a kick at 1 s on each of seven slopes, and into a standing
 /// opponent at 37 gaps (0.9–1.62 m between the centres of mass): how many
 /// kickers fell within 4 s.
 fn kicks() -> String {
@@ -67,8 +68,12 @@ fn kicks() -> String {
         let unsettled = outcomes.iter().filter(|o| !o.0 && !o.1).count();
         row += &format!("  {degrees:+}° {falls}/{unsettled}");
     }
+    let mut heights = String::from("kick height, lead foot over the ground:");
+    for degrees in [-15.0, -5.0, 0.0, 3.0, 5.0, 8.0, 15.0] {
+        heights += &format!("  {degrees:+}° {:.2} m", kick_height_on(terrain(degrees)).0);
+    }
     let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32, 4.0)).count();
-    format!("{row}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n", perform(Action::Kick).best_error_deg)
+    format!("{row}\n{heights}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n", perform(Action::Kick).best_error_deg)
 }
 
 /// The game's step buttons, player 1 after `settle` ticks: held `hold`
