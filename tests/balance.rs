@@ -87,6 +87,17 @@ fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
     assert!(floored.is_empty(), "the kicker fell at gaps {floored:?} m");
 }
 
+#[test]
+fn a_kick_facing_up_a_slope_rises_as_on_flat_ground() {
+    // Lifted at once, before the weight was over the rear foot, the lead
+    // foot rose 0.34 m on +5° and 0.20 on +10° (1.01 on flat ground).
+    for (degrees, least) in [(5.0, 0.8), (10.0, 0.5)] {
+        let (height, standing) = eval::kick_height_on(TerrainKind::Slope { degrees });
+        assert!(height >= least, "{degrees}°: the lead foot rose only {height:.2} m");
+        assert!(standing, "{degrees}°: fell after the kick");
+    }
+}
+
 /// Kicks from ten start times (the idle noise differs) on a slope: how
 /// many end in a fall. A first fast kick fell after every one of them.
 fn kick_falls_on(degrees: f32) -> usize {

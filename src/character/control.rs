@@ -131,6 +131,18 @@ const KICK_TORSO_GAIN: f32 = 0.6;
 /// foot again. Kept on to the landing, the hips are left behind and the
 /// fighter fell after about half the kicks, on flat ground and on −5°.
 const KICK_RIGHTING: f32 = 0.3;
+/// Facing up a slope steeper than this (rad, 1.4°), the kick first carries
+/// the weight onto the rear foot, as an unhurried step does, and begins
+/// once the capture point is back over that foot (after `UNLOAD_MAX` in any
+/// case). Begun at once, the front leg pushed the hips back and up the
+/// slope, the rear foot hung in the air, the body flew back for 0.2 s and
+/// the kick rose 0.33 m on +5° (1.01 on level ground), 0.15 on +15°; 25 of
+/// 450 kicks on +1° to +15° fell. (On +1° the kick as it is did better.)
+const KICK_UPHILL: f32 = 0.025;
+/// Such a kick leans the torso back this much of the pose's lean: the lean
+/// is for a body falling forward into the kick. At the full lean the torso
+/// was 28-33° back at the landing, and the body ran on up the slope.
+const KICK_UPHILL_LEAN: f32 = 0.5;
 /// The kicking foot comes down in this long (s): quickly, the body is
 /// falling onto it.
 const KICK_LANDING_TIME: f32 = 0.12;
@@ -288,7 +300,10 @@ impl Controller {
     /// ankles balance the body. (The get-up's hand-over and the steps' and
     /// kick's timings are tuned with the ankles compliant.)
     pub fn balancing(&self) -> bool {
-        self.legs == [Leg::Planted; 2] && self.get_up.is_none()
+        // A kick's weight shift too (`KICK_UPHILL`): without the ankles'
+        // balancing, 46 of 450 kicks on +1° to +15° fell, 3 with it.
+        let shifting = self.action == Action::Kick && matches!(self.legs, [Leg::Unloading { .. }, Leg::Planted]);
+        (self.legs == [Leg::Planted; 2] || shifting) && self.get_up.is_none()
     }
 
     /// A step action's steps, and any other step, are over: both feet are
@@ -331,6 +346,11 @@ impl Controller {
 
     fn elapsed(&self, now: u64) -> f32 {
         now.saturating_sub(self.started) as f32 * DT
+    }
+
+    /// A kick facing up a slope (`KICK_UPHILL`).
+    fn kick_uphill(&self, ground: Ground) -> bool {
+        self.action == Action::Kick && ground(self.planted_at[REAR].x).1 > KICK_UPHILL
     }
 
     /// The key-pose track of the current action: (time, pose) keys after the
@@ -394,7 +414,8 @@ impl Controller {
 
         self.update_legs(s, ground, geo, now);
         let mut out = pose;
-        let torso = 0.5 * PI + pose.root;
+        let lean = if self.kick_uphill(ground) { KICK_UPHILL_LEAN } else { 1.0 };
+        let torso = 0.5 * PI + lean * pose.root;
         self.learn_slope_lean(s, ground, geo);
         let hip = self.hip_target(s, ground, geo, &pose, now) + Vec2::new(self.slope_lean, 0.0);
         let mut support = [false; 2];
@@ -534,8 +555,9 @@ impl Controller {
                     _ => pose_hip_height(pose, geo),
                 };
                 let mut center = stance.iter().map(|&l| sole(l)).sum::<f32>() / stance.len() as f32;
-                if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT {
-                    // The front foot pushes the hips back before it lifts.
+                if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT && !self.kick_uphill(ground) {
+                    // The front foot pushes the hips back before it lifts
+                    // (facing up a slope the weight has been carried back).
                     center = sole(REAR);
                 }
                 let mut recovering = false;
@@ -628,12 +650,29 @@ impl Controller {
         }
         for leg in [FRONT, REAR] {
             if let Leg::Unloading { to, since } = self.legs[leg] {
+                if self.action == Action::Kick && leg == FRONT {
+                    // A kick's weight shift: the kick lifts this foot.
+                    continue;
+                }
                 // Lift once the body could come to rest over the other foot.
                 if on_sole(geo, s.ankles[1 - leg].x, capture_point(s, geo)) || now >= since + (UNLOAD_MAX / DT) as u64 {
                     let time = if to.x < s.ankles[leg].x { UNLOADED_STEP_BACK_TIME } else { UNLOADED_STEP_TIME };
                     let steps = (time / DT) as u64;
                     self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
                 }
+            }
+        }
+        if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
+            // The kick's clock waits at its start while the weight is still
+            // ahead of the rear foot.
+            let ahead = capture_point(s, geo) > s.ankles[REAR].x + geo.toe;
+            match self.legs[FRONT] {
+                Leg::Planted if ahead && self.legs[REAR] == Leg::Planted => {
+                    self.legs[FRONT] = Leg::Unloading { to: self.planted_at[FRONT], since: now };
+                    self.started = now;
+                }
+                Leg::Unloading { since, .. } if ahead && now < since + (UNLOAD_MAX / DT) as u64 => self.started = now,
+                _ => {}
             }
         }
         // The kick's lead leg leaves the ground for the strike itself.
