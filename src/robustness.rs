@@ -62,7 +62,7 @@ fn steps() -> String {
 /// kickers fell within 4 s.
 fn kicks() -> String {
     let mut row = String::from("kicks, falls/not standing of 30:");
-    for degrees in [0.0, 5.0, -5.0, 15.0, -15.0] {
+    for degrees in [0.0, 5.0, -5.0, 10.0, -10.0, 15.0, -15.0] {
         let outcomes: Vec<_> = (0..30).map(|k| kick_outcome(terrain(degrees), 100 + 2 * k)).collect();
         let falls = outcomes.iter().filter(|o| o.0).count();
         let unsettled = outcomes.iter().filter(|o| !o.0 && !o.1).count();
