@@ -113,6 +113,14 @@ fn kicks_on_5_degree_slopes_up_and_down_stay_up() {
 }
 
 #[test]
+fn most_kicks_facing_down_10_degrees_stay_up() {
+    // With the kick's full lean back (for level ground), 7 of these fell:
+    // the stance leg's hop threw the body down the slope.
+    let fell = kick_falls_on(-10.0);
+    assert!(fell <= 3, "fell after {fell} of 10 kicks");
+}
+
+#[test]
 fn most_kicks_facing_down_15_degrees_stay_up() {
     // Every one of these fell: the hips rose to the uphill stance foot's
     // height as the kicking foot lifted (then 5 did), and were pulled down

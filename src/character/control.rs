@@ -139,10 +139,13 @@ const KICK_RIGHTING: f32 = 0.3;
 /// the kick rose 0.33 m on +5° (1.01 on level ground), 0.15 on +15°; 25 of
 /// 450 kicks on +1° to +15° fell. (On +1° the kick as it is did better.)
 const KICK_UPHILL: f32 = 0.025;
-/// Such a kick leans the torso back this much of the pose's lean: the lean
-/// is for a body falling forward into the kick. At the full lean the torso
-/// was 28-33° back at the landing, and the body ran on up the slope.
-const KICK_UPHILL_LEAN: f32 = 0.5;
+/// A kick on a slope that steep either way leans the torso back this much
+/// of the pose's lean: the lean is for a body falling forward into the kick
+/// on level ground. Facing up, at the full lean the torso was 28-33° back
+/// at the landing and the body ran on up the slope; facing down, where the
+/// guard leans back already, 90 of 450 kicks on −1° to −15° fell, 35 now
+/// (a narrow optimum: 93 at 0.4, 40 at 0.6).
+const KICK_SLOPE_LEAN: f32 = 0.5;
 /// The kicking foot comes down in this long (s): quickly, the body is
 /// falling onto it.
 const KICK_LANDING_TIME: f32 = 0.12;
@@ -348,9 +351,14 @@ impl Controller {
         now.saturating_sub(self.started) as f32 * DT
     }
 
+    /// The slope under the rear foot during a kick.
+    fn kick_slope(&self, ground: Ground) -> Option<f32> {
+        (self.action == Action::Kick).then(|| ground(self.planted_at[REAR].x).1)
+    }
+
     /// A kick facing up a slope (`KICK_UPHILL`).
     fn kick_uphill(&self, ground: Ground) -> bool {
-        self.action == Action::Kick && ground(self.planted_at[REAR].x).1 > KICK_UPHILL
+        self.kick_slope(ground).is_some_and(|a| a > KICK_UPHILL)
     }
 
     /// The key-pose track of the current action: (time, pose) keys after the
@@ -414,7 +422,7 @@ impl Controller {
 
         self.update_legs(s, ground, geo, now);
         let mut out = pose;
-        let lean = if self.kick_uphill(ground) { KICK_UPHILL_LEAN } else { 1.0 };
+        let lean = if self.kick_slope(ground).is_some_and(|a| a.abs() > KICK_UPHILL) { KICK_SLOPE_LEAN } else { 1.0 };
         let torso = 0.5 * PI + lean * pose.root;
         self.learn_slope_lean(s, ground, geo);
         let hip = self.hip_target(s, ground, geo, &pose, now) + Vec2::new(self.slope_lean, 0.0);
