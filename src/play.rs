@@ -204,13 +204,12 @@ impl Play {
 
 /// Passes what fighter `i`'s buttons ask for on to it when it changes
 /// (`asked` is what they asked last). A step action moves one foot length,
-/// so a held forward button asks for another once it is done: holding walks.
-/// Not yet backward: back steps in a row drift the body forward until it
-/// stumbles on (0.55 m forward after 5 s of holding back), so holding back
-/// steps back once. Letting go of a step button finishes the step (the
+/// so a held step button asks for another once it is done: holding walks,
+/// either way. Letting go of a step button finishes the step (the
 /// controller holds a `stand` until then).
 fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
-    let walking = action == Action::StepForward && arena.fighters()[i].controller().steps_done();
+    let stepping = matches!(action, Action::StepForward | Action::StepBack);
+    let walking = stepping && arena.fighters()[i].controller().steps_done();
     if action != *asked || walking {
         arena.act(i, action);
         *asked = action;
@@ -311,17 +310,22 @@ mod tests {
     }
 
     #[test]
-    fn a_held_step_button_walks_on() {
-        // A step action is one foot length and stops: held, it is asked again.
-        let mut play = Play::new(Mode::Versus);
-        let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;
-        let start = x(&play);
-        for _ in 0..500 {
-            play.tick([button::RIGHT, 0]);
+    fn a_held_step_button_walks_on_either_way() {
+        // A step action is one foot length and stops: held, it is asked
+        // again. Backward it once stepped back and stopped (4 steps, the
+        // follow-ups counted, and 0.13 m in 8 s): back steps in a row then
+        // drifted forward into a fall. Now 11 steps and 0.43 m.
+        for (key, ticks, steps, least) in [(button::RIGHT, 500, 6, 0.45f32), (button::LEFT, 800, 8, -0.3)] {
+            let mut play = Play::new(Mode::Versus);
+            let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;
+            let start = x(&play);
+            for _ in 0..ticks {
+                play.tick([key, 0]);
+            }
+            let (f, walked) = (&play.arena().fighters()[0], x(&play) - start);
+            assert!(f.steps_taken() >= steps && walked * least.signum() > least.abs(), "{} steps, {walked} m", f.steps_taken());
+            assert!(!f.fallen());
         }
-        let (f, walked) = (&play.arena().fighters()[0], x(&play) - start);
-        assert!(f.steps_taken() >= 6 && walked > 0.45, "{} steps, {walked} m in 5 s", f.steps_taken());
-        assert!(!f.fallen());
     }
 
     #[test]
@@ -340,9 +344,11 @@ mod tests {
     fn a_walk_begun_at_the_spawn_stops_when_let_go() {
         // Let go after 1.4-2.6 s, these walks used to go on 0.5-0.8 m: the
         // guard's last correction lifted a foot bearing half the weight.
-        for hold in (140..=260).step_by(20) {
-            let (_, after, still) = crate::robustness::press(button::RIGHT, 0, hold);
-            assert!(still && after < 0.4, "held {hold} ticks: {after} m on after letting go, still {still}");
+        for (key, sign) in [(button::RIGHT, 1.0), (button::LEFT, -1.0)] {
+            for hold in (140..=260).step_by(20) {
+                let (_, after, still) = crate::robustness::press(key, 0, hold);
+                assert!(still && sign * after < 0.4, "held {hold} ticks: {after} m on after letting go, still {still}");
+            }
         }
     }
 

@@ -97,26 +97,30 @@ pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
     (x(&game) - start, x(&game) - released, f.falls() == 0 && f.center_of_mass_velocity(world).length() < 0.15)
 }
 
-/// Taps of 0.05–1.2 s (one step each), forward walks held 0.5–4 s,
+/// Taps of 0.05–1.2 s (one step each), walks held 0.5–4 s either way,
 /// started 0, 0.5 and 1 s after the spawn, which should stop within 0.4 m
-/// of where they are let go, and how far a 4 s forward walk goes.
+/// of where they are let go, and how far a 4 s walk goes each way.
 fn buttons() -> String {
     let taps = [5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120];
+    let ways = [("forward", button::RIGHT, 1.0), ("back", button::LEFT, -1.0)];
     let mut out = String::new();
-    for (name, key, lo, hi) in [("forward", button::RIGHT, 0.1, 0.3), ("back", button::LEFT, -0.3, -0.1)] {
-        let good = taps.iter().filter(|&&hold| matches!(press(key, 100, hold), (d, _, true) if (lo..=hi).contains(&d))).count();
+    for (name, key, sign) in ways {
+        let good = taps.iter().filter(|&&hold| matches!(press(key, 100, hold), (d, _, true) if (0.1..=0.3).contains(&(sign * d)))).count();
         out += &format!("taps {name:<8} {good} of {} one step, then still\n", taps.len());
     }
-    for settle in [0, 50, 100] {
-        let holds: Vec<u32> = (50..=400).step_by(10).collect();
-        let good = holds.iter().filter(|&&hold| matches!(press(button::RIGHT, settle, hold), (_, after, true) if after < 0.4)).count();
-        out += &format!("walks held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n", settle as f32 * 0.01, holds.len());
+    for (name, key, sign) in ways {
+        for settle in [0, 50, 100] {
+            let holds: Vec<u32> = (50..=400).step_by(10).collect();
+            let good = holds.iter().filter(|&&hold| matches!(press(key, settle, hold), (_, after, true) if sign * after < 0.4)).count();
+            out += &format!("walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n", settle as f32 * 0.01, holds.len());
+        }
     }
     // How fast it walks: slower weight shifts that steadied the steps on
-    // slopes cost a third of this, which no count above shows. (Held back,
-    // it steps back once: see `play::ask`.)
-    let (forward, ..) = press(button::RIGHT, 100, 400);
-    out += &format!("walk held 4 s  {forward:+.2} m\n");
+    // slopes cost a third of this, which no count above shows.
+    for (name, key, _) in ways {
+        let (moved, ..) = press(key, 100, 400);
+        out += &format!("walk {name:<7} held 4 s  {moved:+.2} m\n");
+    }
     out
 }
 
