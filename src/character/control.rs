@@ -139,12 +139,12 @@ const KICK_RIGHTING: f32 = 0.3;
 /// the kick rose 0.33 m on +5° (1.01 on level ground), 0.15 on +15°; 25 of
 /// 450 kicks on +1° to +15° fell. (On +1° the kick as it is did better.)
 const KICK_UPHILL: f32 = 0.025;
-/// A kick on a slope that steep either way leans the torso back this much
-/// of the pose's lean: the lean is for a body falling forward into the kick
-/// on level ground. Facing up, at the full lean the torso was 28-33° back
-/// at the landing and the body ran on up the slope; facing down, where the
-/// guard leans back already, 90 of 450 kicks on −1° to −15° fell, 35 now
-/// (a narrow optimum: 93 at 0.4, 40 at 0.6).
+/// A kick on a slope steeper than `KICK_UPHILL` either way leans the torso
+/// back this much of the pose's lean: the lean is for a body falling
+/// forward into the kick on level ground. Facing up, at the full lean the
+/// torso was 28-33° back at the landing and the body ran on up the slope;
+/// facing down, where the guard leans back already, 90 of 450 kicks on −1°
+/// to −15° fell, 35 now (a narrow optimum: 93 at 0.4, 40 at 0.6).
 const KICK_SLOPE_LEAN: f32 = 0.5;
 /// The kicking foot comes down in this long (s): quickly, the body is
 /// falling onto it.
