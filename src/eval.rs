@@ -106,6 +106,18 @@ pub fn push(newtons: f32, terrain: TerrainKind) -> PushOutcome {
     PushOutcome { fell: f.falls() > 0, recovered_after: recovered, steps_taken: f.steps_taken() }
 }
 
+/// A blow: an impulse (N·s, + forward) on one link at `step`, on flat
+/// ground, watched for 6 s. Whether the fighter fell, and how far its centre
+/// of mass got from where it stood (a stumble that runs on goes metres).
+pub fn blow(link: usize, impulse: f32, step: u64) -> (bool, f32) {
+    let event = Event { step, fighter: 0, link, kind: EventKind::Push { impulse: Vec2::new(impulse, 0.0) } };
+    let mut furthest = 0.0f32;
+    let run = play(solo(TerrainKind::Flat, step as f32 * DT + 6.0, vec![event]), |w, f, _| {
+        furthest = furthest.max(f.center_of_mass(w).x.abs());
+    });
+    (run.arena.fighters()[0].falls() > 0, furthest)
+}
+
 /// The largest push (N, for 0.2 s) survived in one direction, by bisection
 /// to within 5 N, searching up to `limit`.
 pub fn largest_push(direction: f32, limit: f32) -> f32 {

@@ -4,9 +4,9 @@
 //! leave these counts no worse. Nothing here is asserted: the tests pin
 //! the parts that hold (tests/balance.rs, the play tests).
 
-use crate::character::Action;
-use crate::eval::{drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
-use crate::play::{button, Mode, Play};
+use crate::character::{link, Action};
+use crate::eval::{blow, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
+use crate::play::{button, Cpu, Mode, Play};
 use crate::scenario::TerrainKind;
 
 fn terrain(degrees: f32) -> TerrainKind {
@@ -26,6 +26,20 @@ fn pushes() -> String {
         let short = outcomes.iter().filter(|p| !p.survived()).count();
         let fell = outcomes.iter().filter(|p| p.fell).count();
         out += &format!("pushes 150-320 N {name:<8}  {short} of {} not in guard within 3 s, {fell} fell\n", outcomes.len());
+    }
+    out
+}
+
+/// Blows backward to the head and to the torso, 38–66 N·s every 2 N·s at
+/// six start times 0.07 s apart: how many fell, and how many of the rest
+/// ran on more than 1 m before they stopped.
+fn blows() -> String {
+    let mut out = String::new();
+    for (name, link) in [("head", link::HEAD), ("torso", link::TORSO)] {
+        let outcomes: Vec<_> = (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| blow(link, -n as f32, 100 + 7 * k))).collect();
+        let fell = outcomes.iter().filter(|(fell, _)| *fell).count();
+        let ran = outcomes.iter().filter(|&&(fell, far)| !fell && far > 1.0).count();
+        out += &format!("blows 38-66 N s back, {name:<5}  {fell} of {} fell, {ran} ran on over 1 m\n", outcomes.len());
     }
     out
 }
@@ -124,7 +138,45 @@ fn buttons() -> String {
     out
 }
 
+/// CPU against CPU (player 1 played by a second CPU), 40 seeds × 60 s on
+/// flat ground: falls, how many came after the faller had run 1.5 m in the
+/// last 2 s (a stumble that ran on), fighter-seconds down, and the share of
+/// the time the two were over 2 m apart, out of each other's reach.
+fn matches() -> String {
+    const RUN: usize = 200;
+    let (mut falls, mut ran, mut down, mut apart, mut ticks) = (0, 0, 0u64, 0u64, 0u64);
+    for seed in 0..40u64 {
+        let mut game = Play::driven(Mode::Cpu, drive());
+        game.set_cpu_seed(seed);
+        let mut player = Cpu::new(seed + 1000);
+        let mut seen = [0; 2];
+        let mut xs: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
+        for _ in 0..6000 {
+            let buttons = player.buttons(game.arena(), 0, game.ticks());
+            game.tick([buttons, 0]);
+            let (world, fighters) = (game.arena().world(), game.arena().fighters());
+            for (i, f) in fighters.iter().enumerate() {
+                xs[i].push(f.center_of_mass(world).x);
+                down += f.fallen() as u64;
+                if f.falls() > seen[i] {
+                    seen[i] = f.falls();
+                    falls += 1;
+                    let x = &xs[i];
+                    ran += ((x[x.len() - 1] - x[x.len().saturating_sub(RUN)]).abs() > 1.5) as u32;
+                }
+            }
+            apart += ((xs[0].last().copied().unwrap_or(0.0) - xs[1].last().copied().unwrap_or(0.0)).abs() > 2.0) as u64;
+            ticks += 1;
+        }
+    }
+    format!(
+        "CPU against CPU, 40 x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {:.0} fighter-s down, {:.0}% of the time over 2 m apart\n",
+        down as f32 * 0.01,
+        100.0 * apart as f32 / ticks as f32
+    )
+}
+
 /// The whole report, as printed by `knockabout robustness`.
 pub fn report() -> String {
-    [pushes(), steps(), kicks(), buttons()].concat()
+    [pushes(), blows(), steps(), kicks(), buttons(), matches()].concat()
 }

@@ -1,7 +1,7 @@
 //! The controller's measured behaviour (the figures `knockabout eval`
 //! prints), each with a margin a broken controller would miss.
 
-use knockabout::character::{Action, Lying};
+use knockabout::character::{link, Action, Lying};
 use knockabout::eval;
 use knockabout::scenario::TerrainKind;
 
@@ -57,6 +57,17 @@ fn a_stumble_comes_to_rest_before_the_feet_are_tidied_against_it() {
     // within 3 s; waiting until it slows (`STILL_ENOUGH`), 27.
     let good = (250..=320).step_by(2).filter(|&n| eval::push(n as f32, TerrainKind::Flat).survived()).count();
     assert!(good >= 26, "only {good} of 36 forward shoves of 250-320 N back in guard within 3 s");
+}
+
+#[test]
+fn knocked_back_hard_it_leans_into_its_steps_and_stays_up() {
+    // Blows backward to the head and the torso that start the recovery steps
+    // running: with the torso held upright in them it stayed 20-30° back,
+    // each foot came down short of the centre of mass, and all 18 of these
+    // ran 2-4 m back and fell (`STUMBLE_LEAN`).
+    let blows = [(link::HEAD, -50.0), (link::HEAD, -56.0), (link::TORSO, -64.0)];
+    let fell: Vec<_> = blows.iter().flat_map(|&(l, n)| (0..6).map(move |k| (l, n, k))).filter(|&(l, n, k)| eval::blow(l, n, 100 + 7 * k).0).collect();
+    assert!(fell.len() <= 2, "{} of 18 fell: {fell:?}", fell.len());
 }
 
 #[test]

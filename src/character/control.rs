@@ -146,6 +146,18 @@ const KICK_UPHILL: f32 = 0.025;
 /// facing down, where the guard leans back already, 90 of 450 kicks on −1°
 /// to −15° fell, 35 now (a narrow optimum: 93 at 0.4, 40 at 0.6).
 const KICK_SLOPE_LEAN: f32 = 0.5;
+/// On a recovery step backward the torso is aimed forward of the pose by
+/// this much (rad) per m/s of the centre of mass's backward speed beyond
+/// `STUMBLE_SPEED` (m/s). Aimed as the pose has it, a body knocked back kept
+/// its torso 20–30° back, each foot came down near the centre of mass
+/// instead of behind it, and it ran back faster with every step until it
+/// fell 2–4 m on: of 90 blows of 38–66 N·s backward to the head 66 fell so,
+/// now 25; to the torso 28, now 8. In CPU-against-CPU matches it was a
+/// third of all falls. (From no speed at 0.5 rad per m/s as many were
+/// caught, but a few more kicks down 15° fell; capped at 0.2–0.5 rad, half
+/// as many were.)
+const STUMBLE_LEAN: f32 = 0.7;
+const STUMBLE_SPEED: f32 = 0.4;
 /// The kicking foot comes down in this long (s): quickly, the body is
 /// falling onto it.
 const KICK_LANDING_TIME: f32 = 0.12;
@@ -423,7 +435,7 @@ impl Controller {
         self.update_legs(s, ground, geo, now);
         let mut out = pose;
         let lean = if self.kick_slope(ground).is_some_and(|a| a.abs() > KICK_UPHILL) { KICK_SLOPE_LEAN } else { 1.0 };
-        let torso = 0.5 * PI + lean * pose.root;
+        let torso = 0.5 * PI + lean * pose.root - self.stumble_lean(s);
         self.learn_slope_lean(s, ground, geo);
         let hip = self.hip_target(s, ground, geo, &pose, now) + Vec2::new(self.slope_lean, 0.0);
         let mut support = [false; 2];
@@ -512,6 +524,16 @@ impl Controller {
             }
         }
         None
+    }
+
+    /// How far forward of the pose the torso is aimed (`STUMBLE_LEAN`).
+    fn stumble_lean(&self, s: &Senses) -> f32 {
+        let stumbling = self.get_up.is_none() && self.legs.iter().any(|l| matches!(l, Leg::Swing { recovery: true, .. }));
+        if stumbling {
+            STUMBLE_LEAN * (-s.com_velocity.x - STUMBLE_SPEED).max(0.0)
+        } else {
+            0.0
+        }
     }
 
     /// Updates `slope_lean`: learnt standing still in the guard on a slope,

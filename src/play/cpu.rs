@@ -81,7 +81,9 @@ impl Cpu {
         let (forward, back) = if me.facing() > 0.0 { (button::RIGHT, button::LEFT) } else { (button::LEFT, button::RIGHT) };
         let gap = me.facing() * (foe.center_of_mass(world).x - me.center_of_mass(world).x);
         let roll = self.rng.next_f32();
-        if foe.controller().getting_up() {
+        // Fallen counts from the tick it happens; getting up from the next
+        // controller tick (a jab chosen in between began at a fighter down).
+        if foe.fallen() || foe.controller().getting_up() {
             self.answer = false;
             return if gap < ROOM { (back, STEP_TICKS) } else { (0, WAIT_TICKS) };
         }
