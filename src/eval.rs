@@ -108,7 +108,8 @@ pub fn push(newtons: f32, terrain: TerrainKind) -> PushOutcome {
 
 /// A blow: an impulse (N·s, + forward) on one link at `step`, on flat
 /// ground, watched for 6 s. Whether the fighter fell, and how far its centre
-/// of mass got from where it stood (a stumble that runs on goes metres).
+/// of mass got from where it stood, at x = 0 (a stumble that runs on goes
+/// metres).
 pub fn blow(link: usize, impulse: f32, step: u64) -> (bool, f32) {
     let event = Event { step, fighter: 0, link, kind: EventKind::Push { impulse: Vec2::new(impulse, 0.0) } };
     let mut furthest = 0.0f32;

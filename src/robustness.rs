@@ -165,7 +165,7 @@ fn matches() -> String {
                     ran += ((x[x.len() - 1] - x[x.len().saturating_sub(RUN)]).abs() > 1.5) as u32;
                 }
             }
-            apart += ((xs[0].last().copied().unwrap_or(0.0) - xs[1].last().copied().unwrap_or(0.0)).abs() > 2.0) as u64;
+            apart += ((xs[0][xs[0].len() - 1] - xs[1][xs[1].len() - 1]).abs() > 2.0) as u64;
             ticks += 1;
         }
     }

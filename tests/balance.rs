@@ -62,9 +62,9 @@ fn a_stumble_comes_to_rest_before_the_feet_are_tidied_against_it() {
 #[test]
 fn knocked_back_hard_it_leans_into_its_steps_and_stays_up() {
     // Blows backward to the head and the torso that start the recovery steps
-    // running: with the torso held upright in them it stayed 20-30° back,
-    // each foot came down short of the centre of mass, and all 18 of these
-    // ran 2-4 m back and fell (`STUMBLE_LEAN`).
+    // running: with the torso aimed as the pose has it, it stayed 20-30°
+    // back, each foot came down near the centre of mass instead of behind
+    // it, and all 18 of these ran 2-4 m back and fell (`STUMBLE_LEAN`).
     let blows = [(link::HEAD, -50.0), (link::HEAD, -56.0), (link::TORSO, -64.0)];
     let fell: Vec<_> = blows.iter().flat_map(|&(l, n)| (0..6).map(move |k| (l, n, k))).filter(|&(l, n, k)| eval::blow(l, n, 100 + 7 * k).0).collect();
     assert!(fell.len() <= 2, "{} of 18 fell: {fell:?}", fell.len());
