@@ -433,3 +433,35 @@ fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
     assert!(draped >= 3, "only {draped} of 17 gaps left it lying across the other");
     assert!(ups * 4 >= draped * 3, "only {ups} of {draped} got up again within 15 s");
 }
+
+#[test]
+fn a_fall_that_ends_on_the_feet_hands_over_to_the_balance_at_once() {
+    // A knee or a thigh touches, and the body comes up again: braced and
+    // waiting to come to rest, it crawled on for up to 1.6 s in these ten
+    // CPU-against-CPU minutes (2.5 s in others), shoving the standing
+    // opponent over backward. Now the crouch it rises from lasts 0.43 s
+    // at most.
+    use knockabout::play::{Cpu, Mode, Play};
+    let mut longest = (0, 0);
+    for seed in 0..10 {
+        let mut play = Play::driven(Mode::Cpu, eval::drive());
+        play.set_cpu_seed(seed);
+        let mut cpu = Cpu::new(seed + 1000);
+        let mut spell = [0; 2];
+        for _ in 0..6000 {
+            let p1 = cpu.buttons(play.arena(), 0, play.ticks());
+            play.tick([p1, 0]);
+            let (w, fighters) = (play.arena().world(), play.arena().fighters());
+            for (i, f) in fighters.iter().enumerate() {
+                let feet = [link::FOOT_L, link::FOOT_R];
+                let grounded = feet.iter().all(|&l| w.touches_ground(f.body(l), 0.01));
+                let feet_y = feet.iter().map(|&l| w.body(f.body(l)).position().y).sum::<f32>() / 2.0;
+                let on_feet = !f.fallen() && grounded && f.center_of_mass(w).y - feet_y > 0.7;
+                spell[i] = if on_feet && f.controller().getting_up() { spell[i] + 1 } else { 0 };
+                longest = longest.max((spell[i], seed));
+            }
+        }
+    }
+    let (ticks, seed) = longest;
+    assert!(ticks <= 75, "seed {seed}: {:.2} s on its feet and still getting up", ticks as f32 * 0.01);
+}

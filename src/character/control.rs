@@ -506,7 +506,7 @@ impl Controller {
         }
         let [a, b] = s.ankles.map(|a| a.x);
         let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
-        match self.get_up.as_mut().expect("set above").update(s, support, now) {
+        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, now) {
             Order::Hold(target) => {
                 self.target = target;
                 self.legs = [Leg::Posed; 2];

@@ -1,9 +1,10 @@
 //! Getting up. A fighter that is down (head, torso or a thigh on the
 //! ground, or lying across the other fighter) braces until it comes to
-//! rest, sees whether it lies on its back or its front (come to rest upside
-//! down, it first stretches out and topples over), and works through a
-//! sequence of poses to a squat over its feet, where the balance controller
-//! takes over. Nothing but its own joint torques and the ground lifts it
+//! rest (back on its feet, it hands over to the balance controller at
+//! once), sees whether it lies on its back or its front (come to rest
+//! upside down, it first stretches out and topples over), and works
+//! through a sequence of poses to a squat over its feet, where the balance
+//! controller takes over. Nothing but its own joint torques and the ground lifts it
 //! (the seed's stated limitation, fixed).
 
 use crate::character::control::{Senses, DT, FRONT};
@@ -46,6 +47,16 @@ const REACH: f32 = 0.3;
 const LUNGE_REACH: f32 = 0.05;
 const LUNGE_GAIN: f32 = 0.001;
 const LUNGE_WAIT: f32 = 0.3;
+/// A fall that ends on the feet (a knee or a thigh touched, and the body
+/// came up again) is over once the centre of mass stands this fraction of
+/// the leg (thigh and shank) above the ankles, over them, both feet down
+/// and nothing else touching: the balance controller takes over at once.
+/// Braced and waiting to come to rest, such a body never did: it crawled
+/// on in the brace for up to 2.5 s and shoved a standing opponent over
+/// backward. Over 400 CPU-against-CPU minutes, fighter-seconds down 5599 →
+/// 5088; at 0.7 of the leg a stance too wide for the guard's tidy-up
+/// step sank to the knee again and again (1022 falls on 200 seeds, 700).
+const ON_FEET: f32 = 0.75;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Lying {
@@ -146,10 +157,13 @@ impl GetUp {
         GetUp { phase: Phase::Falling { still: 0 }, start: now, from, waited: 0, lead: 0.0 }
     }
 
-    /// One tick of getting up.
-    pub fn update(&mut self, s: &Senses, support: (f32, f32), now: u64) -> Order {
+    /// One tick of getting up; `leg` is the thigh and shank's length.
+    pub fn update(&mut self, s: &Senses, support: (f32, f32), leg: f32, now: u64) -> Order {
         let t = self.elapsed(now);
+        let over_feet = s.grounded.iter().all(|&g| g) && (support.0 - REACH..support.1 + REACH).contains(&s.com.x);
+        let standing = s.com.y - 0.5 * (s.ankles[0].y + s.ankles[1].y) > ON_FEET * leg;
         match self.phase {
+            Phase::Falling { .. } if !s.down && over_feet && standing => self.stand(sample(&self.from, BRACING, t).0, now),
             Phase::Falling { still } | Phase::Unfolding { still } => {
                 let track = if matches!(self.phase, Phase::Falling { .. }) { BRACING } else { UNFOLDING };
                 let still = if s.com_velocity.length() < REST_SPEED { still + 1 } else { 0 };
@@ -166,13 +180,8 @@ impl GetUp {
                 let keys = lying.track();
                 let t = self.hold_lunge(s, keys, t, now);
                 let (pose, done) = sample(&self.from, keys, t);
-                let (lo, hi) = support;
-                let over_feet = s.grounded.iter().all(|&g| g) && (lo - REACH..hi + REACH).contains(&s.com.x);
                 if done && over_feet {
-                    self.from = pose;
-                    self.phase = Phase::Standing;
-                    self.start = now;
-                    return Order::Plant;
+                    return self.stand(pose, now);
                 }
                 let now_lying = Lying::of(s.torso_angle);
                 if done && now_lying != lying {
@@ -192,6 +201,14 @@ impl GetUp {
             Phase::Standing if t > SETTLE && s.com_velocity.length() < REST_SPEED => Order::Done,
             Phase::Standing => Order::Balance,
         }
+    }
+
+    /// On its feet from `pose`: the feet are planted where they are.
+    fn stand(&mut self, pose: [f32; 12], now: u64) -> Order {
+        self.from = pose;
+        self.phase = Phase::Standing;
+        self.start = now;
+        Order::Plant
     }
 
     /// The track's time `t`, held at the lunge key (the track's start
