@@ -140,11 +140,13 @@ fn buttons() -> String {
 
 /// CPU against CPU (player 1 played by a second CPU), 40 seeds × 60 s on
 /// flat ground: falls, how many came after the faller had run 1.5 m in the
-/// last 2 s (a stumble that ran on), fighter-seconds down, and the share of
-/// the time the two were over 2 m apart, out of each other's reach.
+/// last 2 s (a stumble that ran on), how many while the other fighter was
+/// down or getting up (tripping over it, or shoved over by its rise),
+/// fighter-seconds down, and the share of the time the two were over 2 m
+/// apart, out of each other's reach.
 fn matches() -> String {
     const RUN: usize = 200;
-    let (mut falls, mut ran, mut down, mut apart, mut ticks) = (0, 0, 0u64, 0u64, 0u64);
+    let (mut falls, mut ran, mut beside, mut down, mut apart, mut ticks) = (0, 0, 0, 0u64, 0u64, 0u64);
     for seed in 0..40u64 {
         let mut game = Play::driven(Mode::Cpu, drive());
         game.set_cpu_seed(seed);
@@ -163,6 +165,8 @@ fn matches() -> String {
                     falls += 1;
                     let x = &xs[i];
                     ran += ((x[x.len() - 1] - x[x.len().saturating_sub(RUN)]).abs() > 1.5) as u32;
+                    let other = &fighters[1 - i];
+                    beside += (other.fallen() || other.controller().getting_up()) as u32;
                 }
             }
             apart += ((xs[0][xs[0].len() - 1] - xs[1][xs[1].len() - 1]).abs() > 2.0) as u64;
@@ -170,7 +174,7 @@ fn matches() -> String {
         }
     }
     format!(
-        "CPU against CPU, 40 x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {:.0} fighter-s down, {:.0}% of the time over 2 m apart\n",
+        "CPU against CPU, 40 x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart\n",
         down as f32 * 0.01,
         100.0 * apart as f32 / ticks as f32
     )
