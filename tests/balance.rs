@@ -257,6 +257,24 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
 }
 
 #[test]
+fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthens_back_walks() {
+    // The swinging hip pitched the torso back while the body moved back,
+    // and 12 of 41 steps back facing down 4° were still moving 4 s on;
+    // righted (`SWING_TORSO_GAIN`), all 41 go a foot length and stop.
+    // Every fifth of them:
+    for k in (0..41).step_by(5) {
+        let at = 1.0 + 0.05 * k as f32;
+        let (travel, still, fell) = eval::step_travel_on(TerrainKind::Slope { degrees: -4.0 }, at, Action::StepBack);
+        assert!(!fell && still && (-0.3..=-0.1).contains(&travel), "at {at} s: moved {travel} m, still {still}, fell {fell}");
+    }
+    // Held 4 s from 20 start times, back walks went a median 0.27 m, now 0.35.
+    use knockabout::{play::button, robustness::press};
+    let mut walked: Vec<f32> = (0..20).map(|k| press(button::LEFT, 60 + 7 * k, 400)).map(|(all, after, _)| after - all).collect();
+    walked.sort_by(f32::total_cmp);
+    assert!(walked[10] >= 0.31, "a median back walk of {:.2} m in 4 s: {walked:.2?}", walked[10]);
+}
+
+#[test]
 fn steps_forward_down_4_and_8_degrees_move_one_foot_length() {
     // Down 4°, with the guard's far-off corrections unloaded first too
     // (`TIDY_UP` unbounded), every one of these ended 0.31-0.33 m on. Down

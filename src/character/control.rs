@@ -94,6 +94,20 @@ const SLOPE_LEAN_STILL: f32 = 0.1;
 /// down and back up 15° fell.)
 const TORSO_GAIN: f32 = 0.35;
 const TORSO_BAND: f32 = 0.2094;
+/// On any ground, while the other foot is on an unhurried swing and the
+/// body moves back, a loaded hip rights a torso pitched back more than
+/// `SWING_TORSO_BAND` (rad, 17°) past its target, at this gain (1/1). The
+/// swinging hip's push pitches the torso back; with the body moving back
+/// too (stepping back, or walking in just after a blow) it went on to 35°
+/// and the steps ran back into a fall. Held back walks of 4 s from 20 start
+/// times went a median 0.27 m, now 0.35; steps back down 4°, 27 of 41
+/// right, now 41; CPU against CPU over 400 minutes, falls 1403 → 1390.
+/// (Righting whichever way the body moved, the 4 s forward walk went
+/// 0.23–0.69 m instead of 0.71 by gain and band; at the slopes' gain and
+/// band the back walk gained nothing and 2 of 37 kicks into an opponent
+/// fell.)
+const SWING_TORSO_GAIN: f32 = 1.0;
+const SWING_TORSO_BAND: f32 = 0.3;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
@@ -469,8 +483,17 @@ impl Controller {
                 let (_, slope) = ground(ankle.x);
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
                     leg_angles(root, ankle, reference, slope, geo);
-                if loaded && slope.abs() > LEVEL {
-                    out.joints[hip_j] += TORSO_GAIN * (s.torso_angle - torso - TORSO_BAND).max(0.0);
+                let unhurried_swing = matches!(self.legs[1 - leg],
+                    Leg::Swing { recovery: false, steps, .. } if steps >= (UNLOADED_STEP_TIME / DT) as u64);
+                let righting = if slope.abs() > LEVEL {
+                    Some((TORSO_GAIN, TORSO_BAND))
+                } else if unhurried_swing && s.com_velocity.x < 0.0 {
+                    Some((SWING_TORSO_GAIN, SWING_TORSO_BAND))
+                } else {
+                    None
+                };
+                if let (true, Some((gain, band))) = (loaded, righting) {
+                    out.joints[hip_j] += gain * (s.torso_angle - torso - band).max(0.0);
                 }
                 if loaded && self.legs[1 - leg] == Leg::Posed && self.elapsed(now) < KICK_RIGHTING {
                     // On one leg under a kick the hips cannot be carried over
