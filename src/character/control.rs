@@ -90,8 +90,9 @@ const SLOPE_LEAN_STILL: f32 = 0.1;
 /// one foot length (now 1). Only backward pitch: righted forward too, 6 of 30
 /// kicks on +15° fell. Only on slopes: on level ground too, a 4 s walk
 /// went 0.14 m instead of 0.71 and the eval's 300 N forward push was never
-/// back in guard. (From a band of 11° or a gain of 0.45 the eval's step
-/// down and back up 15° fell.)
+/// back in guard (level ground has a narrower case of its own,
+/// `SWING_TORSO_GAIN`). (From a band of 11° or a gain of 0.45 the eval's
+/// step down and back up 15° fell.)
 const TORSO_GAIN: f32 = 0.35;
 const TORSO_BAND: f32 = 0.2094;
 /// On any ground, while the other foot is on an unhurried swing and the
