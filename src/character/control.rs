@@ -484,17 +484,17 @@ impl Controller {
                 let (_, slope) = ground(ankle.x);
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
                     leg_angles(root, ankle, reference, slope, geo);
-                let unhurried_swing = matches!(self.legs[1 - leg],
-                    Leg::Swing { recovery: false, steps, .. } if steps >= (UNLOADED_STEP_TIME / DT) as u64);
-                let righting = if slope.abs() > LEVEL {
-                    Some((TORSO_GAIN, TORSO_BAND))
-                } else if unhurried_swing && s.com_velocity.x < 0.0 {
-                    Some((SWING_TORSO_GAIN, SWING_TORSO_BAND))
-                } else {
-                    None
-                };
-                if let (true, Some((gain, band))) = (loaded, righting) {
-                    out.joints[hip_j] += gain * (s.torso_angle - torso - band).max(0.0);
+                if loaded {
+                    let righting = if slope.abs() > LEVEL {
+                        Some((TORSO_GAIN, TORSO_BAND))
+                    } else if unhurried_swing(self.legs[1 - leg]) && s.com_velocity.x < 0.0 {
+                        Some((SWING_TORSO_GAIN, SWING_TORSO_BAND))
+                    } else {
+                        None
+                    };
+                    if let Some((gain, band)) = righting {
+                        out.joints[hip_j] += gain * (s.torso_angle - torso - band).max(0.0);
+                    }
                 }
                 if loaded && self.legs[1 - leg] == Leg::Posed && self.elapsed(now) < KICK_RIGHTING {
                     // On one leg under a kick the hips cannot be carried over
@@ -650,11 +650,8 @@ impl Controller {
                     // ankles compliant in the guard, this limit had made
                     // every one of them fall).
                     for leg in [FRONT, REAR] {
-                        let unhurried = match self.legs[1 - leg] {
-                            Leg::Unloading { .. } => true,
-                            Leg::Swing { steps, .. } => steps >= (UNLOADED_STEP_TIME / DT) as u64,
-                            _ => false,
-                        };
+                        let other = self.legs[1 - leg];
+                        let unhurried = matches!(other, Leg::Unloading { .. }) || unhurried_swing(other);
                         if self.legs[leg] == Leg::Planted && unhurried {
                             let foot = spot(leg);
                             let (_, slope) = ground(foot.x);
@@ -942,6 +939,12 @@ impl Controller {
 /// On the ground where it was put, and bearing weight if it touches.
 fn on_ground(leg: Leg) -> bool {
     matches!(leg, Leg::Planted | Leg::Unloading { .. })
+}
+
+/// A swing as slow as a deliberate step's (`UNLOADED_STEP_TIME`): not a
+/// recovery step, a tidy-up, or a kick's landing.
+fn unhurried_swing(leg: Leg) -> bool {
+    matches!(leg, Leg::Swing { steps, .. } if steps >= (UNLOADED_STEP_TIME / DT) as u64)
 }
 
 /// The get-up's poses are for flat ground. On a slope the shanks lie along

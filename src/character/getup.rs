@@ -4,8 +4,8 @@
 //! once), sees whether it lies on its back or its front (come to rest
 //! upside down, it first stretches out and topples over), and works
 //! through a sequence of poses to a squat over its feet, where the balance
-//! controller takes over. Nothing but its own joint torques and the ground lifts it
-//! (the seed's stated limitation, fixed).
+//! controller takes over. Nothing but its own joint torques and the ground
+//! lifts it (the seed's stated limitation, fixed).
 
 use crate::character::control::{Senses, DT, FRONT};
 use crate::character::poses::{self, sample};
