@@ -71,6 +71,22 @@ fn knocked_back_hard_it_leans_into_its_steps_and_stays_up() {
 }
 
 #[test]
+fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
+    // Lifted as high as a deliberate step's, each foot of a stumble back came
+    // down 0.15-0.3 m short of its aim: these blows ran 1.1-1.8 m back (one
+    // fell), and the largest backward push survived was 359 N
+    // (`RECOVERY_BACK_LIFT`). Now they stop within 0.75 m and it is 531 N.
+    for n in (46..=52).step_by(2) {
+        for k in 0..6 {
+            let (fell, furthest) = eval::blow(link::HEAD, -n as f32, 100 + 7 * k);
+            assert!(!fell && furthest < 0.9, "a {n} N s blow at step {}: fell {fell}, ran {furthest:.2} m", 100 + 7 * k);
+        }
+    }
+    let back = eval::largest_push(-1.0, 2000.0);
+    assert!(back >= 450.0, "survives backward pushes only up to {back} N");
+}
+
+#[test]
 fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
     for action in [Action::Jab, Action::Upper, Action::Kick] {
         let p = eval::perform(action);
@@ -415,14 +431,15 @@ fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
     // Lying across the other fighter, nothing but the feet touches the
     // ground: 3 % of CPU-against-CPU time a fighter lay so, balancing and
     // stepping as if it stood. Where it lands is chaotic (a change to the
-    // guard's corrections moved which gaps drape), so seventeen gaps.
+    // guard's corrections, then the higher recovery step back, moved which
+    // gaps drape: 2 of 17 at 25 mm apart), so 33 gaps, 12.5 mm apart.
     use knockabout::arena::{Arena, Spawn};
     use knockabout::character::{link, Proportions};
     use knockabout::math::Vec2;
     use knockabout::physics::Terrain;
     let (mut draped, mut ups) = (0, 0);
-    for k in 0..17 {
-        let gap = 0.6 + 0.025 * k as f32;
+    for k in 0..33 {
+        let gap = 0.6 + 0.0125 * k as f32;
         let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
         let mut arena = Arena::new(Terrain::flat(8.0), &spawns, &Proportions::default());
         let (mut across, mut standing_so, mut got_up) = (0, 0, false);
@@ -448,7 +465,7 @@ fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
             ups += got_up as u32;
         }
     }
-    assert!(draped >= 3, "only {draped} of 17 gaps left it lying across the other");
+    assert!(draped >= 3, "only {draped} of 33 gaps left it lying across the other");
     assert!(ups * 4 >= draped * 3, "only {ups} of {draped} got up again within 15 s");
 }
 

@@ -112,6 +112,17 @@ const SWING_TORSO_BAND: f32 = 0.3;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
 const STEP_LIFT: f32 = 0.09;
+/// A recovery step backward lifts its foot higher, m. In a 0.25 s swing the
+/// foot lags its path (the hip servo's lag is about 0.08 s), and the body
+/// sinks onto the stance knee as it falls back: at `STEP_LIFT` each foot
+/// came down 0.15–0.3 m short of where it was aimed, and a body knocked
+/// back ran on with every step. Of 90 blows of 38–66 N·s backward to the
+/// head 25 fell, now 9, and the median run back went from 1.7 m to 0.7;
+/// the largest backward push survived went from 359 N to 531. (0.15–0.19
+/// do about as well; from 0.2, as many fall as before. Forward recovery
+/// steps keep `STEP_LIFT`: lifted as high, 6 of 86 forward pushes fell and
+/// 15 of 30 kicks up 15°.)
+const RECOVERY_BACK_LIFT: f32 = 0.16;
 const RECOVERY_STEP_TIME: f32 = 0.25;
 const DELIBERATE_STEP_TIME: f32 = 0.3;
 /// Before a deliberate step the hips carry the weight onto the other foot
@@ -460,9 +471,10 @@ impl Controller {
                 // Where it was put down, on the ground: an unloaded foot is held
                 // there rather than left to float.
                 Leg::Planted | Leg::Unloading { .. } => Some(ground_ankle(ground, geo, self.planted_at[leg].x)),
-                Leg::Swing { from, to, start, steps, .. } => {
+                Leg::Swing { from, to, start, steps, recovery } => {
                     let t = (now.saturating_sub(start)) as f32 / steps as f32;
-                    Some(swing_path(from, to, STEP_LIFT, t))
+                    let lift = if recovery && to.x < from.x { RECOVERY_BACK_LIFT } else { STEP_LIFT };
+                    Some(swing_path(from, to, lift, t))
                 }
                 Leg::Posed => {
                     if self.action == Action::Kick {
