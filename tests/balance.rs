@@ -75,7 +75,7 @@ fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
     // Lifted as high as a deliberate step's, each foot of a stumble back came
     // down 0.15-0.3 m short of its aim: these blows ran 1.1-1.8 m back (one
     // fell), and the largest backward push survived was 359 N
-    // (`RECOVERY_BACK_LIFT`). Now they stop within 0.75 m and it is 531 N.
+    // (`RECOVERY_BACK_LIFT`). Now they stop within 0.75 m and it is over 500 N.
     for n in (46..=52).step_by(2) {
         for k in 0..6 {
             let (fell, furthest) = eval::blow(link::HEAD, -n as f32, 100 + 7 * k);
@@ -84,6 +84,16 @@ fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
     }
     let back = eval::largest_push(-1.0, 2000.0);
     assert!(back >= 450.0, "survives backward pushes only up to {back} N");
+}
+
+#[test]
+fn a_stumble_back_that_crosses_the_feet_is_tidied_in_short_steps() {
+    // The report's 90 head blows backward. A stumble can end with the front
+    // foot behind the other; swung back to its place in one quick step of
+    // 0.6 m it pitched the torso back and the body fell back into more
+    // recovery steps: 9 of these fell (`MAX_TIDY_UP`), none now.
+    let fell: Vec<_> = (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| (n, k))).filter(|&(n, k)| eval::blow(link::HEAD, -n as f32, 100 + 7 * k).0).collect();
+    assert!(fell.len() <= 3, "{} of 90 fell: {fell:?}", fell.len());
 }
 
 #[test]

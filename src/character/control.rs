@@ -46,6 +46,15 @@ const TIDY_UP: f32 = 0.12;
 /// after, now 1 within 6 s (at 0.25 m, 21 of 41 forward steps down 4° went
 /// astray; from 0.35 m, 8 or more of the kicks fell).
 const TIDY_REACH: f32 = 0.3;
+/// A tidy-up moves a foot at most this far (m); one further from its place
+/// gets there in more steps. A stumble back can end with the front foot
+/// behind the other: swung 0.6 m forward past it in one quick step, it
+/// pitched the torso back 30°, hung short of the ground from hips risen to
+/// the guard's height, and the body fell back into more recovery steps (9
+/// of 90 backward head blows fell so, now none; over 400 CPU-against-CPU
+/// minutes the first fall of a match came at a median 8.1 s, now 8.5).
+/// 0.5 does as well, 0.4 less (4 of the 90 fall).
+const MAX_TIDY_UP: f32 = 0.45;
 /// While the centre of mass moves faster than this (m/s), a tidy-up that
 /// would move a foot against the motion waits for it to slow (a step
 /// action's own follow-up does not). Taken at once, it left the body
@@ -830,6 +839,7 @@ impl Controller {
             let other = 1 - stay;
             let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
             let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
+            let place = place.clamp(s.ankles[other].x - MAX_TIDY_UP, s.ankles[other].x + MAX_TIDY_UP);
             let off = (s.ankles[other].x - place).abs();
             let against = (place - s.ankles[other].x) * s.com_velocity.x < 0.0;
             let wait = !following && against && s.com_velocity.x.abs() > STILL_ENOUGH;
