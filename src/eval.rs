@@ -264,6 +264,18 @@ pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
     (f.falls() > 0, tall && f.center_of_mass_velocity(w).length() < 0.15)
 }
 
+/// A kick asked for `delay` ticks into a step action begun at 1 s on flat
+/// ground: whether the fighter fell within the 7 s after, and how high
+/// the lead foot rose (m).
+pub fn kick_in_step(step: Action, delay: u64) -> (bool, f32) {
+    let action = |at: u64, a| Event { step: at, fighter: 0, link: link::TORSO, kind: EventKind::Action(a) };
+    let mut highest = 0.0f32;
+    let run = play(solo(TerrainKind::Flat, 8.0, vec![action(100, step), action(100 + delay, Action::Kick)]), |w, f, _| {
+        highest = highest.max(w.body(f.body(link::FOOT_L)).position().y);
+    });
+    (run.arena.fighters()[0].falls() > 0, highest)
+}
+
 /// Does a kick from guard at a standing opponent `gap` m away (between the
 /// centres of mass) floor the kicker within `seconds` of it?
 pub fn kick_floors_kicker(gap: f32, seconds: f32) -> bool {

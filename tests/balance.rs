@@ -113,6 +113,21 @@ fn a_kick_raises_the_lead_foot_to_hip_height_on_one_leg_and_stays_up() {
 }
 
 #[test]
+fn a_kick_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
+    // Kicks 0.05-0.85 s into a step forward or back. Begun at once, the
+    // kicking foot left the ground while the other was still in the air:
+    // 32 of these 82 fell, and 34 rose under 0.6 m.
+    let outcomes: Vec<_> = [Action::StepForward, Action::StepBack]
+        .into_iter()
+        .flat_map(|step| (0..41).map(move |k| eval::kick_in_step(step, 5 + 2 * k)))
+        .collect();
+    let falls = outcomes.iter().filter(|o| o.0).count();
+    let low = outcomes.iter().filter(|o| o.1 < 0.6).count();
+    assert!(falls <= 20, "{falls} of 82 kicks in mid-step fell");
+    assert!(low <= 8, "{low} of 82 kicks in mid-step rose under 0.6 m");
+}
+
+#[test]
 fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
     // The CPU kicks from 0.8-1.1 m. Where the leg meets the opponent it
     // jams and the body ends in a wide lunge: a first fast kick (lifting

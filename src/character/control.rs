@@ -383,6 +383,15 @@ impl Controller {
     }
 
     fn begin(&mut self, action: Action, now: u64) {
+        if action == Action::Kick {
+            // A step still unloading its foot is dropped: that foot would
+            // lift while the other kicks (a swing under way is waited for).
+            for leg in &mut self.legs {
+                if matches!(leg, Leg::Unloading { .. }) {
+                    *leg = Leg::Planted;
+                }
+            }
+        }
         self.action = action;
         self.started = now;
         self.from = self.target;
@@ -733,6 +742,15 @@ impl Controller {
                     self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
                 }
             }
+        }
+        if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. })) {
+            // A kick stands on the other foot: asked for in mid-step, it waits
+            // at its start for the foot in the air to land (`begin` dropped a
+            // step whose foot was still unloading). Begun at once, the kicking
+            // foot left the ground with the other still in the air: of 82
+            // kicks asked for 0.05–0.85 s into a step, 32 fell, now 13; over
+            // 400 CPU-against-CPU minutes, 1345 falls, now 1185.
+            self.started = now;
         }
         if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
             // The kick's clock waits at its start while the weight is still
