@@ -150,22 +150,28 @@ fn buttons() -> String {
     out
 }
 
-/// CPU against CPU (player 1 played by a second CPU), 40 seeds × 60 s on
-/// flat ground: falls, how many came after the faller had run 1.5 m in the
-/// last 2 s (a stumble that ran on), how many while the other fighter was
-/// down or getting up (tripping over it, or shoved over by its rise),
-/// fighter-seconds down, and the share of the time the two were over 2 m
-/// apart, out of each other's reach.
-fn matches() -> String {
+/// CPU against CPU (player 1 played by a second CPU), one 60 s match on
+/// flat ground per seed: falls, how many came after the faller had run
+/// 1.5 m in the last 2 s (a stumble that ran on), how many while the other
+/// fighter was down or getting up (tripping over it, or shoved over by its
+/// rise), fighter-seconds down, the share of the time the two were over
+/// 2 m apart, out of each other's reach, and the median time of a match's
+/// first fall, where the game ends it (60 s for a match without one).
+/// The report plays seeds 0–39; `knockabout matches` more.
+pub fn matches(seeds: std::ops::Range<u64>) -> String {
     const RUN: usize = 200;
+    const TICKS: usize = 6000;
     let (mut falls, mut ran, mut beside, mut down, mut apart, mut ticks) = (0, 0, 0, 0u64, 0u64, 0u64);
-    for seed in 0..40u64 {
+    let mut first_falls = Vec::new();
+    let count = seeds.end.saturating_sub(seeds.start);
+    for seed in seeds {
         let mut game = Play::driven(Mode::Cpu, drive());
         game.set_cpu_seed(seed);
         let mut player = Cpu::new(seed + 1000);
         let mut seen = [0; 2];
         let mut xs: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
-        for _ in 0..6000 {
+        let mut first = TICKS;
+        for tick in 0..TICKS {
             let buttons = player.buttons(game.arena(), 0, game.ticks());
             game.tick([buttons, 0]);
             let (world, fighters) = (game.arena().world(), game.arena().fighters());
@@ -175,6 +181,7 @@ fn matches() -> String {
                 if f.falls() > seen[i] {
                     seen[i] = f.falls();
                     falls += 1;
+                    first = first.min(tick + 1);
                     let x = &xs[i];
                     ran += ((x[x.len() - 1] - x[x.len().saturating_sub(RUN)]).abs() > 1.5) as u32;
                     let other = &fighters[1 - i];
@@ -184,15 +191,18 @@ fn matches() -> String {
             apart += ((xs[0][xs[0].len() - 1] - xs[1][xs[1].len() - 1]).abs() > 2.0) as u64;
             ticks += 1;
         }
+        first_falls.push(first);
     }
+    first_falls.sort_unstable();
+    let median = first_falls.get(first_falls.len() / 2).map_or(0.0, |&t| t as f32 * 0.01);
     format!(
-        "CPU against CPU, 40 x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart\n",
+        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s\n",
         down as f32 * 0.01,
-        100.0 * apart as f32 / ticks as f32
+        100.0 * apart as f32 / ticks.max(1) as f32
     )
 }
 
 /// The whole report, as printed by `knockabout robustness`.
 pub fn report() -> String {
-    [pushes(), blows(), steps(), kicks(), buttons(), matches()].concat()
+    [pushes(), blows(), steps(), kicks(), buttons(), matches(0..40)].concat()
 }

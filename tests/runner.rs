@@ -90,3 +90,16 @@ fn eval_takes_only_a_servo_law_for_its_controller() {
         assert!(err.contains("servo law") || err.contains("usage"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn matches_plays_the_seeds_asked_for_and_refuses_bad_counts() {
+    let out = Command::new(env!("CARGO_BIN_EXE_knockabout")).args(["matches", "--seeds", "2", "--from", "7"]).output().unwrap();
+    assert!(out.status.success());
+    let row = String::from_utf8_lossy(&out.stdout);
+    assert!(row.starts_with("CPU against CPU, 2 x 60 s") && row.contains("first fall at a median"), "{row}");
+    for args in [&["matches", "--seeds", "0"][..], &["matches", "--seeds", "-3"], &["matches", "--from"], &["matches", "--fast", "1"]] {
+        let out = Command::new(env!("CARGO_BIN_EXE_knockabout")).args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?} printed a row");
+    }
+}

@@ -1,7 +1,8 @@
 //! The native runner: `knockabout run FILE.json|-`,
 //! `knockabout render FILE.json --out DIR` and
 //! `knockabout bench --fighters N --seconds S`, `knockabout eval` and
-//! `knockabout robustness` (each optionally `--controller LAW`).
+//! `knockabout robustness` (each optionally `--controller LAW`), and
+//! `knockabout matches --seeds N --from S`.
 
 use std::io::Read;
 use std::path::Path;
@@ -21,7 +22,9 @@ const USAGE: &str = "usage:
   knockabout bench --fighters N --seconds S   time N standing fighters
   knockabout eval [--controller LAW]     measure the default fighter (or one on servo law LAW:
                                          stable_pd, explicit_pd, joint_spring): balance, pushes, poses
-  knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps";
+  knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps
+  knockabout matches [--seeds N] [--from S]  CPU against CPU, one minute for each of seeds S..S+N
+                                         (default 400 from 0): falls, time down, the first fall";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -31,6 +34,7 @@ fn main() -> ExitCode {
         Some("bench") => bench(&args[1..]),
         Some("eval") => measure(&args[1..], knockabout::eval::report),
         Some("robustness") => measure(&args[1..], knockabout::robustness::report),
+        Some("matches") => matches(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -57,6 +61,22 @@ fn measure(args: &[String], report: fn() -> String) -> Result<String, String> {
         _ => return Err(USAGE.to_string()),
     };
     Ok(out.trim_end().to_string())
+}
+
+/// `matches`: the report's CPU-against-CPU row over more seeds.
+fn matches(args: &[String]) -> Result<String, String> {
+    let (mut seeds, mut from) = (400u64, 0u64);
+    for pair in args.chunks(2) {
+        let [flag, value] = pair else { return Err(USAGE.to_string()) };
+        let n: u64 = value.parse().map_err(|_| format!("{flag}: {value:?} is not a whole number"))?;
+        match flag.as_str() {
+            "--seeds" if (1..=100_000).contains(&n) => seeds = n,
+            "--from" if n <= u64::MAX / 2 => from = n,
+            "--seeds" | "--from" => return Err(format!("{flag}: {n} is out of range")),
+            _ => return Err(USAGE.to_string()),
+        }
+    }
+    Ok(knockabout::robustness::matches(from..from + seeds).trim_end().to_string())
 }
 
 fn read_input(path: &str) -> Result<String, String> {
