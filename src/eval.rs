@@ -264,16 +264,26 @@ pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
     (f.falls() > 0, tall && f.center_of_mass_velocity(w).length() < 0.15)
 }
 
-/// A kick asked for `delay` ticks into a step action begun at 1 s on flat
-/// ground: whether the fighter fell within the 7 s after, and how high
-/// the lead foot rose (m).
-pub fn kick_in_step(step: Action, delay: u64) -> (bool, f32) {
+/// What became of a kick or a jump asked for in mid-step (`in_mid_step`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MidStep {
+    pub fell: bool,
+    /// Highest the lead foot rose, m.
+    pub rise: f32,
+    /// Both feet were off the ground together for 0.05 s or more.
+    pub airborne: bool,
+}
+
+/// `then` (a kick or a jump) asked for `delay` ticks into `step`, a step
+/// action begun at 1 s on flat ground, watched for 7 s after.
+pub fn in_mid_step(step: Action, then: Action, delay: u64) -> MidStep {
     let action = |at: u64, a| Event { step: at, fighter: 0, link: link::TORSO, kind: EventKind::Action(a) };
-    let mut highest = 0.0f32;
-    let run = play(solo(TerrainKind::Flat, 8.0, vec![action(100, step), action(100 + delay, Action::Kick)]), |w, f, _| {
-        highest = highest.max(w.body(f.body(link::FOOT_L)).position().y);
+    let (mut rise, mut off) = (0.0f32, 0u32);
+    let run = play(solo(TerrainKind::Flat, 8.0, vec![action(100, step), action(100 + delay, then)]), |w, f, _| {
+        rise = rise.max(w.body(f.body(link::FOOT_L)).position().y);
+        off += [link::FOOT_L, link::FOOT_R].iter().all(|&l| !w.touches_ground(f.body(l), 0.02)) as u32;
     });
-    (run.arena.fighters()[0].falls() > 0, highest)
+    MidStep { fell: run.arena.fighters()[0].falls() > 0, rise, airborne: off >= 5 }
 }
 
 /// Does a kick from guard at a standing opponent `gap` m away (between the

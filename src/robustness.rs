@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::{link, Action};
-use crate::eval::{blow, drive, kick_floors_kicker, kick_height_on, kick_in_step, kick_outcome, perform, push, step_travel_on};
+use crate::eval::{blow, drive, in_mid_step, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Cpu, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -73,9 +73,10 @@ fn steps() -> String {
 /// are not standing tall and still 6 s after), how high the lead foot
 /// rises in a kick at 1 s on each of seven slopes, and into a standing
 /// opponent at 37 gaps (0.9–1.62 m between the centres of mass): how many
-/// kickers fell within 4 s; and kicks asked for 0.05–0.85 s into a step
-/// forward or back (41 times each): how many fell, and how many of the
-/// rest rose under 0.6 m.
+/// kickers fell within 4 s; and kicks and jumps asked for 0.05–0.85 s
+/// into a step forward or back (41 times each): how many fell, and how
+/// many of the rest rose under 0.6 m (kicks) or never left the ground
+/// (jumps).
 fn kicks() -> String {
     let mut row = String::from("kicks, falls/not standing of 30:");
     for degrees in [0.0, 5.0, -5.0, 10.0, -10.0, 15.0, -15.0] {
@@ -89,15 +90,19 @@ fn kicks() -> String {
         heights += &format!("  {degrees:+}° {:.2} m", kick_height_on(terrain(degrees)).0);
     }
     let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32, 4.0)).count();
-    let mut mid_step = String::from("kicks in mid-step, falls/low of 41:");
-    for step in [Action::StepForward, Action::StepBack] {
-        let outcomes: Vec<_> = (0..41).map(|k| kick_in_step(step, 5 + 2 * k)).collect();
-        let falls = outcomes.iter().filter(|o| o.0).count();
-        let low = outcomes.iter().filter(|o| !o.0 && o.1 < 0.6).count();
-        mid_step += &format!("  {} {falls}/{low}", step.name());
+    let mut mid_step = String::new();
+    for (then, name, short) in [(Action::Kick, "kicks", "low"), (Action::Jump, "jumps", "grounded")] {
+        mid_step += &format!("{name} in mid-step, falls/{short} of 41:");
+        for step in [Action::StepForward, Action::StepBack] {
+            let outcomes: Vec<_> = (0..41).map(|k| in_mid_step(step, then, 5 + 2 * k)).collect();
+            let falls = outcomes.iter().filter(|o| o.fell).count();
+            let failed = outcomes.iter().filter(|o| !o.fell && if then == Action::Kick { o.rise < 0.6 } else { !o.airborne }).count();
+            mid_step += &format!("  {} {falls}/{failed}", step.name());
+        }
+        mid_step += "\n";
     }
     format!(
-        "{row}\n{heights}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n{mid_step}\n",
+        "{row}\n{heights}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n{mid_step}",
         perform(Action::Kick).best_error_deg
     )
 }

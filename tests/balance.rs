@@ -113,18 +113,28 @@ fn a_kick_raises_the_lead_foot_to_hip_height_on_one_leg_and_stays_up() {
 }
 
 #[test]
-fn a_kick_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
-    // Kicks 0.05-0.85 s into a step forward or back. Begun at once, the
-    // kicking foot left the ground while the other was still in the air:
-    // 32 of these 82 fell, and 34 rose under 0.6 m.
-    let outcomes: Vec<_> = [Action::StepForward, Action::StepBack]
-        .into_iter()
-        .flat_map(|step| (0..41).map(move |k| eval::kick_in_step(step, 5 + 2 * k)))
-        .collect();
-    let falls = outcomes.iter().filter(|o| o.0).count();
-    let low = outcomes.iter().filter(|o| o.1 < 0.6).count();
+fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
+    // Kicks and jumps 0.05-0.85 s into a step forward or back (`TAKE_OFF_WAIT`).
+    // Begun at once, the kicking foot left the ground while the other was
+    // still in the air: 32 of these 82 kicks fell, and 34 rose under 0.6 m.
+    // A jump also jumped off one foot, the step's follow-up lifting the
+    // other during its crouch: 45 of 82 fell.
+    let outcomes = |then| -> Vec<eval::MidStep> {
+        [Action::StepForward, Action::StepBack]
+            .into_iter()
+            .flat_map(|step| (0..41).map(move |k| eval::in_mid_step(step, then, 5 + 2 * k)))
+            .collect()
+    };
+    let kicks = outcomes(Action::Kick);
+    let falls = kicks.iter().filter(|o| o.fell).count();
+    let low = kicks.iter().filter(|o| o.rise < 0.6).count();
     assert!(falls <= 20, "{falls} of 82 kicks in mid-step fell");
     assert!(low <= 8, "{low} of 82 kicks in mid-step rose under 0.6 m");
+    let jumps = outcomes(Action::Jump);
+    let falls = jumps.iter().filter(|o| o.fell).count();
+    let grounded = jumps.iter().filter(|o| !o.airborne).count();
+    assert!(falls <= 8, "{falls} of 82 jumps in mid-step fell");
+    assert_eq!(grounded, 0, "{grounded} of 82 jumps in mid-step never left the ground");
 }
 
 #[test]

@@ -155,6 +155,16 @@ const KNEE_SLACK: f32 = 0.998;
 /// carry the weight over it: the body falls forward during the kick and
 /// the kicking foot comes down where it catches it (`landing`).
 const KICK_LIFT: f32 = 0.05;
+/// The jump's push has the feet off the ground this long (s) into it.
+const JUMP_LIFT: f32 = 0.3;
+/// A kick or a jump stands on the feet it has: asked for in mid-step, it
+/// waits at its start (for up to this long, s, into it) while a foot is in
+/// the air, and `begin` drops a step whose foot is still unloading. Begun
+/// at once, the kicking foot left the ground with the other still in the
+/// air: of 82 kicks asked for 0.05–0.85 s into a step, 32 fell, now 13
+/// (over 400 CPU-against-CPU minutes, 1345 falls, now 1185); of 82 such
+/// jumps 45 fell, now 2 (with `plan_step` taking no step of a jump's own).
+const TAKE_OFF_WAIT: f32 = 0.05;
 /// The kicking leg follows the kick's track this far (s) ahead: its servos
 /// lag their target by about that much on the way up.
 const KICK_LEAD: f32 = 0.07;
@@ -383,9 +393,10 @@ impl Controller {
     }
 
     fn begin(&mut self, action: Action, now: u64) {
-        if action == Action::Kick {
+        if takes_off(action) {
             // A step still unloading its foot is dropped: that foot would
-            // lift while the other kicks (a swing under way is waited for).
+            // lift during the kick or the jump (a swing under way is waited
+            // for, `TAKE_OFF_WAIT`).
             for leg in &mut self.legs {
                 if matches!(leg, Leg::Unloading { .. }) {
                     *leg = Leg::Planted;
@@ -433,7 +444,7 @@ impl Controller {
             Action::LeanBack => (&[(EASE_IN, &LEAN_BACK)], true),
             Action::StepForward => (&[(EASE_IN, &STEP_FORWARD)], true),
             Action::StepBack => (&[(EASE_IN, &STEP_BACK)], true),
-            Action::Jump => (&[(0.2, &CROUCH), (0.3, &JUMP_PUSH), (0.45, &JUMP)], true),
+            Action::Jump => (&[(0.2, &CROUCH), (JUMP_LIFT, &JUMP_PUSH), (0.45, &JUMP)], true),
         }
     }
 
@@ -743,13 +754,7 @@ impl Controller {
                 }
             }
         }
-        if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. })) {
-            // A kick stands on the other foot: asked for in mid-step, it waits
-            // at its start for the foot in the air to land (`begin` dropped a
-            // step whose foot was still unloading). Begun at once, the kicking
-            // foot left the ground with the other still in the air: of 82
-            // kicks asked for 0.05–0.85 s into a step, 32 fell, now 13; over
-            // 400 CPU-against-CPU minutes, 1345 falls, now 1185.
+        if takes_off(self.action) && self.elapsed(now) < TAKE_OFF_WAIT && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. })) {
             self.started = now;
         }
         if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
@@ -768,8 +773,8 @@ impl Controller {
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
         let kicking = self.action == Action::Kick && (KICK_LIFT..0.39).contains(&t);
-        let jumping = self.action == Action::Jump && t >= 0.3 && !(self.airborne && s.grounded.iter().any(|&g| g));
-        if self.action == Action::Jump && t >= 0.3 && !s.grounded.iter().any(|&g| g) {
+        let jumping = self.action == Action::Jump && t >= JUMP_LIFT && !(self.airborne && s.grounded.iter().any(|&g| g));
+        if self.action == Action::Jump && t >= JUMP_LIFT && !s.grounded.iter().any(|&g| g) {
             self.airborne = true;
         }
         if self.action == Action::Jump && self.airborne && s.grounded.iter().any(|&g| g) {
@@ -831,6 +836,11 @@ impl Controller {
             Some((ahead, within_reach(s, landing(s, geo) - STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
         } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
             // Deliberate steps start from both feet down, one at a time.
+            None
+        } else if self.action == Action::Jump {
+            // The feet stay where they are for a jump: a step's follow-up
+            // lifting one during its crouch left it to jump off the other
+            // (`TAKE_OFF_WAIT`).
             None
         } else if self.get_up.is_some() {
             // Crouched at the end of a get-up, the feet stay where the rise
@@ -979,6 +989,11 @@ impl Controller {
 /// On the ground where it was put, and bearing weight if it touches.
 fn on_ground(leg: Leg) -> bool {
     matches!(leg, Leg::Planted | Leg::Unloading { .. })
+}
+
+/// A kick or a jump: a move that lifts feet off the ground by itself.
+fn takes_off(action: Action) -> bool {
+    matches!(action, Action::Kick | Action::Jump)
 }
 
 /// A swing as slow as a deliberate step's (`UNLOADED_STEP_TIME`): not a
