@@ -136,9 +136,14 @@ const RECOVERY_STEP_TIME: f32 = 0.25;
 const DELIBERATE_STEP_TIME: f32 = 0.3;
 /// Before a deliberate step the hips carry the weight onto the other foot
 /// over this long (s); the foot lifts once the capture point is over that
-/// foot, or after `UNLOAD_MAX` (s) in any case.
+/// foot, or after `UNLOAD_MAX` (s) in any case. Lifted after 0.6 s, a foot
+/// whose weight had not yet gone let the body fall towards it (walking in
+/// just after a stumble, the feet crossed): over three sets of 400
+/// CPU-against-CPU minutes, falls went 3591 → 3433 and the first fall of a
+/// match came at a median 10.1–10.5 s, was 9.4–9.6 (0.9 s did about half
+/// as well).
 const UNLOAD_TIME: f32 = 0.2;
-const UNLOAD_MAX: f32 = 0.6;
+const UNLOAD_MAX: f32 = 1.2;
 /// The swing of a foot so unloaded, s: unhurried, or the swinging hip's
 /// push pitches the torso instead of moving the leg; slower still backward,
 /// where the leg reaches from hips still over the other foot with its
