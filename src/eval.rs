@@ -277,9 +277,9 @@ pub struct MidStep {
 /// `then` (a kick or a jump) asked for `delay` ticks into `step`, a step
 /// action begun at 1 s on flat ground, watched for 7 s after.
 pub fn in_mid_step(step: Action, then: Action, delay: u64) -> MidStep {
-    let action = |at: u64, a| Event { step: at, fighter: 0, link: link::TORSO, kind: EventKind::Action(a) };
+    let events = vec![at(1.0, EventKind::Action(step)), Event { step: steps(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
     let (mut rise, mut off) = (0.0f32, 0u32);
-    let run = play(solo(TerrainKind::Flat, 8.0, vec![action(100, step), action(100 + delay, then)]), |w, f, _| {
+    let run = play(solo(TerrainKind::Flat, 8.0, events), |w, f, _| {
         rise = rise.max(w.body(f.body(link::FOOT_L)).position().y);
         off += [link::FOOT_L, link::FOOT_R].iter().all(|&l| !w.touches_ground(f.body(l), 0.02)) as u32;
     });
