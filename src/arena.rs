@@ -67,6 +67,17 @@ impl Arena {
         }
     }
 
+    /// How hard fighters `a` and `b` pushed on each other in the last step,
+    /// N: the normal forces of every contact between their bodies.
+    pub fn contact_force(&self, a: usize, b: usize) -> f32 {
+        let (of_a, of_b) = (self.fighters[a].bodies(), self.fighters[b].bodies());
+        self.world
+            .contact_forces()
+            .filter(|(x, y, _)| (of_a.contains(x) && of_b.contains(y)) || (of_a.contains(y) && of_b.contains(x)))
+            .map(|(.., force)| force)
+            .sum()
+    }
+
     /// Tells a fighter what to do next; it starts on the coming step.
     pub fn act(&mut self, fighter: usize, action: Action) {
         let now = self.world.steps();

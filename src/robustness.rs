@@ -160,14 +160,20 @@ fn buttons() -> String {
 /// 1.5 m in the last 2 s (a stumble that ran on), how many while the other
 /// fighter was down or getting up (tripping over it, or shoved over by its
 /// rise), fighter-seconds down, the share of the time the two were over
-/// 2 m apart, out of each other's reach, and the median time of a match's
-/// first fall, where the game ends it (60 s for a match without one).
+/// 2 m apart, out of each other's reach, the median time of a match's
+/// first fall, where the game ends it (60 s for a match without one), and
+/// how many first falls came with no blow in the 1.5 s before: the faller
+/// fell over by itself. (A blow is a touch between the fighters' bodies,
+/// fists, feet or any other part, that pushed with 8 N·s or more.)
 /// The report plays seeds 0–39; `knockabout matches` more.
 pub fn matches(seeds: std::ops::Range<u64>) -> String {
     const RUN: usize = 200;
     const TICKS: usize = 6000;
+    const BLOW: f32 = 8.0;
+    const BLOW_WINDOW: usize = 150;
     let (mut falls, mut ran, mut beside, mut down, mut apart, mut ticks) = (0, 0, 0, 0u64, 0u64, 0u64);
     let mut first_falls = Vec::new();
+    let mut unprovoked = 0;
     let count = seeds.end.saturating_sub(seeds.start);
     for seed in seeds {
         let mut game = Play::driven(Mode::Cpu, drive());
@@ -176,17 +182,27 @@ pub fn matches(seeds: std::ops::Range<u64>) -> String {
         let mut seen = [0; 2];
         let mut xs: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
         let mut first = TICKS;
+        // The impulse of the touch under way, and the tick of the last blow.
+        let (mut touch, mut blow) = (0.0, None);
         for tick in 0..TICKS {
             let buttons = player.buttons(game.arena(), 0, game.ticks());
             game.tick([buttons, 0]);
             let (world, fighters) = (game.arena().world(), game.arena().fighters());
+            let force = game.arena().contact_force(0, 1);
+            touch = if force > 0.0 { touch + force * world.config().dt } else { 0.0 };
+            if touch >= BLOW {
+                blow = Some(tick);
+            }
             for (i, f) in fighters.iter().enumerate() {
                 xs[i].push(f.center_of_mass(world).x);
                 down += f.fallen() as u64;
                 if f.falls() > seen[i] {
                     seen[i] = f.falls();
                     falls += 1;
-                    first = first.min(tick + 1);
+                    if first == TICKS {
+                        first = tick + 1;
+                        unprovoked += blow.is_none_or(|b| tick - b > BLOW_WINDOW) as u32;
+                    }
                     let x = &xs[i];
                     ran += ((x[x.len() - 1] - x[x.len().saturating_sub(RUN)]).abs() > 1.5) as u32;
                     let other = &fighters[1 - i];
@@ -201,7 +217,7 @@ pub fn matches(seeds: std::ops::Range<u64>) -> String {
     first_falls.sort_unstable();
     let median = first_falls.get(first_falls.len() / 2).map_or(0.0, |&t| t as f32 * 0.01);
     format!(
-        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s\n",
+        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s, {unprovoked} of them with no blow in the 1.5 s before\n",
         down as f32 * 0.01,
         100.0 * apart as f32 / ticks.max(1) as f32
     )

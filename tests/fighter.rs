@@ -110,3 +110,26 @@ fn on_the_joint_spring_the_guard_stands_still_on_a_steep_slope() {
     assert!(f.pose_error_deg < 2.0, "joints {}° off their targets", f.pose_error_deg);
     assert!(lean < 3.0, "torso {lean}° off upright");
 }
+
+#[test]
+fn fighters_push_on_each_other_only_where_they_meet() {
+    // In guard 0.9 m apart they do not touch; a jab then lands, pushing
+    // with several N·s. From 3 m the jab meets nothing.
+    let blows = |gap: f32| {
+        let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
+        let mut arena = Arena::new(Terrain::flat(10.0), &spawns, &Proportions::default());
+        let mut impulse = [0.0; 2];
+        for step in 0..200 {
+            if step == 100 {
+                arena.act(0, knockabout::character::Action::Jab);
+            }
+            arena.step();
+            impulse[step / 100] += arena.contact_force(0, 1) * arena.world().config().dt;
+            assert_eq!(arena.contact_force(0, 1), arena.contact_force(1, 0));
+        }
+        impulse
+    };
+    let ([before, jab], far) = (blows(0.9), blows(3.0));
+    assert!(before == 0.0 && jab > 5.0, "in guard {before} N·s, the jab {jab} N·s");
+    assert_eq!(far, [0.0; 2]);
+}

@@ -202,6 +202,14 @@ impl World {
         })
     }
 
+    /// Each current contact's pair of bodies and how hard it pushed them
+    /// apart in the last substep, N (its normal impulses over the
+    /// substep's length).
+    pub fn contact_forces(&self) -> impl Iterator<Item = (BodyId, BodyId, f32)> + '_ {
+        let substep = self.config.dt / self.config.substeps.max(1) as f32;
+        self.contacts.iter().map(move |c| (c.a, c.b, c.points().iter().map(|p| p.normal_impulse).sum::<f32>() / substep))
+    }
+
     pub fn step(&mut self) {
         let ctx = StepContext::new(&self.config);
         self.update_contacts();
