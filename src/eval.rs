@@ -266,7 +266,7 @@ pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
 
 /// What became of a kick or a jump asked for in mid-step (`in_mid_step`).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct MidStep {
+pub struct AskedDuring {
     pub fell: bool,
     /// Highest the lead foot rose, m.
     pub rise: f32,
@@ -274,16 +274,17 @@ pub struct MidStep {
     pub airborne: bool,
 }
 
-/// `then` (a kick or a jump) asked for `delay` ticks into `step`, a step
-/// action begun at 1 s on flat ground, watched for 7 s after.
-pub fn in_mid_step(step: Action, then: Action, delay: u64) -> MidStep {
-    let events = vec![at(1.0, EventKind::Action(step)), Event { step: steps(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
+/// `then` asked for `delay` ticks into `first`, an action begun at 1 s on
+/// flat ground (a kick or a jump in mid-step, a step in mid-kick), watched
+/// for 7 s after.
+pub fn asked_during(first: Action, then: Action, delay: u64) -> AskedDuring {
+    let events = vec![at(1.0, EventKind::Action(first)), Event { step: steps(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
     let (mut rise, mut off) = (0.0f32, 0u32);
     let run = play(solo(TerrainKind::Flat, 8.0, events), |w, f, _| {
         rise = rise.max(w.body(f.body(link::FOOT_L)).position().y);
         off += [link::FOOT_L, link::FOOT_R].iter().all(|&l| !w.touches_ground(f.body(l), 0.02)) as u32;
     });
-    MidStep { fell: run.arena.fighters()[0].falls() > 0, rise, airborne: off >= 5 }
+    AskedDuring { fell: run.arena.fighters()[0].falls() > 0, rise, airborne: off >= 5 }
 }
 
 /// Does a kick from guard at a standing opponent `gap` m away (between the

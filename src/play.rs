@@ -284,6 +284,30 @@ mod tests {
     }
 
     #[test]
+    fn a_tapped_strike_plays_its_whole_move() {
+        // Letting go of the button (a `stand`) used to cut the strike short:
+        // a 0.03 s tap of jab stopped it in its wind-up. Each strike tapped
+        // now reaches as far as one held throughout.
+        let reach = |b: u32, held: u64| {
+            let mut play = Play::new(Mode::Versus);
+            let mut far = f32::MIN;
+            for t in 0..100 {
+                play.tick([if t < held { b } else { 0 }, 0]);
+                let (world, f) = (play.arena().world(), &play.arena().fighters()[0]);
+                let fore = world.body(f.body(crate::character::link_index("forearm_l").expect("a forearm")));
+                let foot = world.body(f.body(link::FOOT_L));
+                far = far.max(fore.position().x.max(foot.position().x));
+            }
+            far
+        };
+        for b in [button::JAB, button::UPPER, button::KICK] {
+            let (tapped, held) = (reach(b, 3), reach(b, 100));
+            assert!((held - tapped).abs() < 0.02, "{b:#b}: tapped {tapped:.3} m, held {held:.3} m");
+        }
+        assert!(reach(button::JAB, 100) > reach(0, 0) + 0.2, "a jab reaches out");
+    }
+
+    #[test]
     fn the_kinematic_toggle_rebuilds_the_fighters_where_they_stand() {
         let mut play = Play::new(Mode::Versus);
         for _ in 0..100 {

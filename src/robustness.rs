@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::{link, Action};
-use crate::eval::{blow, drive, in_mid_step, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
+use crate::eval::{blow, drive, asked_during, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Cpu, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -94,13 +94,19 @@ fn kicks() -> String {
     for (then, name, short) in [(Action::Kick, "kicks", "low"), (Action::Jump, "jumps", "grounded")] {
         mid_step += &format!("{name} in mid-step, falls/{short} of 41:");
         for step in [Action::StepForward, Action::StepBack] {
-            let outcomes: Vec<_> = (0..41).map(|k| in_mid_step(step, then, 5 + 2 * k)).collect();
+            let outcomes: Vec<_> = (0..41).map(|k| asked_during(step, then, 5 + 2 * k)).collect();
             let falls = outcomes.iter().filter(|o| o.fell).count();
             let failed = outcomes.iter().filter(|o| !o.fell && if then == Action::Kick { o.rise < 0.6 } else { !o.airborne }).count();
             mid_step += &format!("  {} {falls}/{failed}", step.name());
         }
         mid_step += "\n";
     }
+    mid_step += "steps in mid-kick, falls of 16:";
+    for step in [Action::StepForward, Action::StepBack] {
+        let falls = (1..=16).filter(|k| asked_during(Action::Kick, step, 5 * k).fell).count();
+        mid_step += &format!("  {} {falls}", step.name());
+    }
+    mid_step += "\n";
     format!(
         "{row}\n{heights}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n{mid_step}",
         perform(Action::Kick).best_error_deg

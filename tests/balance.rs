@@ -119,10 +119,10 @@ fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
     // still in the air: 32 of these 82 kicks fell, and 34 rose under 0.6 m.
     // A jump also jumped off one foot, the step's follow-up lifting the
     // other during its crouch: 45 of 82 fell.
-    let outcomes = |then| -> Vec<eval::MidStep> {
+    let outcomes = |then| -> Vec<eval::AskedDuring> {
         [Action::StepForward, Action::StepBack]
             .into_iter()
-            .flat_map(|step| (0..41).map(move |k| eval::in_mid_step(step, then, 5 + 2 * k)))
+            .flat_map(|step| (0..41).map(move |k| eval::asked_during(step, then, 5 + 2 * k)))
             .collect()
     };
     let kicks = outcomes(Action::Kick);
@@ -135,6 +135,19 @@ fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
     let grounded = jumps.iter().filter(|o| !o.airborne).count();
     assert!(falls <= 8, "{falls} of 82 jumps in mid-step fell");
     assert_eq!(grounded, 0, "{grounded} of 82 jumps in mid-step never left the ground");
+}
+
+#[test]
+fn a_step_asked_for_in_mid_kick_waits_for_the_landing_and_stays_up() {
+    // Steps forward and back 0.05-0.8 s into a kick. Begun at once, the
+    // kicking leg came straight down from its height and the step's own
+    // foot moved before the landing's follow-up: 12 of these 32 fell.
+    let falls = [Action::StepForward, Action::StepBack]
+        .into_iter()
+        .flat_map(|step| (1..=16).map(move |k| eval::asked_during(Action::Kick, step, 5 * k)))
+        .filter(|o| o.fell)
+        .count();
+    assert!(falls <= 3, "{falls} of 32 steps in mid-kick fell");
 }
 
 #[test]

@@ -21,8 +21,18 @@ fn restoring_a_snapshot_continues_bit_for_bit() {
     // Mid-push (contacts, forces and servos all live), mid-push on the
     // joint spring (its warm-started impulse), mid get-up, in the crouch at
     // its end (planted feet, the get-up still waiting), and a joint-spring
-    // rise with its lunge waiting for the front foot.
-    for (name, k) in [("two_fighters.json", 150), ("spring.json", 110), ("knockdown.json", 320), ("knockdown.json", 490), ("spring_knockdown.json", 448)] {
+    // rise with its lunge waiting for the front foot; a tapped jab's stand
+    // and a step asked in mid-kick, each waiting (`tapped`).
+    let cases = [
+        ("two_fighters.json", 150),
+        ("spring.json", 110),
+        ("knockdown.json", 320),
+        ("knockdown.json", 490),
+        ("spring_knockdown.json", 448),
+        ("tapped.json", 110),
+        ("tapped.json", 230),
+    ];
+    for (name, k) in cases {
         let s = scenario(name);
         let mut straight = Run::new(s.clone());
         for _ in 0..k {

@@ -54,6 +54,11 @@ impl Action {
         Action::ALL.into_iter().find(|a| a.name() == name)
     }
 
+    /// The timed attacks.
+    pub fn is_strike(self) -> bool {
+        matches!(self, Action::Jab | Action::Upper | Action::Kick)
+    }
+
     pub fn index(self) -> u8 {
         self as u8
     }

@@ -312,10 +312,9 @@ pub struct Controller {
     airborne: bool,
     /// Down, and getting up.
     get_up: Option<GetUp>,
-    /// A `stand` came while a step action's own steps were under way: it
-    /// waits for them (standing up out of the step's pose halfway through
-    /// made the body walk on, 0.7–5.7 m in 5 s, and sometimes fall).
-    stand_after_steps: bool,
+    /// An action asked for while the current one must finish first
+    /// (`must_wait`); it begins once that is done.
+    waiting: Option<Action>,
     /// The lean learnt standing on a slope (m, facing-wise; `SLOPE_LEAN_RATE`).
     slope_lean: f32,
 }
@@ -340,7 +339,7 @@ impl Controller {
             idle,
             airborne: false,
             get_up: None,
-            stand_after_steps: false,
+            waiting: None,
             slope_lean: 0.0,
         }
     }
@@ -385,15 +384,32 @@ impl Controller {
             && (self.following || self.legs.iter().any(|l| matches!(l, Leg::Unloading { .. } | Leg::Swing { recovery: false, .. })))
     }
 
-    /// Starts an action; ignored while down (getting up comes first). A
-    /// `stand` during a step action's steps waits for them to finish.
+    /// Starts an action, or has it wait (`must_wait`); ignored while down
+    /// (getting up comes first).
     pub fn act(&mut self, action: Action, now: u64) {
         if self.get_up.is_some() {
             return;
         }
-        self.stand_after_steps = action == Action::Stand && self.stepping();
-        if !self.stand_after_steps {
+        self.waiting = self.must_wait(action, now).then_some(action);
+        if self.waiting.is_none() {
             self.begin(action, now);
+        }
+    }
+
+    /// Must `action` wait for the current one? A `stand` (a button let go)
+    /// waits for a step action's own steps, and for a strike's whole move:
+    /// standing up out of a step halfway through made the body walk on,
+    /// 0.7–5.7 m in 5 s, and sometimes fall; and a strike cut short at its
+    /// button's release never reached out (a 0.03 s tap of jab stopped it
+    /// in its wind-up). A step waits while a leg follows its pose (a kick's
+    /// leg up, a jump's tuck): brought down at once from the kick's height,
+    /// the leg landed the body into a fall (6 of 12 steps forward asked
+    /// 0.05–0.6 s into a kick fell).
+    fn must_wait(&self, action: Action, now: u64) -> bool {
+        match action {
+            Action::Stand => self.stepping() || (self.action.is_strike() && !self.key_pose(now).1),
+            Action::StepForward | Action::StepBack => self.legs.contains(&Leg::Posed),
+            _ => false,
         }
     }
 
@@ -486,9 +502,9 @@ impl Controller {
         if let Some(pose) = self.get_up(s, ground, geo, now) {
             return (pose, s.grounded);
         }
-        if self.stand_after_steps && !self.stepping() {
-            self.stand_after_steps = false;
-            self.begin(Action::Stand, now);
+        if let Some(action) = self.waiting.filter(|&a| !self.must_wait(a, now)) {
+            self.waiting = None;
+            self.begin(action, now);
         }
         let pose = self.key_pose_now(now);
 
@@ -572,7 +588,7 @@ impl Controller {
             }
             self.get_up = Some(GetUp::new(self.target, now));
             self.pending = None;
-            self.stand_after_steps = false;
+            self.waiting = None;
         }
         let [a, b] = s.ankles.map(|a| a.x);
         let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
@@ -832,6 +848,9 @@ impl Controller {
         // A recovery step lands past the capture point, within the leg's reach.
         // (foot, where, how long its swing takes: none when it waits for the
         // weight to leave it first)
+        // A step asked for while the last one's follow-up is due (a kick's
+        // landing too) waits for it.
+        let following = self.following;
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
             self.following = false;
@@ -853,7 +872,7 @@ impl Controller {
             // spread from there slid the loaded foot and chained into more
             // (face up, none of 107 rises was then up within 4 s).
             None
-        } else if let Some((leg, by)) = self.pending.take() {
+        } else if let Some((leg, by)) = self.pending.take_if(|_| !following) {
             self.following = true;
             Some((leg, s.ankles[leg].x + by, None))
         } else {
@@ -937,7 +956,9 @@ impl Controller {
         if let Some(g) = &self.get_up {
             g.write(w);
         }
-        w.bool(self.stand_after_steps);
+        // 0 for none, else the action's index + 1 (a waiting `stand` reads
+        // as the flag this byte once was).
+        w.u8(self.waiting.map_or(0, |a| a.index() + 1));
         w.f32(self.slope_lean);
     }
 
@@ -985,7 +1006,10 @@ impl Controller {
             idle: self.idle,
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
-            stand_after_steps: r.bool()?,
+            waiting: match r.u8()? {
+                0 => None,
+                i => Some(Action::from_index(i - 1).ok_or_else(|| SnapshotError("unknown waiting action".into()))?),
+            },
             slope_lean: r.f32()?.clamp(-SLOPE_LEAN_MAX, SLOPE_LEAN_MAX),
         })
     }

@@ -7,7 +7,6 @@
 //! replays bit for bit.
 
 use crate::arena::Arena;
-use crate::character::Action;
 use crate::play::button;
 use crate::rng::Rng;
 
@@ -47,10 +46,6 @@ pub struct Cpu {
     answer: bool,
 }
 
-fn striking(action: Action) -> bool {
-    matches!(action, Action::Jab | Action::Upper | Action::Kick)
-}
-
 impl Cpu {
     pub fn new(seed: u64) -> Cpu {
         Cpu { rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
@@ -58,7 +53,7 @@ impl Cpu {
 
     /// The buttons fighter `me` holds on tick `now`.
     pub fn buttons(&mut self, arena: &Arena, me: usize, now: u64) -> u32 {
-        let foe_striking = striking(arena.fighters()[1 - me].action());
+        let foe_striking = arena.fighters()[1 - me].action().is_strike();
         if foe_striking && !self.foe_was_striking && self.rng.next_f32() < REACT_CHANCE {
             self.answer = true;
             self.until = now + REACTION_TICKS;
@@ -87,7 +82,7 @@ impl Cpu {
             self.answer = false;
             return if gap < ROOM { (back, STEP_TICKS) } else { (0, WAIT_TICKS) };
         }
-        if std::mem::take(&mut self.answer) && striking(foe.action()) && gap < GUARD_RANGE {
+        if std::mem::take(&mut self.answer) && foe.action().is_strike() && gap < GUARD_RANGE {
             let guard = if roll < 0.4 { button::DOWN | button::PROTECT } else { button::PROTECT };
             return (guard, GUARD_TICKS);
         }
@@ -118,7 +113,7 @@ impl Cpu {
 mod tests {
     use super::*;
     use crate::arena::Spawn;
-    use crate::character::{link_index, Proportions, LINK_COUNT};
+    use crate::character::{link_index, Action, Proportions, LINK_COUNT};
     use crate::physics::collide::collide_shapes;
     use crate::play::{action_for, ask, Mode, Play};
     use crate::scenario::TerrainKind;
@@ -168,7 +163,7 @@ mod tests {
             touches += (hit && !touching) as u32;
             touching = hit;
             let action = arena.fighters()[1].action();
-            strikes += (striking(action) && action != last) as u32;
+            strikes += (action.is_strike() && action != last) as u32;
             last = action;
             if arena.fighters().iter().any(|f| f.fallen()) {
                 break;
@@ -201,7 +196,7 @@ mod tests {
             for i in 0..2 {
                 let (action, foe_down) = (f[i].action(), f[1 - i].controller().getting_up());
                 downed += foe_down as u32;
-                at_downed += (striking(action) && action != last[i] && foe_down) as u32;
+                at_downed += (action.is_strike() && action != last[i] && foe_down) as u32;
                 last[i] = action;
             }
         }
