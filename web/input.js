@@ -23,12 +23,18 @@ export class Input {
       return byCode;
     });
     this.held = new Set();
+    // Keys and touch buttons pressed since the last poll: a tap let go
+    // within one frame still counts as held for that frame (a tapped strike
+    // then plays out).
+    this.pressed = new Set();
     this.touch = 0;
+    this.touchPressed = 0;
   }
 
   // True when the code belongs to a player (so the page should not scroll).
   keyDown(code) {
     this.held.add(code);
+    this.pressed.add(code);
     return this.codes.some((m) => m.has(code));
   }
 
@@ -39,22 +45,27 @@ export class Input {
   // Forget everything held, so no key sticks down across a pause.
   release() {
     this.held.clear();
+    this.pressed.clear();
     this.touch = 0;
+    this.touchPressed = 0;
   }
 
   // Player 1's touch button `name` pressed or let go.
   setTouch(name, down) {
     this.touch = down ? this.touch | this.bit[name] : this.touch & ~this.bit[name];
+    if (down) this.touchPressed |= this.bit[name];
   }
 
-  // The two players' masks right now.
+  // The two players' masks right now (polled once a frame).
   masks() {
     const masks = this.codes.map((byCode) => {
       let m = 0;
-      for (const code of this.held) m |= byCode.get(code) ?? 0;
+      for (const code of [...this.held, ...this.pressed]) m |= byCode.get(code) ?? 0;
       return m;
     });
-    masks[0] |= this.touch;
+    this.pressed.clear();
+    masks[0] |= this.touch | this.touchPressed;
+    this.touchPressed = 0;
     const pads = navigator.getGamepads ? navigator.getGamepads() : [];
     for (let p = 0; p < 2; p++) {
       const pad = pads[p];

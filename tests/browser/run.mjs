@@ -241,6 +241,15 @@ async function runInput(url) {
     }
     await page.screenshot({ path: shotPath('input-versus') });
 
+    // A key tapped, down and up at once, between two frames: the jab still
+    // starts, and plays its whole 0.38 s move.
+    const t0 = (await state(page)).tick;
+    await page.keyboard.press('KeyF');
+    const tapStarts = await becomes(page, () => window.knockabout.state().fighters[0].action === 'jab', null, 1_000);
+    const tapEnds = await becomes(page, () => window.knockabout.state().fighters[0].action !== 'jab', null, 2_000);
+    const lasted = (await state(page)).tick - t0;
+    check('[input] a tapped jab key plays the whole jab', tapStarts && tapEnds && lasted >= 35, `jab for ${lasted} ticks`);
+
     // A standard-mapping gamepad: A (0) jabs, the stick steps, Start (9) pauses.
     await page.evaluate(() => {
       const pad = { buttons: Array.from({ length: 17 }, () => ({ pressed: false })), axes: [0, 0, 0, 0] };
