@@ -53,7 +53,7 @@ fn dropped_circle_comes_to_rest_on_the_ground() {
 }
 
 #[test]
-fn capsule_comes_to_rest_on_a_box() {
+fn capsule_comes_to_rest_on_a_box_and_the_contacts_carry_the_weight() {
     let mut world = flat_world();
     let base = world.add_body(&BodyDef::new(Shape::Box { half_extents: Vec2::new(0.4, 0.2) }, 20.0, Vec2::new(0.0, 0.2), 0.0));
     let cap = world.add_body(&BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.05 }, 1.0, Vec2::new(0.0, 0.8), 0.2));
@@ -64,22 +64,11 @@ fn capsule_comes_to_rest_on_a_box() {
     let gap = lowest_point(&world, cap) - top_of_box;
     assert!(gap.abs() < 0.01, "capsule rests {gap} m off the box top");
     assert!(world.body(cap).velocity().length() < 1e-2);
-}
-
-#[test]
-fn contact_forces_carry_the_weight_of_what_rests_on_them() {
-    // A 1 kg capsule on a 20 kg box on the ground: the box's contact with
-    // the capsule pushes with 1 g, the ground's with the box with 21 g.
-    let mut world = flat_world();
-    let base = world.add_body(&BodyDef::new(Shape::Box { half_extents: Vec2::new(0.4, 0.2) }, 20.0, Vec2::new(0.0, 0.2), 0.0));
-    let cap = world.add_body(&BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.05 }, 1.0, Vec2::new(0.0, 0.6), 0.0));
-    for _ in 0..300 {
-        world.step();
-    }
+    // The box's contact with the 1 kg capsule pushes with 1 g, the
+    // ground's with the 20 kg box with 21 g.
     let between = |a: BodyId, b: BodyId| world.contact_forces().filter(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a)).map(|(.., f)| f).sum::<f32>();
     let g = 9.81;
-    let on_box = between(base, cap);
-    let on_ground = between(World::GROUND, base);
+    let (on_box, on_ground) = (between(base, cap), between(World::GROUND, base));
     assert!((on_box - g).abs() < 0.02 * g, "the box bears {on_box} N of the capsule's {g}");
     assert!((on_ground - 21.0 * g).abs() < 0.02 * 21.0 * g, "the ground bears {on_ground} N of {}", 21.0 * g);
 }
