@@ -264,7 +264,7 @@ pub fn kick_outcome(terrain: TerrainKind, step: u64) -> (bool, bool) {
     (f.falls() > 0, tall && f.center_of_mass_velocity(w).length() < 0.15)
 }
 
-/// What became of a kick or a jump asked for in mid-step (`in_mid_step`).
+/// What became of one action asked for during another (`asked_during`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AskedDuring {
     pub fell: bool,

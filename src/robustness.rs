@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::{link, Action};
-use crate::eval::{blow, drive, asked_during, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
+use crate::eval::{asked_during, blow, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Cpu, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -76,7 +76,8 @@ fn steps() -> String {
 /// kickers fell within 4 s; and kicks and jumps asked for 0.05–0.85 s
 /// into a step forward or back (41 times each): how many fell, and how
 /// many of the rest rose under 0.6 m (kicks) or never left the ground
-/// (jumps).
+/// (jumps); and steps forward and back asked for 0.05–0.8 s into a kick
+/// (16 times each): how many fell.
 fn kicks() -> String {
     let mut row = String::from("kicks, falls/not standing of 30:");
     for degrees in [0.0, 5.0, -5.0, 10.0, -10.0, 15.0, -15.0] {

@@ -845,12 +845,12 @@ impl Controller {
         let capture = capture_point(s, geo);
         let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
         let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
-        // A recovery step lands past the capture point, within the leg's reach.
-        // (foot, where, how long its swing takes: none when it waits for the
-        // weight to leave it first)
         // A step asked for while the last one's follow-up is due (a kick's
         // landing too) waits for it.
         let following = self.following;
+        // A recovery step lands past the capture point, within the leg's reach.
+        // (foot, where, how long its swing takes: none when it waits for the
+        // weight to leave it first)
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
             self.following = false;
@@ -884,7 +884,7 @@ impl Controller {
             // step, which leaves the body behind it.
             let from_com = |l: usize| (s.ankles[l].x + geo.sole_offset() - s.com.x).abs();
             let mut stay = self.last_landed;
-            let following = std::mem::take(&mut self.following);
+            self.following = false;
             if !following && from_com(1 - stay) + LOADED_MARGIN < from_com(stay) {
                 stay = 1 - stay;
             }
