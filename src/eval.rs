@@ -287,6 +287,18 @@ pub fn asked_during(first: Action, then: Action, delay: u64) -> AskedDuring {
     AskedDuring { fell: run.arena.fighters()[0].falls() > 0, rise, airborne: off >= 5 }
 }
 
+/// Torso blows of 30–60 N·s every 10, backward (`sign` −1) or forward (+1),
+/// each 0.25–0.6 s (every 0.05 s) into `step`, an action begun at 1 s on
+/// flat ground, while a foot swings: how many of the 32 fell within 5 s.
+pub fn blows_in_step(step: Action, sign: f32) -> usize {
+    let fell = |n: u32, k: u64| {
+        let blow = EventKind::Push { impulse: Vec2::new(sign * 10.0 * n as f32, 0.0) };
+        let events = vec![at(1.0, EventKind::Action(step)), Event { step: steps(1.0) + 5 * k, ..at(1.0, blow) }];
+        play(solo(TerrainKind::Flat, 6.0, events), |_, _, _| {}).arena.fighters()[0].falls() > 0
+    };
+    (3..=6).flat_map(|n| (5..=12).map(move |k| (n, k))).filter(|&(n, k)| fell(n, k)).count()
+}
+
 /// Does a kick from guard at a standing opponent `gap` m away (between the
 /// centres of mass) floor the kicker within `seconds` of it?
 pub fn kick_floors_kicker(gap: f32, seconds: f32) -> bool {

@@ -5,7 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::{link, Action};
-use crate::eval::{asked_during, blow, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
+use crate::eval::{asked_during, blow, blows_in_step, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
 use crate::play::{button, Cpu, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -32,7 +32,9 @@ fn pushes() -> String {
 
 /// Blows backward to the head and to the torso, 38–66 N·s every 2 N·s at
 /// six start times 0.07 s apart: how many fell, and how many of the rest
-/// ran on more than 1 m before they stopped.
+/// ran on more than 1 m before they stopped; and blows backward in a step
+/// forward and forward in a step back while a foot swings (`blows_in_step`):
+/// how many fell.
 fn blows() -> String {
     let mut out = String::new();
     for (name, link) in [("head", link::HEAD), ("torso", link::TORSO)] {
@@ -41,6 +43,11 @@ fn blows() -> String {
         let ran = outcomes.iter().filter(|&&(fell, far)| !fell && far > 1.0).count();
         out += &format!("blows 38-66 N s back, {name:<5}  {fell} of {} fell, {ran} ran on over 1 m\n", outcomes.len());
     }
+    out += "blows 30-60 N s in mid-step, falls of 32:";
+    for (step, name, sign) in [(Action::StepForward, "back in step_forward", -1.0), (Action::StepBack, "forward in step_back", 1.0)] {
+        out += &format!("  {name} {}", blows_in_step(step, sign));
+    }
+    out.push('\n');
     out
 }
 

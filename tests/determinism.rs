@@ -22,7 +22,8 @@ fn restoring_a_snapshot_continues_bit_for_bit() {
     // joint spring (its warm-started impulse), mid get-up, in the crouch at
     // its end (planted feet, the get-up still waiting), and a joint-spring
     // rise with its lunge waiting for the front foot; a tapped jab's stand
-    // and a step asked in mid-kick, each waiting (`tapped`).
+    // and a step asked in mid-kick, each waiting (`tapped`); a step's swing
+    // turned into a recovery step by a blow (`caught_in_step`).
     let cases = [
         ("two_fighters.json", 150),
         ("spring.json", 110),
@@ -31,6 +32,7 @@ fn restoring_a_snapshot_continues_bit_for_bit() {
         ("spring_knockdown.json", 448),
         ("tapped.json", 110),
         ("tapped.json", 230),
+        ("caught_in_step.json", 140),
     ];
     for (name, k) in cases {
         let s = scenario(name);
