@@ -129,7 +129,9 @@ fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
     // Begun at once, the kicking foot left the ground while the other was
     // still in the air: 32 of these 82 kicks fell, and 34 rose under 0.6 m.
     // A jump also jumped off one foot, the step's follow-up lifting the
-    // other during its crouch: 45 of 82 fell.
+    // other during its crouch: 45 of 82 fell. Then 13 kicks still fell; 6
+    // since a swing that cannot catch the body becomes a recovery step (11
+    // with it retargeted as soon as the capture point passes the target).
     let outcomes = |then| -> Vec<eval::AskedDuring> {
         [Action::StepForward, Action::StepBack]
             .into_iter()
@@ -139,7 +141,7 @@ fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
     let kicks = outcomes(Action::Kick);
     let falls = kicks.iter().filter(|o| o.fell).count();
     let low = kicks.iter().filter(|o| o.rise < 0.6).count();
-    assert!(falls <= 20, "{falls} of 82 kicks in mid-step fell");
+    assert!(falls <= 9, "{falls} of 82 kicks in mid-step fell");
     assert!(low <= 8, "{low} of 82 kicks in mid-step rose under 0.6 m");
     let jumps = outcomes(Action::Jump);
     let falls = jumps.iter().filter(|o| o.fell).count();
