@@ -847,10 +847,11 @@ impl Controller {
     /// s, was 10.6–11.6. Passing the target itself is not enough: a swing
     /// whose target the capture point is on lands the body (retargeted
     /// from the target on, falls on those seeds 817–836 → 853–920, and 11
-    /// of 82 kicks in mid-step fell, 6 now). Not the kick's landing, aimed
-    /// at where the body falls already (retargeted, 2 of 37 kicks into an
-    /// opponent fell), nor forward on a slope, where a step down falls into
-    /// its swing by design (39 of 41 forward steps down 15° fell).
+    /// of 82 kicks in mid-step fell, 6 now). Not a swing quicker than a
+    /// tidy-up's, which is the kick's landing, aimed at where the body falls
+    /// already (retargeted, 2 of 37 kicks into an opponent fell), nor
+    /// forward on a slope, where a step down falls into its swing by design
+    /// (39 of 41 forward steps down 15° fell).
     fn catch_with_swing(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
         for leg in [FRONT, REAR] {
             let Leg::Swing { to, recovery: false, steps, .. } = self.legs[leg] else { continue };
