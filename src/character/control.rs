@@ -814,7 +814,7 @@ impl Controller {
                 (Leg::Posed, false) => {
                     // Back down where it left, or further on if the body has
                     // gone on ahead (a kick falls forward onto its foot).
-                    let x = self.planted_at[leg].x.max(within_reach(s, landing(s, geo) + STEP_OVERSHOOT));
+                    let x = self.planted_at[leg].x.max(recovery_landing(s, geo, true));
                     let to = ground_ankle(ground, geo, x);
                     self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: (KICK_LANDING_TIME / DT) as u64, recovery: false };
                     // It lands as a deliberate step does: the other foot
@@ -865,8 +865,7 @@ impl Controller {
             let level = ground(foot).1.abs() <= LEVEL;
             let forward = level && capture > foot + geo.toe + STEP_MARGIN && capture > to.x + geo.toe;
             if back || forward {
-                let overshoot = if forward { STEP_OVERSHOOT } else { -STEP_OVERSHOOT };
-                let to = ground_ankle(ground, geo, within_reach(s, landing(s, geo) + overshoot));
+                let to = ground_ankle(ground, geo, recovery_landing(s, geo, forward));
                 let steps = (RECOVERY_STEP_TIME / DT) as u64;
                 self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: true };
                 self.following = false;
@@ -893,10 +892,10 @@ impl Controller {
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
             self.following = false;
-            Some((behind, within_reach(s, landing(s, geo) + STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
+            Some((behind, recovery_landing(s, geo, true), Some(RECOVERY_STEP_TIME)))
         } else if capture < lo {
             self.following = false;
-            Some((ahead, within_reach(s, landing(s, geo) - STEP_OVERSHOOT), Some(RECOVERY_STEP_TIME)))
+            Some((ahead, recovery_landing(s, geo, false), Some(RECOVERY_STEP_TIME)))
         } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
             // Deliberate steps start from both feet down, one at a time.
             None
@@ -1099,6 +1098,13 @@ fn on_sole(geo: &Geometry, ankle: f32, x: f32) -> bool {
 /// it will be when the foot comes down, the body having travelled on meanwhile.
 fn landing(s: &Senses, geo: &Geometry) -> f32 {
     capture_point(s, geo) + s.com_velocity.x * RECOVERY_STEP_TIME
+}
+
+/// Where a recovery step forward or back lands: past the capture point by
+/// `STEP_OVERSHOOT`, within the leg's reach.
+fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool) -> f32 {
+    let overshoot = if forward { STEP_OVERSHOOT } else { -STEP_OVERSHOOT };
+    within_reach(s, landing(s, geo) + overshoot)
 }
 
 /// A foot's x kept within the leg's reach of the hips.
