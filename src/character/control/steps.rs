@@ -1,0 +1,292 @@
+//! Stepping: swings that land, a swing turned into a recovery step when
+//! its foot can no longer catch the body, and the next step to take (a
+//! recovery step to the capture point, a step action's own, or back to
+//! the guard's spread).
+
+use super::*;
+
+/// The capture point may stray this far past the support region before a
+/// step (negative: the step starts while it is still over the sole's end).
+const STEP_MARGIN: f32 = -0.03;
+/// Furthest a foot is put from under the hips, m.
+const MAX_STEP: f32 = 0.55;
+/// A recovery step lands this far past the capture point, m.
+const STEP_OVERSHOOT: f32 = 0.08;
+/// A foot further than this from its place in the guard steps back to it, m.
+const GUARD_TOLERANCE: f32 = 0.08;
+/// A guard correction of less than this (m) tidies a stance that is nearly
+/// the guard: nothing is urgent, so the foot unloads first unless the body
+/// is already over the other one (lifted at once, a foot bearing half the
+/// weight let the body fall into recovery steps: 13 of 36 walks begun at
+/// the spawn walked on when let go). A foot further out is part of a
+/// recovery and steps at once (unloaded first, −4° forward steps ran on and
+/// kicks on +5° were still moving 3 s after).
+const TIDY_UP: f32 = 0.12;
+/// A tidy-up of `TIDY_UP` or more steps at once only while the capture
+/// point is within this (m) of the middle of the staying foot's sole;
+/// further off, the foot unloads first. Lifted at once from the wide lunge
+/// a kick down a 5° slope ends in (feet 0.8 m apart, the body midway), it
+/// left the body 0.4 m from its one foot to fall forward into recovery
+/// steps that ran on down the slope: every one of 30 such kicks fell 3–4 s
+/// after, now 1 within 6 s (at 0.25 m, 21 of 41 forward steps down 4° went
+/// astray; from 0.35 m, 8 or more of the kicks fell).
+const TIDY_REACH: f32 = 0.3;
+/// A tidy-up moves a foot at most this far (m); one further from its place
+/// gets there in more steps. A stumble back can end with the front foot
+/// behind the other: swung 0.6 m forward past it in one quick step, it
+/// pitched the torso back 30°, hung short of the ground from hips risen to
+/// the guard's height, and the body fell back into more recovery steps (9
+/// of 90 backward head blows fell so, now none; over 400 CPU-against-CPU
+/// minutes the first fall of a match came at a median 8.1 s, now 8.5).
+/// 0.5 does as well, 0.4 less (4 of the 90 fall).
+const MAX_TIDY_UP: f32 = 0.45;
+/// While the centre of mass moves faster than this (m/s), a tidy-up that
+/// would move a foot against the motion waits for it to slow (a step
+/// action's own follow-up does not). Taken at once, it left the body
+/// running on over one foot into more recovery steps: of forward pushes of
+/// 150–320 N, 12 of 86 were not back in guard within 3 s, now 9, and of 41
+/// steps back down an 8° slope 20 fell, now none (0.2–0.3 m/s do as well;
+/// at 0.18, 9 of 41 steps back down 15° fall short of a foot length).
+const STILL_ENOUGH: f32 = 0.25;
+/// A foot this much nearer (m) the centre of mass than the other carries it.
+const LOADED_MARGIN: f32 = 0.1;
+/// The kicking foot comes down in this long (s): quickly, the body is
+/// falling onto it.
+const KICK_LANDING_TIME: f32 = 0.12;
+
+impl Controller {
+    pub(super) fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+        // Swings end when their time is up and the foot has landed.
+        for leg in [FRONT, REAR] {
+            if let Leg::Swing { start, steps, .. } = self.legs[leg] {
+                if now >= start + steps && (s.grounded[leg] || now >= start + 2 * steps) {
+                    self.legs[leg] = Leg::Planted;
+                    self.planted_at[leg] = s.ankles[leg];
+                    self.last_landed = leg;
+                    self.steps_taken += 1;
+                }
+            }
+        }
+        self.catch_with_swing(s, ground, geo, now);
+        for leg in [FRONT, REAR] {
+            if let Leg::Unloading { to, since } = self.legs[leg] {
+                if self.action == Action::Kick && leg == FRONT {
+                    // A kick's weight shift: the kick lifts this foot.
+                    continue;
+                }
+                // Lift once the body could come to rest over the other foot.
+                if on_sole(geo, s.ankles[1 - leg].x, capture_point(s, geo)) || now >= since + (UNLOAD_MAX / DT) as u64 {
+                    let time = if to.x < s.ankles[leg].x { UNLOADED_STEP_BACK_TIME } else { UNLOADED_STEP_TIME };
+                    let steps = (time / DT) as u64;
+                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
+                }
+            }
+        }
+        if takes_off(self.action) && self.elapsed(now) < TAKE_OFF_WAIT && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. })) {
+            self.started = now;
+        }
+        if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
+            // The kick's clock waits at its start while the weight is still
+            // ahead of the rear foot.
+            let ahead = capture_point(s, geo) > s.ankles[REAR].x + geo.toe;
+            match self.legs[FRONT] {
+                Leg::Planted if ahead && self.legs[REAR] == Leg::Planted => {
+                    self.legs[FRONT] = Leg::Unloading { to: self.planted_at[FRONT], since: now };
+                    self.started = now;
+                }
+                Leg::Unloading { since, .. } if ahead && now < since + (UNLOAD_MAX / DT) as u64 => self.started = now,
+                _ => {}
+            }
+        }
+        // The kick's lead leg leaves the ground for the strike itself.
+        let t = self.elapsed(now);
+        let kicking = self.action == Action::Kick && (KICK_LIFT..0.39).contains(&t);
+        let jumping = self.action == Action::Jump && t >= JUMP_LIFT && !(self.airborne && s.grounded.iter().any(|&g| g));
+        if self.action == Action::Jump && t >= JUMP_LIFT && !s.grounded.iter().any(|&g| g) {
+            self.airborne = true;
+        }
+        if self.action == Action::Jump && self.airborne && s.grounded.iter().any(|&g| g) {
+            // Landed: plant both feet where they are and stand.
+            for leg in [FRONT, REAR] {
+                self.legs[leg] = Leg::Planted;
+                self.planted_at[leg] = s.ankles[leg];
+            }
+            self.begin(Action::Stand, now);
+        }
+        for leg in [FRONT, REAR] {
+            let posed = (kicking && leg == FRONT) || (jumping && self.airborne);
+            match (self.legs[leg], posed) {
+                (l, true) if on_ground(l) => self.legs[leg] = Leg::Posed,
+                (Leg::Posed, false) => {
+                    // Back down where it left, or further on if the body has
+                    // gone on ahead (a kick falls forward onto its foot).
+                    let x = self.planted_at[leg].x.max(recovery_landing(s, geo, true));
+                    let to = ground_ankle(ground, geo, x);
+                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: (KICK_LANDING_TIME / DT) as u64, recovery: false };
+                    // It lands as a deliberate step does: the other foot
+                    // follows it, the weight first carried off that foot (swung
+                    // in loaded from the lunge a kick ends in, it pitched the
+                    // torso back and fell).
+                    self.following = true;
+                }
+                _ => {}
+            }
+        }
+        for leg in [FRONT, REAR] {
+            if on_ground(self.legs[leg]) {
+                self.max_foot_slip = self.max_foot_slip.max((s.ankles[leg].x - self.planted_at[leg].x).abs());
+            }
+        }
+        if self.legs.iter().all(|&l| on_ground(l)) {
+            self.plan_step(s, ground, geo, now);
+        }
+    }
+
+    /// A deliberate swing (a step action's, a follow-up, a tidy-up) whose foot
+    /// cannot catch the body becomes a recovery step: the capture point has
+    /// left the stance foot's sole and passed the far end of the swing's
+    /// target. `plan_step`, which would step, waits for both feet down, and
+    /// a front foot swung forward while the body ran back (kicked back, it
+    /// was asked to step forward) left the body to fall off its rear heel.
+    /// Over three sets of 400 CPU-against-CPU minutes falls went 1073–1102
+    /// → 808–836 and the first fall of a match came at a median 14.7–16.4
+    /// s, was 10.6–11.6. Passing the target itself is not enough: a swing
+    /// whose target the capture point is on lands the body (retargeted
+    /// from the target on, falls on those seeds 817–836 → 853–920, and 11
+    /// of 82 kicks in mid-step fell, 6 now). Not a swing quicker than a
+    /// tidy-up's, which is the kick's landing, aimed at where the body falls
+    /// already (retargeted, 2 of 37 kicks into an opponent fell), nor
+    /// forward on a slope, where a step down falls into its swing by design
+    /// (39 of 41 forward steps down 15° fell).
+    fn catch_with_swing(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+        for leg in [FRONT, REAR] {
+            let Leg::Swing { to, recovery: false, steps, .. } = self.legs[leg] else { continue };
+            let stance = 1 - leg;
+            if steps < (DELIBERATE_STEP_TIME / DT) as u64 || !(on_ground(self.legs[stance]) && s.grounded[stance]) {
+                continue;
+            }
+            let capture = capture_point(s, geo);
+            let foot = s.ankles[stance].x;
+            let back = capture < foot - geo.heel - STEP_MARGIN && capture < to.x - geo.heel;
+            let level = ground(foot).1.abs() <= LEVEL;
+            let forward = level && capture > foot + geo.toe + STEP_MARGIN && capture > to.x + geo.toe;
+            if back || forward {
+                let to = ground_ankle(ground, geo, recovery_landing(s, geo, forward));
+                let steps = (RECOVERY_STEP_TIME / DT) as u64;
+                self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: true };
+                self.following = false;
+            }
+        }
+    }
+
+    /// Chooses the next step, if any: a recovery step when the capture point
+    /// has left the support region (it overrides a deliberate step still
+    /// unloading), a deliberate one for a step action, or a follow-up that
+    /// restores the guard's spread.
+    pub(super) fn plan_step(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+        let ahead = if s.ankles[FRONT].x >= s.ankles[REAR].x { FRONT } else { REAR };
+        let behind = 1 - ahead;
+        let capture = capture_point(s, geo);
+        let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
+        let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
+        // A step asked for while the last one's follow-up is due (a kick's
+        // landing too) waits for it.
+        let following = self.following;
+        // A recovery step lands past the capture point, within the leg's reach.
+        // (foot, where, how long its swing takes: none when it waits for the
+        // weight to leave it first)
+        let step = if capture > hi {
+            // Falling forward: the trailing foot, already unloaded, swings through.
+            self.following = false;
+            Some((behind, recovery_landing(s, geo, true), Some(RECOVERY_STEP_TIME)))
+        } else if capture < lo {
+            self.following = false;
+            Some((ahead, recovery_landing(s, geo, false), Some(RECOVERY_STEP_TIME)))
+        } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
+            // Deliberate steps start from both feet down, one at a time.
+            None
+        } else if self.action == Action::Jump {
+            // The feet stay where they are for a jump: a step's follow-up
+            // lifting one during its crouch left it to jump off the other
+            // (`TAKE_OFF_WAIT`).
+            None
+        } else if self.get_up.is_some() {
+            // Crouched at the end of a get-up, the feet stay where the rise
+            // put them until the guard returns: a step towards the guard's
+            // spread from there slid the loaded foot and chained into more
+            // (face up, none of 107 rises was then up within 4 s).
+            None
+        } else if let Some((leg, by)) = self.pending.take_if(|_| !following) {
+            self.following = true;
+            Some((leg, s.ankles[leg].x + by, None))
+        } else {
+            // Back to the guard's spread: the foot that did not just land
+            // steps to its place relative to the one that did, unless it is
+            // the one carrying the body (the other is then the one to move).
+            // After a deliberate step it is always the other foot, the weight
+            // first moved off it: choosing by the weight would often undo the
+            // step, which leaves the body behind it.
+            let from_com = |l: usize| (s.ankles[l].x + geo.sole_offset() - s.com.x).abs();
+            let mut stay = self.last_landed;
+            self.following = false;
+            if !following && from_com(1 - stay) + LOADED_MARGIN < from_com(stay) {
+                stay = 1 - stay;
+            }
+            let other = 1 - stay;
+            let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
+            let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
+            let place = place.clamp(s.ankles[other].x - MAX_TIDY_UP, s.ankles[other].x + MAX_TIDY_UP);
+            let off = (s.ankles[other].x - place).abs();
+            let against = (place - s.ankles[other].x) * s.com_velocity.x < 0.0;
+            let wait = !following && against && s.com_velocity.x.abs() > STILL_ENOUGH;
+            (off > GUARD_TOLERANCE && !wait).then(|| {
+                let sloped = ground(s.ankles[stay].x).1.abs() > LEVEL;
+                let over = on_sole(geo, s.ankles[stay].x, capture);
+                let near = (capture - s.ankles[stay].x - geo.sole_offset()).abs() < TIDY_REACH;
+                let quick = !following && ((off >= TIDY_UP && near) || over || sloped);
+                (other, place, quick.then_some(DELIBERATE_STEP_TIME))
+            })
+        };
+        if let Some((leg, x, time)) = step {
+            let to = ground_ankle(ground, geo, x);
+            self.legs = [Leg::Planted; 2];
+            self.legs[leg] = match time {
+                None => Leg::Unloading { to, since: now },
+                Some(time) => {
+                    let recovery = time == RECOVERY_STEP_TIME;
+                    Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery }
+                }
+            };
+        }
+    }
+}
+
+/// Where the body would come to rest over a single point of support: the
+/// centre of mass, ahead by its velocity times the pendulum's time constant.
+fn capture_point(s: &Senses, geo: &Geometry) -> f32 {
+    let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
+    s.com.x + s.com_velocity.x * (h / 9.81).sqrt()
+}
+
+/// Is `x` over the sole of the foot whose ankle is at `ankle`?
+fn on_sole(geo: &Geometry, ankle: f32, x: f32) -> bool {
+    (ankle - geo.heel..=ankle + geo.toe).contains(&x)
+}
+
+/// Where a recovery step is aimed, before its margin: the capture point as
+/// it will be when the foot comes down, the body having travelled on meanwhile.
+fn landing(s: &Senses, geo: &Geometry) -> f32 {
+    capture_point(s, geo) + s.com_velocity.x * RECOVERY_STEP_TIME
+}
+
+/// Where a recovery step forward or back lands: past the capture point by
+/// `STEP_OVERSHOOT`, within the leg's reach.
+fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool) -> f32 {
+    let overshoot = if forward { STEP_OVERSHOOT } else { -STEP_OVERSHOOT };
+    within_reach(s, landing(s, geo) + overshoot)
+}
+
+/// A foot's x kept within the leg's reach of the hips.
+fn within_reach(s: &Senses, x: f32) -> f32 {
+    x.clamp(s.hip.x - MAX_STEP, s.hip.x + MAX_STEP)
+}
