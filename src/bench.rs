@@ -22,8 +22,7 @@ pub struct BenchReport {
 
 pub fn crowd(fighters: usize) -> Arena {
     let half = 0.5 * SPACING * fighters as f32;
-    let spawns: Vec<Spawn> =
-        (0..fighters).map(|i| Spawn::new(-half + SPACING * (i as f32 + 0.5), 1.0)).collect();
+    let spawns: Vec<Spawn> = (0..fighters).map(|i| Spawn::new(-half + SPACING * (i as f32 + 0.5), 1.0)).collect();
     Arena::new(Terrain::flat(half + 5.0), &spawns, &Proportions::default())
 }
 

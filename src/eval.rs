@@ -278,7 +278,8 @@ pub struct AskedDuring {
 /// flat ground (a kick or a jump in mid-step, a step in mid-kick), watched
 /// for 7 s after.
 pub fn asked_during(first: Action, then: Action, delay: u64) -> AskedDuring {
-    let events = vec![at(1.0, EventKind::Action(first)), Event { step: steps(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
+    let events =
+        vec![at(1.0, EventKind::Action(first)), Event { step: steps(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
     let (mut rise, mut off) = (0.0f32, 0u32);
     let run = play(solo(TerrainKind::Flat, 8.0, events), |w, f, _| {
         rise = rise.max(w.body(f.body(link::FOOT_L)).position().y);
@@ -303,7 +304,8 @@ pub fn blows_in_step(step: Action, sign: f32) -> usize {
 /// centres of mass) floor the kicker within `seconds` of it?
 pub fn kick_floors_kicker(gap: f32, seconds: f32) -> bool {
     let spawns = [fighter(-0.5 * gap, 1.0), fighter(0.5 * gap, -1.0)];
-    let mut arena = crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
+    let mut arena =
+        crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
     for now in 0..100 + steps(seconds) {
         if now == 100 {
             arena.act(0, Action::Kick);
@@ -373,7 +375,8 @@ pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
     let push = newtons * Vec2::new(direction * crate::math::cos(angle), crate::math::sin(angle));
     let end = PUSH_AT + PUSH_SECONDS;
     let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
-    let (mut fell, mut still, mut rested, mut up, mut risen, mut lying, mut inverted) = (false, 0u32, None, None, None, None, false);
+    let (mut fell, mut still, mut rested, mut up, mut risen, mut lying, mut inverted) =
+        (false, 0u32, None, None, None, None, false);
     play(solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {
         fell |= f.fallen();
         if !fell || t <= end {
@@ -398,13 +401,22 @@ pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
             }
         }
     });
-    GetUpOutcome { push, fell, lying, upside_down: inverted, rested_after: rested.map(|r| r - end), up_after: up, risen_after: risen }
+    GetUpOutcome {
+        push,
+        fell,
+        lying,
+        upside_down: inverted,
+        rested_after: rested.map(|r| r - end),
+        up_after: up,
+        risen_after: risen,
+    }
 }
 
 /// The whole table, as printed by `knockabout eval`.
 pub fn report() -> String {
     let mut rows: Vec<(String, String, String, bool)> = Vec::new();
-    let mut row = |name: &str, value: String, target: &str, pass: bool| rows.push((name.into(), value, target.into(), pass));
+    let mut row =
+        |name: &str, value: String, target: &str, pass: bool| rows.push((name.into(), value, target.into(), pass));
 
     let s = stand(TerrainKind::Flat, 60.0, &[]);
     row("stand 60 s, flat", if s.fell { "fell".into() } else { "standing".into() }, "standing", !s.fell);
@@ -425,11 +437,25 @@ pub fn report() -> String {
     for degrees in [15.0, -15.0] {
         let terrain = TerrainKind::Slope { degrees };
         let s = stand(terrain, 30.0, &[]);
-        let value = if s.fell { "fell".into() } else { format!("standing, {} step{}", s.steps_taken, if s.steps_taken == 1 { "" } else { "s" }) };
-        row(&format!("stand 30 s on {degrees:+}°"), value, &format!("standing, ≤ {SLOPE_STAND_STEPS} steps"), !s.fell && s.steps_taken <= SLOPE_STAND_STEPS);
+        let value = if s.fell {
+            "fell".into()
+        } else {
+            format!("standing, {} step{}", s.steps_taken, if s.steps_taken == 1 { "" } else { "s" })
+        };
+        row(
+            &format!("stand 30 s on {degrees:+}°"),
+            value,
+            &format!("standing, ≤ {SLOPE_STAND_STEPS} steps"),
+            !s.fell && s.steps_taken <= SLOPE_STAND_STEPS,
+        );
         let s = stand(terrain, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
         let ok = !s.fell && s.steps_taken >= 4;
-        row(&format!("step forward and back on {degrees:+}°"), format!("{}, {} steps", if s.fell { "fell" } else { "standing" }, s.steps_taken), "standing, ≥ 4 steps", ok);
+        row(
+            &format!("step forward and back on {degrees:+}°"),
+            format!("{}, {} steps", if s.fell { "fell" } else { "standing" }, s.steps_taken),
+            "standing, ≥ 4 steps",
+            ok,
+        );
     }
     for action in Action::ALL {
         if matches!(action, Action::Stand | Action::Jump) {
@@ -445,14 +471,34 @@ pub fn report() -> String {
         (Action::StepBack, -0.3, -0.1, "-0.3 to -0.1 m, then still"),
     ] {
         let (travel, still, fell) = step_travel(action);
-        let state = if fell { ", fell" } else if still { "" } else { ", still moving" };
+        let state = if fell {
+            ", fell"
+        } else if still {
+            ""
+        } else {
+            ", still moving"
+        };
         let ok = (lo..=hi).contains(&travel) && still && !fell;
         row(&format!("{} travels one foot length", action.name()), format!("{travel:+.2} m in 4 s{state}"), target, ok);
     }
     let (airborne, landed) = jump();
-    row("jump", format!("{}, {}", if airborne { "left the ground" } else { "stayed down" }, if landed { "landed standing" } else { "fell" }), "airborne, lands standing", airborne && landed);
+    row(
+        "jump",
+        format!(
+            "{}, {}",
+            if airborne { "left the ground" } else { "stayed down" },
+            if landed { "landed standing" } else { "fell" }
+        ),
+        "airborne, lands standing",
+        airborne && landed,
+    );
     let (height, up) = kick_height();
-    row("kick lifts the lead foot", format!("{height:.2} m{}", if up { "" } else { ", fell" }), "≥ 0.6 m, standing after", height >= 0.6 && up);
+    row(
+        "kick lifts the lead foot",
+        format!("{height:.2} m{}", if up { "" } else { ", fell" }),
+        "≥ 0.6 m, standing after",
+        height >= 0.6 && up,
+    );
     let knockdowns: Vec<GetUpOutcome> = (1..=KNOCKDOWNS).map(knockdown).collect();
     let up = |lying: Option<Lying>| {
         let of = knockdowns.iter().filter(|k| lying.is_none() || k.lying == lying);
@@ -476,7 +522,13 @@ pub fn report() -> String {
     let mut out = String::new();
     for (name, value, target, pass) in &rows {
         let pad = |s: &str, w: usize| format!("{s}{}", " ".repeat(w.saturating_sub(s.chars().count())));
-        out += &format!("{}  {}  {:<26} {}\n", pad(name, width), pad(value, vwidth), target, if *pass { "ok" } else { "FAIL" });
+        out += &format!(
+            "{}  {}  {:<26} {}\n",
+            pad(name, width),
+            pad(value, vwidth),
+            target,
+            if *pass { "ok" } else { "FAIL" }
+        );
     }
     let failed = rows.iter().filter(|r| !r.3).count();
     out += &format!("{} passed, {} failed\n", rows.len() - failed, failed);

@@ -79,10 +79,7 @@ impl Rot {
     /// The rotation `self` followed by `other`.
     #[inline]
     pub fn then(self, other: Rot) -> Rot {
-        Rot {
-            c: other.c * self.c - other.s * self.s,
-            s: other.s * self.c + other.c * self.s,
-        }
+        Rot { c: other.c * self.c - other.s * self.s, s: other.s * self.c + other.c * self.s }
     }
 
     /// The angle that takes `self` to `other`, in [-π, π].

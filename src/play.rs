@@ -265,7 +265,8 @@ mod tests {
     #[test]
     fn every_action_has_a_chord_and_directions_follow_facing() {
         use button::*;
-        let chords = [0, JAB, UPPER, KICK, PROTECT, DOWN | PROTECT, UP, RIGHT, LEFT, PROTECT | RIGHT, PROTECT | LEFT, DOWN];
+        let chords =
+            [0, JAB, UPPER, KICK, PROTECT, DOWN | PROTECT, UP, RIGHT, LEFT, PROTECT | RIGHT, PROTECT | LEFT, DOWN];
         let mut got: Vec<Action> = chords.iter().map(|&b| action_for(b, 1.0)).collect();
         got.sort();
         assert_eq!(got, Action::ALL);
@@ -313,8 +314,11 @@ mod tests {
         for _ in 0..100 {
             play.tick([button::RIGHT, 0]);
         }
-        let xs = |play: &Play| play.arena().fighters().iter().map(|f| f.center_of_mass(play.arena().world()).x).collect::<Vec<_>>();
-        let kinematic = |play: &Play| play.arena().fighters().iter().all(|f| play.arena().world().body(f.body(0)).is_kinematic());
+        let xs = |play: &Play| {
+            play.arena().fighters().iter().map(|f| f.center_of_mass(play.arena().world()).x).collect::<Vec<_>>()
+        };
+        let kinematic =
+            |play: &Play| play.arena().fighters().iter().all(|f| play.arena().world().body(f.body(0)).is_kinematic());
         let before = xs(&play);
         assert!(before[0] > START[0].0 + 0.1, "player 1 walked forward: {before:?}");
         play.set_kinematic(true);
@@ -347,7 +351,11 @@ mod tests {
                 play.tick([key, 0]);
             }
             let (f, walked) = (&play.arena().fighters()[0], x(&play) - start);
-            assert!(f.steps_taken() >= steps && walked * least.signum() > least.abs(), "{} steps, {walked} m", f.steps_taken());
+            assert!(
+                f.steps_taken() >= steps && walked * least.signum() > least.abs(),
+                "{} steps, {walked} m",
+                f.steps_taken()
+            );
             assert!(!f.fallen());
         }
     }

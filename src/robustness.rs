@@ -5,7 +5,10 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::{link, Action};
-use crate::eval::{asked_during, blow, blows_in_step, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push, step_travel_on};
+use crate::eval::{
+    asked_during, blow, blows_in_step, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push,
+    step_travel_on,
+};
 use crate::play::{button, Cpu, Mode, Play};
 use crate::scenario::TerrainKind;
 
@@ -25,7 +28,10 @@ fn pushes() -> String {
         let outcomes: Vec<_> = (150..=320).step_by(2).map(|n| push(sign * n as f32, TerrainKind::Flat)).collect();
         let short = outcomes.iter().filter(|p| !p.survived()).count();
         let fell = outcomes.iter().filter(|p| p.fell).count();
-        out += &format!("pushes 150-320 N {name:<8}  {short} of {} not in guard within 3 s, {fell} fell\n", outcomes.len());
+        out += &format!(
+            "pushes 150-320 N {name:<8}  {short} of {} not in guard within 3 s, {fell} fell\n",
+            outcomes.len()
+        );
     }
     out
 }
@@ -38,13 +44,16 @@ fn pushes() -> String {
 fn blows() -> String {
     let mut out = String::new();
     for (name, link) in [("head", link::HEAD), ("torso", link::TORSO)] {
-        let outcomes: Vec<_> = (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| blow(link, -n as f32, 100 + 7 * k))).collect();
+        let outcomes: Vec<_> =
+            (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| blow(link, -n as f32, 100 + 7 * k))).collect();
         let fell = outcomes.iter().filter(|(fell, _)| *fell).count();
         let ran = outcomes.iter().filter(|&&(fell, far)| !fell && far > 1.0).count();
         out += &format!("blows 38-66 N s back, {name:<5}  {fell} of {} fell, {ran} ran on over 1 m\n", outcomes.len());
     }
     out += "blows 30-60 N s in mid-step, falls of 32:";
-    for (step, name, sign) in [(Action::StepForward, "back in step_forward", -1.0), (Action::StepBack, "forward in step_back", 1.0)] {
+    for (step, name, sign) in
+        [(Action::StepForward, "back in step_forward", -1.0), (Action::StepBack, "forward in step_back", 1.0)]
+    {
         out += &format!("  {name} {}", blows_in_step(step, sign));
     }
     out.push('\n');
@@ -104,7 +113,10 @@ fn kicks() -> String {
         for step in [Action::StepForward, Action::StepBack] {
             let outcomes: Vec<_> = (0..41).map(|k| asked_during(step, then, 5 + 2 * k)).collect();
             let falls = outcomes.iter().filter(|o| o.fell).count();
-            let failed = outcomes.iter().filter(|o| !o.fell && if then == Action::Kick { o.rise < 0.6 } else { !o.airborne }).count();
+            let failed = outcomes
+                .iter()
+                .filter(|o| !o.fell && if then == Action::Kick { o.rise < 0.6 } else { !o.airborne })
+                .count();
             mid_step += &format!("  {} {falls}/{failed}", step.name());
         }
         mid_step += "\n";
@@ -150,14 +162,24 @@ fn buttons() -> String {
     let ways = [("forward", button::RIGHT, 1.0), ("back", button::LEFT, -1.0)];
     let mut out = String::new();
     for (name, key, sign) in ways {
-        let good = taps.iter().filter(|&&hold| matches!(press(key, 100, hold), (d, _, true) if (0.1..=0.3).contains(&(sign * d)))).count();
+        let good = taps
+            .iter()
+            .filter(|&&hold| matches!(press(key, 100, hold), (d, _, true) if (0.1..=0.3).contains(&(sign * d))))
+            .count();
         out += &format!("taps {name:<8} {good} of {} one step, then still\n", taps.len());
     }
     for (name, key, sign) in ways {
         for settle in [0, 50, 100] {
             let holds: Vec<u32> = (50..=400).step_by(10).collect();
-            let good = holds.iter().filter(|&&hold| matches!(press(key, settle, hold), (_, after, true) if sign * after < 0.4)).count();
-            out += &format!("walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n", settle as f32 * 0.01, holds.len());
+            let good = holds
+                .iter()
+                .filter(|&&hold| matches!(press(key, settle, hold), (_, after, true) if sign * after < 0.4))
+                .count();
+            out += &format!(
+                "walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n",
+                settle as f32 * 0.01,
+                holds.len()
+            );
         }
     }
     // How fast it walks: slower weight shifts that steadied the steps on

@@ -146,9 +146,14 @@ pub struct Event {
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum EventKind {
-    Push { impulse: Vec2 },
+    Push {
+        impulse: Vec2,
+    },
     /// Applied for `steps` consecutive steps.
-    Force { force: Vec2, steps: u64 },
+    Force {
+        force: Vec2,
+        steps: u64,
+    },
     Action(Action),
 }
 
@@ -182,12 +187,13 @@ impl Scenario {
         if text.len() > MAX_SCENARIO_BYTES {
             return err("scenario", format!("larger than {MAX_SCENARIO_BYTES} bytes"));
         }
-        let json: ScenarioJson =
-            serde_json::from_str(text).map_err(|e| ScenarioError(format!("scenario: {e}")))?;
+        let json: ScenarioJson = serde_json::from_str(text).map_err(|e| ScenarioError(format!("scenario: {e}")))?;
         let seconds = in_range("seconds", json.seconds, 0.0, MAX_SECONDS)?;
         let terrain = match json.terrain.unwrap_or(TerrainJson::Flat) {
             TerrainJson::Flat => TerrainKind::Flat,
-            TerrainJson::Slope { degrees } => TerrainKind::Slope { degrees: in_range("terrain.degrees", degrees, -30.0, 30.0)? },
+            TerrainJson::Slope { degrees } => {
+                TerrainKind::Slope { degrees: in_range("terrain.degrees", degrees, -30.0, 30.0)? }
+            }
             TerrainJson::Bumps { height, seed } => {
                 TerrainKind::Bumps { height: in_range("terrain.height", height, 0.0, 0.3)?, seed }
             }

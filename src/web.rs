@@ -68,7 +68,9 @@ impl Game {
             match start_gpu(&canvas).await {
                 Ok(r) => gpu = Some(r),
                 Err(why) => {
-                    web_sys::console::warn_1(&format!("Knockabout: no GPU renderer ({why}); drawing on the CPU").into());
+                    web_sys::console::warn_1(
+                        &format!("Knockabout: no GPU renderer ({why}); drawing on the CPU").into(),
+                    );
                     let fresh: HtmlCanvasElement = canvas.clone_node().map_err(js_error)?.unchecked_into();
                     canvas.replace_with_with_node_1(&fresh).map_err(js_error)?;
                     canvas = fresh;
@@ -183,7 +185,8 @@ fn js_error(e: JsValue) -> JsError {
 /// adapter for it, else WebGL2, with the adapter's own limits (SwiftShader's
 /// WebGL2 has fewer colour attachments than wgpu's WebGL2 defaults ask for).
 async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
-    let instance = wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor::new_without_display_handle()).await;
+    let instance =
+        wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor::new_without_display_handle()).await;
     let surface = instance.create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone())).map_err(|e| e.to_string())?;
     let adapter = instance
         .request_adapter(&wgpu::RequestAdapterOptions { compatible_surface: Some(&surface), ..Default::default() })

@@ -66,7 +66,11 @@ fn knocked_back_hard_it_leans_into_its_steps_and_stays_up() {
     // back, each foot came down near the centre of mass instead of behind
     // it, and all 18 of these ran 2-4 m back and fell (`STUMBLE_LEAN`).
     let blows = [(link::HEAD, -50.0), (link::HEAD, -56.0), (link::TORSO, -64.0)];
-    let fell: Vec<_> = blows.iter().flat_map(|&(l, n)| (0..6).map(move |k| (l, n, k))).filter(|&(l, n, k)| eval::blow(l, n, 100 + 7 * k).0).collect();
+    let fell: Vec<_> = blows
+        .iter()
+        .flat_map(|&(l, n)| (0..6).map(move |k| (l, n, k)))
+        .filter(|&(l, n, k)| eval::blow(l, n, 100 + 7 * k).0)
+        .collect();
     assert!(fell.len() <= 2, "{} of 18 fell: {fell:?}", fell.len());
 }
 
@@ -79,7 +83,11 @@ fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
     for n in (46..=52).step_by(2) {
         for k in 0..6 {
             let (fell, furthest) = eval::blow(link::HEAD, -n as f32, 100 + 7 * k);
-            assert!(!fell && furthest < 0.9, "a {n} N s blow at step {}: fell {fell}, ran {furthest:.2} m", 100 + 7 * k);
+            assert!(
+                !fell && furthest < 0.9,
+                "a {n} N s blow at step {}: fell {fell}, ran {furthest:.2} m",
+                100 + 7 * k
+            );
         }
     }
     let back = eval::largest_push(-1.0, 2000.0);
@@ -103,7 +111,11 @@ fn a_stumble_back_that_crosses_the_feet_is_tidied_in_short_steps() {
     // foot behind the other; swung back to its place in one quick step of
     // 0.6 m it pitched the torso back and the body fell back into more
     // recovery steps: 9 of these fell (`MAX_TIDY_UP`), none now.
-    let fell: Vec<_> = (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| (n, k))).filter(|&(n, k)| eval::blow(link::HEAD, -n as f32, 100 + 7 * k).0).collect();
+    let fell: Vec<_> = (38..=66)
+        .step_by(2)
+        .flat_map(|n| (0..6).map(move |k| (n, k)))
+        .filter(|&(n, k)| eval::blow(link::HEAD, -n as f32, 100 + 7 * k).0)
+        .collect();
     assert!(fell.len() <= 3, "{} of 90 fell: {fell:?}", fell.len());
 }
 
@@ -171,7 +183,8 @@ fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
     // of these 13 gaps. Within 3 s: at 1.2 m the kicker goes on leaning on
     // the opponent, which falls 3.4 s after the kick, and falls across it
     // half a second later (the robustness report's 4 s count shows that).
-    let floored: Vec<f32> = (0..13).map(|k| 0.9 + 0.06 * k as f32).filter(|&gap| eval::kick_floors_kicker(gap, 3.0)).collect();
+    let floored: Vec<f32> =
+        (0..13).map(|k| 0.9 + 0.06 * k as f32).filter(|&gap| eval::kick_floors_kicker(gap, 3.0)).collect();
     assert!(floored.is_empty(), "the kicker fell at gaps {floored:?} m");
 }
 
@@ -342,11 +355,15 @@ fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthe
     for k in (0..41).step_by(5) {
         let at = 1.0 + 0.05 * k as f32;
         let (travel, still, fell) = eval::step_travel_on(TerrainKind::Slope { degrees: -4.0 }, at, Action::StepBack);
-        assert!(!fell && still && (-0.3..=-0.1).contains(&travel), "at {at} s: moved {travel} m, still {still}, fell {fell}");
+        assert!(
+            !fell && still && (-0.3..=-0.1).contains(&travel),
+            "at {at} s: moved {travel} m, still {still}, fell {fell}"
+        );
     }
     // Held 4 s from 20 start times, back walks went a median 0.27 m, now 0.35.
     use knockabout::{play::button, robustness::press};
-    let mut walked: Vec<f32> = (0..20).map(|k| press(button::LEFT, 60 + 7 * k, 400)).map(|(all, after, _)| after - all).collect();
+    let mut walked: Vec<f32> =
+        (0..20).map(|k| press(button::LEFT, 60 + 7 * k, 400)).map(|(all, after, _)| after - all).collect();
     walked.sort_by(f32::total_cmp);
     assert!(walked[10] >= 0.31, "a median back walk of {:.2} m in 4 s: {walked:.2?}", walked[10]);
 }
@@ -467,13 +484,21 @@ fn knocked_down_on_a_5_degree_slope_it_gets_back_on_its_feet() {
     // facing up the slope fell over backwards and one facing down it
     // forwards, and not one of these got up. (Face up and facing down the
     // slope, the backward roll goes uphill and sticks: not asserted.)
-    let rest = |degrees: f32| (1..=20).map(move |s| eval::knockdown_on(TerrainKind::Slope { degrees }, s)).filter(|k| k.rested_after.is_some() && !k.upside_down);
+    let rest = |degrees: f32| {
+        (1..=20)
+            .map(move |s| eval::knockdown_on(TerrainKind::Slope { degrees }, s))
+            .filter(|k| k.rested_after.is_some() && !k.upside_down)
+    };
     let up_slope: Vec<_> = rest(5.0).collect();
     let down_slope: Vec<_> = rest(-5.0).filter(|k| k.lying == Some(Lying::Front)).collect();
     for (name, knockdowns) in [("facing up", &up_slope), ("facing down, face down", &down_slope)] {
         let risen = knockdowns.iter().filter(|k| k.risen_after.is_some()).count();
         assert!(knockdowns.len() >= 4, "{name}: too few knockdowns ({})", knockdowns.len());
-        assert!(risen * 10 >= knockdowns.len() * 9, "{name}: only {risen} of {} got back on their feet", knockdowns.len());
+        assert!(
+            risen * 10 >= knockdowns.len() * 9,
+            "{name}: only {risen} of {} got back on their feet",
+            knockdowns.len()
+        );
     }
 }
 
@@ -516,14 +541,19 @@ fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
             }
             arena.step();
             let (w, f) = (arena.world(), &arena.fighters()[0]);
-            let on_ground = [link::HEAD, link::TORSO, link::THIGH_L, link::THIGH_R].iter().any(|&l| w.touches_ground(f.body(l), 0.01));
+            let on_ground = [link::HEAD, link::TORSO, link::THIGH_L, link::THIGH_R]
+                .iter()
+                .any(|&l| w.touches_ground(f.body(l), 0.01));
             if !on_ground && w.body(f.body(link::HEAD)).position().y < 0.4 {
                 across += 1;
                 standing_so += !f.controller().getting_up() as u32;
             }
             got_up |= across > 0 && !f.fallen() && !f.controller().getting_up();
         }
-        assert!(standing_so <= 2, "gap {gap:.2}: {standing_so} of {across} ticks across the other it was not getting up");
+        assert!(
+            standing_so <= 2,
+            "gap {gap:.2}: {standing_so} of {across} ticks across the other it was not getting up"
+        );
         if across >= 20 {
             draped += 1;
             ups += got_up as u32;

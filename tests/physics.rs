@@ -1,9 +1,11 @@
 //! Physical behaviour of the engine alone: resting contact, energy,
 //! joint drift, collision filtering.
 
-use knockabout::math::Vec2;
 use knockabout::character::{BodyPlan, Drive, Fighter, Proportions};
-use knockabout::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World, WorldConfig};
+use knockabout::math::Vec2;
+use knockabout::physics::{
+    BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World, WorldConfig,
+};
 use knockabout::rng::Rng;
 
 fn flat_world() -> World {
@@ -55,8 +57,14 @@ fn dropped_circle_comes_to_rest_on_the_ground() {
 #[test]
 fn capsule_comes_to_rest_on_a_box_and_the_contacts_carry_the_weight() {
     let mut world = flat_world();
-    let base = world.add_body(&BodyDef::new(Shape::Box { half_extents: Vec2::new(0.4, 0.2) }, 20.0, Vec2::new(0.0, 0.2), 0.0));
-    let cap = world.add_body(&BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.05 }, 1.0, Vec2::new(0.0, 0.8), 0.2));
+    let base =
+        world.add_body(&BodyDef::new(Shape::Box { half_extents: Vec2::new(0.4, 0.2) }, 20.0, Vec2::new(0.0, 0.2), 0.0));
+    let cap = world.add_body(&BodyDef::new(
+        Shape::Capsule { half_length: 0.15, radius: 0.05 },
+        1.0,
+        Vec2::new(0.0, 0.8),
+        0.2,
+    ));
     for _ in 0..400 {
         world.step();
     }
@@ -66,7 +74,9 @@ fn capsule_comes_to_rest_on_a_box_and_the_contacts_carry_the_weight() {
     assert!(world.body(cap).velocity().length() < 1e-2);
     // The box's contact with the 1 kg capsule pushes with 1 g, the
     // ground's with the 20 kg box with 21 g.
-    let between = |a: BodyId, b: BodyId| world.contact_forces().filter(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a)).map(|(.., f)| f).sum::<f32>();
+    let between = |a: BodyId, b: BodyId| {
+        world.contact_forces().filter(|&(x, y, _)| (x, y) == (a, b) || (x, y) == (b, a)).map(|(.., f)| f).sum::<f32>()
+    };
     let g = 9.81;
     let (on_box, on_ground) = (between(base, cap), between(World::GROUND, base));
     assert!((on_box - g).abs() < 0.02 * g, "the box bears {on_box} N of the capsule's {g}");
@@ -81,7 +91,8 @@ fn chain(world: &mut World, n: usize, start_angle: f32) -> Vec<BodyId> {
     let mut ids = Vec::new();
     for i in 0..n {
         let center = tip + half * dir;
-        let id = world.add_body(&BodyDef::new(Shape::Capsule { half_length: half, radius: 0.03 }, 1.0, center, start_angle));
+        let id =
+            world.add_body(&BodyDef::new(Shape::Capsule { half_length: half, radius: 0.03 }, 1.0, center, start_angle));
         world.add_joint(JointDef {
             body_a: parent,
             body_b: id,
@@ -171,10 +182,17 @@ fn thrown_about(model: MotorModel) {
 /// A light link (1 kg, 0.3 m long) at `angle`, spinning at `spin` rad/s,
 /// pinned to a static anchor at `pin` (in the link's frame: zero is its
 /// centre), under `gravity`.
-fn pinned_link(gravity: Vec2, pin: Vec2, angle: f32, spin: f32, limits: Option<(f32, f32)>) -> (World, BodyId, JointId) {
+fn pinned_link(
+    gravity: Vec2,
+    pin: Vec2,
+    angle: f32,
+    spin: f32,
+    limits: Option<(f32, f32)>,
+) -> (World, BodyId, JointId) {
     let mut world = World::new(WorldConfig { gravity, ..WorldConfig::default() }, Terrain::flat(5.0));
     let anchor = world.add_body(&BodyDef::new(Shape::Circle { radius: 0.01 }, 0.0, Vec2::new(0.0, 2.0), 0.0));
-    let mut def = BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0) - pin, angle);
+    let mut def =
+        BodyDef::new(Shape::Capsule { half_length: 0.15, radius: 0.03 }, 1.0, Vec2::new(0.0, 2.0) - pin, angle);
     def.angular_velocity = spin;
     let link = world.add_body(&def);
     let joint = world.add_joint(JointDef {
@@ -228,7 +246,10 @@ fn the_joint_spring_holds_a_load_with_its_full_stiffness() {
     };
     let expected = 9.81 * 0.15 / 100.0;
     let spring = sag(MotorModel::Spring);
-    assert!((spring - expected).abs() < 0.1 * expected, "the spring sagged {spring} rad, the load calls for {expected}");
+    assert!(
+        (spring - expected).abs() < 0.1 * expected,
+        "the spring sagged {spring} rad, the load calls for {expected}"
+    );
     let one_joint = sag(MotorModel::Implicit);
     assert!(one_joint > 3.0 * expected, "the one-joint stable PD sagged only {one_joint} rad");
 }

@@ -41,14 +41,38 @@ fn bad_scenarios_are_refused_with_status_2_naming_the_field() {
         (format!(r#"{{"seconds": -1, {one}}}"#), "seconds"),
         (format!(r#"{{"seconds": 1e999, {one}}}"#), "number"),
         (format!(r#"{{"seconds": NaN, {one}}}"#), "scenario"),
-        (r#"{"seconds": 1, "fighters": [{"x":0,"facing":1},{"x":1,"facing":-1},{"x":2,"facing":1}]}"#.to_string(), "fighters"),
+        (
+            r#"{"seconds": 1, "fighters": [{"x":0,"facing":1},{"x":1,"facing":-1},{"x":2,"facing":1}]}"#.to_string(),
+            "fighters",
+        ),
         (r#"{"seconds": 1, "fighters": []}"#.to_string(), "fighters"),
-        (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "push": {{"link": "tail", "impulse": [1, 0]}}}}]}}"#), "events[0].push.link"),
-        (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 1, "push": {{"link": "torso", "impulse": [1, 0]}}}}]}}"#), "events[0].fighter"),
-        (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 2, "fighter": 0, "push": {{"link": "torso", "impulse": [1, 0]}}}}]}}"#), "events[0].t"),
-        (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "action": "moonwalk"}}]}}"#), "events[0].action"),
+        (
+            format!(
+                r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "push": {{"link": "tail", "impulse": [1, 0]}}}}]}}"#
+            ),
+            "events[0].push.link",
+        ),
+        (
+            format!(
+                r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 1, "push": {{"link": "torso", "impulse": [1, 0]}}}}]}}"#
+            ),
+            "events[0].fighter",
+        ),
+        (
+            format!(
+                r#"{{"seconds": 1, {one}, "events": [{{"t": 2, "fighter": 0, "push": {{"link": "torso", "impulse": [1, 0]}}}}]}}"#
+            ),
+            "events[0].t",
+        ),
+        (
+            format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "action": "moonwalk"}}]}}"#),
+            "events[0].action",
+        ),
         (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "action": 3}}]}}"#), "string"),
-        (r#"{"seconds": 1, "fighters": [{"x": 0, "facing": 1, "controller": "telepathy"}]}"#.to_string(), "fighters[0].controller"),
+        (
+            r#"{"seconds": 1, "fighters": [{"x": 0, "facing": 1, "controller": "telepathy"}]}"#.to_string(),
+            "fighters[0].controller",
+        ),
         (r#"{"seconds": 1, "fighters": [{"x": 0, "facing": 1, "idle": "yes"}]}"#.to_string(), "boolean"),
         (format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0}}]}}"#), "events[0]"),
         (format!(r#"{{"seconds": 1, {one}, "terrain": {{"kind": "lava"}}}}"#), "lava"),
@@ -82,7 +106,11 @@ fn bench_prints_its_figures() {
 
 #[test]
 fn eval_takes_only_a_servo_law_for_its_controller() {
-    for args in [&["eval", "--controller", "kinematic"][..], &["robustness", "--controller", "stiff"], &["eval", "--controller"]] {
+    for args in [
+        &["eval", "--controller", "kinematic"][..],
+        &["robustness", "--controller", "stiff"],
+        &["eval", "--controller"],
+    ] {
         let out = Command::new(env!("CARGO_BIN_EXE_knockabout")).args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(out.stdout.is_empty(), "{args:?} printed a report");
@@ -93,11 +121,19 @@ fn eval_takes_only_a_servo_law_for_its_controller() {
 
 #[test]
 fn matches_plays_the_seeds_asked_for_and_refuses_bad_counts() {
-    let out = Command::new(env!("CARGO_BIN_EXE_knockabout")).args(["matches", "--seeds", "2", "--from", "7"]).output().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_knockabout"))
+        .args(["matches", "--seeds", "2", "--from", "7"])
+        .output()
+        .unwrap();
     assert!(out.status.success());
     let row = String::from_utf8_lossy(&out.stdout);
     assert!(row.starts_with("CPU against CPU, 2 x 60 s") && row.contains("first fall at a median"), "{row}");
-    for args in [&["matches", "--seeds", "0"][..], &["matches", "--seeds", "-3"], &["matches", "--from"], &["matches", "--fast", "1"]] {
+    for args in [
+        &["matches", "--seeds", "0"][..],
+        &["matches", "--seeds", "-3"],
+        &["matches", "--from"],
+        &["matches", "--fast", "1"],
+    ] {
         let out = Command::new(env!("CARGO_BIN_EXE_knockabout")).args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(out.stdout.is_empty(), "{args:?} printed a row");

@@ -56,7 +56,11 @@ fn measure(args: &[String], report: fn() -> String) -> Result<String, String> {
         [] => report(),
         [flag, name] if flag == "--controller" => match knockabout::scenario::controller(name) {
             Some(Drive::Servos(model)) => knockabout::eval::with_servos(model, report),
-            _ => return Err(format!("--controller: {name:?} is not a servo law; they are stable_pd, explicit_pd, joint_spring")),
+            _ => {
+                return Err(format!(
+                    "--controller: {name:?} is not a servo law; they are stable_pd, explicit_pd, joint_spring"
+                ))
+            }
         },
         _ => return Err(USAGE.to_string()),
     };

@@ -5,8 +5,8 @@
 //! Where the hips should go is in `hips`, which step to take in `steps`.
 
 use crate::character::action::Action;
-use crate::character::idle::IdleNoise;
 use crate::character::getup::{GetUp, Order};
+use crate::character::idle::IdleNoise;
 use crate::character::ik::{swing_path, two_bone};
 use crate::character::pose::Pose;
 use crate::character::poses;
@@ -296,7 +296,8 @@ impl Controller {
     /// its own; nor is a step not yet begun, which a `stand` still cancels).
     fn stepping(&self) -> bool {
         matches!(self.action, Action::StepForward | Action::StepBack)
-            && (self.following || self.legs.iter().any(|l| matches!(l, Leg::Unloading { .. } | Leg::Swing { recovery: false, .. })))
+            && (self.following
+                || self.legs.iter().any(|l| matches!(l, Leg::Unloading { .. } | Leg::Swing { recovery: false, .. })))
     }
 
     /// Starts an action, or has it wait (`must_wait`); ignored while down

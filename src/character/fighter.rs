@@ -2,8 +2,8 @@
 //! the target pose, and what it knows about itself (centre of mass, fallen).
 
 use crate::character::action::Action;
-use crate::character::idle::IdleNoise;
 use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry, Senses};
+use crate::character::idle::IdleNoise;
 use crate::character::pose::{facing_to_world, forward_kinematics, Pose};
 use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};

@@ -106,10 +106,14 @@ impl Lying {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Phase {
     /// Down and still moving, braced; `still` counts ticks at rest so far.
-    Falling { still: u32 },
+    Falling {
+        still: u32,
+    },
     /// At rest upside down, stretching out until it has toppled over and
     /// come to rest the right way up.
-    Unfolding { still: u32 },
+    Unfolding {
+        still: u32,
+    },
     Rising(Lying),
     /// Feet planted, the balance controller raising the body in a crouch.
     Standing,
@@ -163,15 +167,21 @@ impl GetUp {
         let over_feet = s.grounded.iter().all(|&g| g) && (support.0 - REACH..support.1 + REACH).contains(&s.com.x);
         let standing = s.com.y - 0.5 * (s.ankles[0].y + s.ankles[1].y) > ON_FEET * leg;
         match self.phase {
-            Phase::Falling { .. } if !s.down && over_feet && standing => self.stand(sample(&self.from, BRACING, t).0, now),
+            Phase::Falling { .. } if !s.down && over_feet && standing => {
+                self.stand(sample(&self.from, BRACING, t).0, now)
+            }
             Phase::Falling { still } | Phase::Unfolding { still } => {
                 let track = if matches!(self.phase, Phase::Falling { .. }) { BRACING } else { UNFOLDING };
                 let still = if s.com_velocity.length() < REST_SPEED { still + 1 } else { 0 };
                 match self.phase {
                     _ if still < REST_TICKS => self.phase = self.phase.with_still(still),
                     // Still upside down: stretched out it should topple; wait.
-                    Phase::Unfolding { .. } if upside_down(s.torso_angle) => self.phase = self.phase.with_still(REST_TICKS),
-                    Phase::Falling { .. } if upside_down(s.torso_angle) => self.restart(Phase::Unfolding { still: 0 }, now),
+                    Phase::Unfolding { .. } if upside_down(s.torso_angle) => {
+                        self.phase = self.phase.with_still(REST_TICKS)
+                    }
+                    Phase::Falling { .. } if upside_down(s.torso_angle) => {
+                        self.restart(Phase::Unfolding { still: 0 }, now)
+                    }
                     _ => self.restart(Phase::Rising(Lying::of(s.torso_angle)), now),
                 }
                 Order::Hold(sample(&self.from, track, t).0)

@@ -17,6 +17,6 @@ pub use fighter::{Drive, Fighter};
 pub use getup::{upside_down, Lying, REST_SPEED, REST_TICKS};
 pub use pose::{facing_to_world, forward_kinematics, world_angles, Pose};
 pub use skeleton::{
-    link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES,
-    LINK_COUNT, LINK_NAMES,
+    link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES, LINK_COUNT,
+    LINK_NAMES,
 };

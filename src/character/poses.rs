@@ -46,7 +46,8 @@ pub const CROUCH: [f32; 12] = deg([0.0, 5.0, 5.0, 135.0, 0.0, 140.0, 45.0, -55.0
 /// Getting up (see `getup`). Braced while falling: arms out, legs drawn in.
 pub const BRACE: [f32; 12] = deg([0.0, 20.0, 70.0, 90.0, 70.0, 90.0, 40.0, -50.0, 0.0, 40.0, -50.0, 0.0]);
 /// Face down: hands under the shoulders, knees drawn under the hips.
-pub const HANDS_AND_KNEES: [f32; 12] = deg([0.0, 20.0, 90.0, 20.0, 90.0, 20.0, 100.0, -100.0, -30.0, 100.0, -100.0, -30.0]);
+pub const HANDS_AND_KNEES: [f32; 12] =
+    deg([0.0, 20.0, 90.0, 20.0, 90.0, 20.0, 100.0, -100.0, -30.0, 100.0, -100.0, -30.0]);
 /// From hands and knees, the hips sat back towards the heels, the hands
 /// still down: the centre of mass goes behind the knees, so that the body
 /// rises onto them upright instead of tipping forward (face down, without

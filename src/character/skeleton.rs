@@ -135,16 +135,16 @@ impl Default for Proportions {
             radii: [0.11, 0.045, 0.04, 0.065, 0.05, 0.025],
             shoulder_drop: 0.04,
             joints: [
-                tune(-40.0, 40.0, 600.0, 40.0, 120.0),   // neck
-                tune(-60.0, 180.0, 800.0, 40.0, 200.0),  // shoulder_l
-                tune(0.0, 150.0, 300.0, 15.0, 120.0),    // elbow_l
-                tune(-60.0, 180.0, 800.0, 40.0, 200.0),  // shoulder_r
-                tune(0.0, 150.0, 300.0, 15.0, 120.0),    // elbow_r
+                tune(-40.0, 40.0, 600.0, 40.0, 120.0),    // neck
+                tune(-60.0, 180.0, 800.0, 40.0, 200.0),   // shoulder_l
+                tune(0.0, 150.0, 300.0, 15.0, 120.0),     // elbow_l
+                tune(-60.0, 180.0, 800.0, 40.0, 200.0),   // shoulder_r
+                tune(0.0, 150.0, 300.0, 15.0, 120.0),     // elbow_r
                 tune(-40.0, 120.0, 1500.0, 120.0, 500.0), // hip_l
-                tune(-150.0, 0.0, 1500.0, 120.0, 500.0), // knee_l
+                tune(-150.0, 0.0, 1500.0, 120.0, 500.0),  // knee_l
                 tune(-45.0, 45.0, 400.0, 20.0, 150.0),    // ankle_l
                 tune(-40.0, 120.0, 1500.0, 120.0, 500.0), // hip_r
-                tune(-150.0, 0.0, 1500.0, 120.0, 500.0), // knee_r
+                tune(-150.0, 0.0, 1500.0, 120.0, 500.0),  // knee_r
                 tune(-45.0, 45.0, 400.0, 20.0, 150.0),    // ankle_r
             ],
         }
@@ -208,10 +208,7 @@ impl BodyPlan {
         };
         // The torso's rounded ends stop at the hip and neck, leaving the head
         // and the hips clear of it.
-        let torso = LinkSpec {
-            shape: capsule(p.torso.0 - 2.0 * r_torso, r_torso),
-            ..limb("torso", p.torso, r_torso)
-        };
+        let torso = LinkSpec { shape: capsule(p.torso.0 - 2.0 * r_torso, r_torso), ..limb("torso", p.torso, r_torso) };
         let links = vec![
             torso,
             head,

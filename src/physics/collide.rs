@@ -312,16 +312,10 @@ fn clip_round(
         return;
     }
     let span = tu - tl;
-    let (lower, lower_id) = if tl < 0.0 && span > 0.0 {
-        (vl.lerp(vu, -tl / span), make_id(0, FACE))
-    } else {
-        (vl, make_id(FACE, fl))
-    };
-    let (upper, upper_id) = if tu > la && span > 0.0 {
-        (vl.lerp(vu, (la - tl) / span), make_id(1, FACE))
-    } else {
-        (vu, make_id(FACE, fu))
-    };
+    let (lower, lower_id) =
+        if tl < 0.0 && span > 0.0 { (vl.lerp(vu, -tl / span), make_id(0, FACE)) } else { (vl, make_id(FACE, fl)) };
+    let (upper, upper_id) =
+        if tu > la && span > 0.0 { (vl.lerp(vu, (la - tl) / span), make_id(1, FACE)) } else { (vu, make_id(FACE, fu)) };
     // A sliver of overlap is better served by the single closest point.
     if (upper - lower).dot(ua) <= LINEAR_SLOP {
         return;
@@ -436,11 +430,8 @@ fn collide_polygons(a: &Core, b: &Core, margin: f32) -> Manifold {
             let dist = cl.dist_sq.sqrt();
             let n = (cl.c2 - cl.c1) / dist;
             let point = cl.c1 + 0.5 * (p1.radius - p2.radius + dist) * n;
-            let (normal, id) = if flip {
-                (-n, make_id(k2 as u32, k1 as u32))
-            } else {
-                (n, make_id(k1 as u32, k2 as u32))
-            };
+            let (normal, id) =
+                if flip { (-n, make_id(k2 as u32, k1 as u32)) } else { (n, make_id(k1 as u32, k2 as u32)) };
             m.add(point, normal, dist - radius, id, margin);
             return m;
         }
@@ -640,9 +631,9 @@ impl Candidates {
         while n < MAX_MANIFOLD_POINTS {
             let mut next: Option<usize> = None;
             for i in 0..pts.len() {
-                let crowded = chosen[..n].iter().any(|&k| {
-                    k == i || pts[k].point.distance_squared(pts[i].point) < MIN_SPREAD * MIN_SPREAD
-                });
+                let crowded = chosen[..n]
+                    .iter()
+                    .any(|&k| k == i || pts[k].point.distance_squared(pts[i].point) < MIN_SPREAD * MIN_SPREAD);
                 if !crowded && next.is_none_or(|b| pts[i].separation < pts[b].separation) {
                     next = Some(i);
                 }

@@ -64,13 +64,7 @@ impl Contact {
                 tangent_impulse,
             };
         }
-        Contact {
-            a,
-            b,
-            friction: (ba.friction * bb.friction).sqrt(),
-            count: manifold.count,
-            points,
-        }
+        Contact { a, b, friction: (ba.friction * bb.friction).sqrt(), count: manifold.count, points }
     }
 
     pub fn points(&self) -> &[ContactPoint] {

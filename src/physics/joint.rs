@@ -186,10 +186,9 @@ impl Joint {
             let angle = unwrapped_about(angle, 0.5 * (lower + upper));
             let axial_mass = if ia + ib > 0.0 { 1.0 / (ia + ib) } else { 0.0 };
             // Lower limit: C = angle − lower ≥ 0. Upper: C = upper − angle ≥ 0.
-            for (c, sign, acc) in [
-                (angle - lower, 1.0, &mut self.lower_impulse),
-                (upper - angle, -1.0, &mut self.upper_impulse),
-            ] {
+            for (c, sign, acc) in
+                [(angle - lower, 1.0, &mut self.lower_impulse), (upper - angle, -1.0, &mut self.upper_impulse)]
+            {
                 let soft = if c > 0.0 {
                     None // not yet at the limit: only stop it from crossing this substep
                 } else if use_bias {

@@ -6,10 +6,17 @@ use crate::math::{Transform, Vec2, PI};
 /// is also its centre of mass).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape {
-    Circle { radius: f32 },
+    Circle {
+        radius: f32,
+    },
     /// The segment from (-half_length, 0) to (half_length, 0), swept by `radius`.
-    Capsule { half_length: f32, radius: f32 },
-    Box { half_extents: Vec2 },
+    Capsule {
+        half_length: f32,
+        radius: f32,
+    },
+    Box {
+        half_extents: Vec2,
+    },
 }
 
 /// An axis-aligned bounding box.
@@ -22,10 +29,7 @@ pub struct Aabb {
 impl Aabb {
     #[inline]
     pub fn overlaps(&self, other: &Aabb) -> bool {
-        self.min.x <= other.max.x
-            && other.min.x <= self.max.x
-            && self.min.y <= other.max.y
-            && other.min.y <= self.max.y
+        self.min.x <= other.max.x && other.min.x <= self.max.x && self.min.y <= other.max.y && other.min.y <= self.max.y
     }
 
     pub fn grow(self, margin: f32) -> Aabb {
@@ -37,9 +41,7 @@ impl Shape {
     pub fn area(&self) -> f32 {
         match *self {
             Shape::Circle { radius } => PI * radius * radius,
-            Shape::Capsule { half_length, radius } => {
-                4.0 * half_length * radius + PI * radius * radius
-            }
+            Shape::Capsule { half_length, radius } => 4.0 * half_length * radius + PI * radius * radius,
             Shape::Box { half_extents } => 4.0 * half_extents.x * half_extents.y,
         }
     }
@@ -63,9 +65,7 @@ impl Shape {
                 let discs = circle_share * (0.5 * radius * radius + h * h + 2.0 * h * lc);
                 rect + discs
             }
-            Shape::Box { half_extents } => {
-                (half_extents.x * half_extents.x + half_extents.y * half_extents.y) / 3.0
-            }
+            Shape::Box { half_extents } => (half_extents.x * half_extents.x + half_extents.y * half_extents.y) / 3.0,
         }
     }
 
@@ -80,9 +80,7 @@ impl Shape {
 
     pub fn aabb(&self, xf: Transform) -> Aabb {
         match *self {
-            Shape::Circle { radius } => {
-                Aabb { min: xf.p - Vec2::splat(radius), max: xf.p + Vec2::splat(radius) }
-            }
+            Shape::Circle { radius } => Aabb { min: xf.p - Vec2::splat(radius), max: xf.p + Vec2::splat(radius) },
             Shape::Capsule { half_length, radius } => {
                 let a = xf.apply(Vec2::new(-half_length, 0.0));
                 let b = xf.apply(Vec2::new(half_length, 0.0));

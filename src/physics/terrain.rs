@@ -51,12 +51,7 @@ impl Terrain {
         for (i, w) in points.windows(2).enumerate() {
             let d = w[1] - w[0];
             if w[1].x <= w[0].x {
-                return Err(format!(
-                    "terrain x must strictly increase: point {} ({}) after {}",
-                    i + 1,
-                    w[1].x,
-                    w[0].x
-                ));
+                return Err(format!("terrain x must strictly increase: point {} ({}) after {}", i + 1, w[1].x, w[0].x));
             }
             if !d.is_finite() {
                 return Err(format!("terrain segment {i} is too long to represent"));
@@ -82,11 +77,7 @@ impl Terrain {
     /// to ±89° (NaN gives flat ground).
     pub fn slope(degrees: f32, half_width: f32) -> Terrain {
         let hw = clamp_half_width(half_width);
-        let deg = if degrees.is_nan() {
-            0.0
-        } else {
-            degrees.clamp(-MAX_SLOPE_DEGREES, MAX_SLOPE_DEGREES)
-        };
+        let deg = if degrees.is_nan() { 0.0 } else { degrees.clamp(-MAX_SLOPE_DEGREES, MAX_SLOPE_DEGREES) };
         let a = deg * (PI / 180.0);
         let tan = sin(a) / cos(a);
         Terrain::from_valid(vec![Vec2::new(-hw, -hw * tan), Vec2::new(hw, hw * tan)])

@@ -207,7 +207,9 @@ impl World {
     /// substep's length).
     pub fn contact_forces(&self) -> impl Iterator<Item = (BodyId, BodyId, f32)> + '_ {
         let substep = self.config.dt / self.config.substeps.max(1) as f32;
-        self.contacts.iter().map(move |c| (c.a, c.b, c.points().iter().map(|p| p.normal_impulse).sum::<f32>() / substep))
+        self.contacts
+            .iter()
+            .map(move |c| (c.a, c.b, c.points().iter().map(|p| p.normal_impulse).sum::<f32>() / substep))
     }
 
     pub fn step(&mut self) {
@@ -265,7 +267,8 @@ impl World {
     /// This step's external loads per body, clamped to the configured limits.
     fn clamped_loads(&self) -> (Vec<Vec2>, Vec<f32>) {
         let forces = self.bodies.iter().map(|b| b.force.clamp_length_max(self.config.max_force)).collect();
-        let torques = self.bodies.iter().map(|b| b.torque.clamp(-self.config.max_torque, self.config.max_torque)).collect();
+        let torques =
+            self.bodies.iter().map(|b| b.torque.clamp(-self.config.max_torque, self.config.max_torque)).collect();
         (forces, torques)
     }
 
@@ -309,12 +312,8 @@ impl World {
             .iter()
             .map(|b| 0.5 * self.config.contact_margin + dt * (b.v.length() + b.w.abs() * b.shape.extent()))
             .collect();
-        let aabbs: Vec<Aabb> = self
-            .bodies
-            .iter()
-            .zip(&reach)
-            .map(|(b, &r)| b.shape.aabb(b.transform()).grow(r))
-            .collect();
+        let aabbs: Vec<Aabb> =
+            self.bodies.iter().zip(&reach).map(|(b, &r)| b.shape.aabb(b.transform()).grow(r)).collect();
 
         let mut pairs: Vec<(u32, u32)> = Vec::new();
         for (i, body) in self.bodies.iter().enumerate().skip(1) {

@@ -73,7 +73,8 @@ impl Cpu {
         if me.fallen() {
             return (0, WAIT_TICKS);
         }
-        let (forward, back) = if me.facing() > 0.0 { (button::RIGHT, button::LEFT) } else { (button::LEFT, button::RIGHT) };
+        let (forward, back) =
+            if me.facing() > 0.0 { (button::RIGHT, button::LEFT) } else { (button::LEFT, button::RIGHT) };
         let gap = me.facing() * (foe.center_of_mass(world).x - me.center_of_mass(world).x);
         let roll = self.rng.next_f32();
         // Fallen counts from the tick it happens; getting up from the next

@@ -79,7 +79,9 @@ impl Geometry {
     fn push(&mut self, item: &Item) {
         match &item.primitive {
             Primitive::Capsule { a, b, radius } => self.capsule(*a, *b, *radius, false, item.fill, item.outline),
-            Primitive::Circle { center, radius } => self.capsule(*center, *center, *radius, false, item.fill, item.outline),
+            Primitive::Circle { center, radius } => {
+                self.capsule(*center, *center, *radius, false, item.fill, item.outline)
+            }
             Primitive::Line { a, b, width } => self.capsule(*a, *b, 0.5 * width, true, item.fill, item.outline),
             Primitive::Polygon { points } => {
                 let start = self.vertices.len() as u32;
@@ -250,8 +252,12 @@ impl Gpu {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let blend = wgpu::BlendState { color: wgpu::BlendState::ALPHA_BLENDING.color, alpha: wgpu::BlendComponent::OVER };
-        let pipeline = |(vs, vs_module): (&str, wgpu::ShaderModule), (fs, fs_module): (&str, wgpu::ShaderModule), buffer: wgpu::VertexBufferLayout, topology| {
+        let blend =
+            wgpu::BlendState { color: wgpu::BlendState::ALPHA_BLENDING.color, alpha: wgpu::BlendComponent::OVER };
+        let pipeline = |(vs, vs_module): (&str, wgpu::ShaderModule),
+                        (fs, fs_module): (&str, wgpu::ShaderModule),
+                        buffer: wgpu::VertexBufferLayout,
+                        topology| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(vs),
                 layout: Some(&pipeline_layout),
@@ -268,7 +274,11 @@ impl Gpu {
                     module: &fs_module,
                     entry_point: Some(fs),
                     compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState { format, blend: Some(blend), write_mask: wgpu::ColorWrites::ALL })],
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format,
+                        blend: Some(blend),
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -294,7 +304,17 @@ impl Gpu {
             },
             wgpu::PrimitiveTopology::TriangleList,
         );
-        Gpu { device, queue, srgb: format.is_srgb(), capsules, fills, view, bind_group, instances: None, vertices: None }
+        Gpu {
+            device,
+            queue,
+            srgb: format.is_srgb(),
+            capsules,
+            fills,
+            view,
+            bind_group,
+            instances: None,
+            vertices: None,
+        }
     }
 
     /// Draws `scene` into `target` (`width` × `height` pixels), cleared first.
@@ -391,7 +411,10 @@ mod tests {
         for points in [l.to_vec(), l.iter().rev().copied().collect()] {
             let tris = triangulate(&points);
             assert_eq!(tris.len(), 4);
-            let area: f32 = tris.iter().map(|t| 0.5 * (points[t[1]] - points[t[0]]).perp_dot(points[t[2]] - points[t[0]]).abs()).sum();
+            let area: f32 = tris
+                .iter()
+                .map(|t| 0.5 * (points[t[1]] - points[t[0]]).perp_dot(points[t[2]] - points[t[0]]).abs())
+                .sum();
             assert!((area - 3.0).abs() < 1e-5, "{area}");
         }
     }
@@ -401,18 +424,22 @@ mod tests {
     /// there is (Mesa's lavapipe in CI).
     #[test]
     fn wgpu_draws_what_tiny_skia_draws() {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor { backends: wgpu::Backends::VULKAN, ..wgpu::InstanceDescriptor::new_without_display_handle() });
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends: wgpu::Backends::VULKAN,
+            ..wgpu::InstanceDescriptor::new_without_display_handle()
+        });
         let adapter = match pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default())) {
             Ok(a) => a,
             Err(e) => {
-                eprintln!("SKIPPED wgpu_draws_what_tiny_skia_draws: no Vulkan adapter ({e}); install mesa-vulkan-drivers");
+                eprintln!(
+                    "SKIPPED wgpu_draws_what_tiny_skia_draws: no Vulkan adapter ({e}); install mesa-vulkan-drivers"
+                );
                 return;
             }
         };
-        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            required_limits: adapter.limits(),
-            ..Default::default()
-        }))
+        let (device, queue) = pollster::block_on(
+            adapter.request_device(&wgpu::DeviceDescriptor { required_limits: adapter.limits(), ..Default::default() }),
+        )
         .expect("a device");
         let (w, h) = (320u32, 200u32);
         let format = wgpu::TextureFormat::Rgba8Unorm;
@@ -459,8 +486,13 @@ mod tests {
         let got = readback.slice(..).get_mapped_range().expect("mapped").to_vec();
 
         let want = rasterize(&scene, w, h);
-        let diffs: Vec<u8> =
-            got.chunks(4).zip(want.pixels()).map(|(g, p)| [g[0].abs_diff(p.red()), g[1].abs_diff(p.green()), g[2].abs_diff(p.blue())].into_iter().max().unwrap()).collect();
+        let diffs: Vec<u8> = got
+            .chunks(4)
+            .zip(want.pixels())
+            .map(|(g, p)| {
+                [g[0].abs_diff(p.red()), g[1].abs_diff(p.green()), g[2].abs_diff(p.blue())].into_iter().max().unwrap()
+            })
+            .collect();
         let far = diffs.iter().filter(|&&d| d > 48).count();
         let mean = diffs.iter().map(|&d| d as f64).sum::<f64>() / diffs.len() as f64;
         if std::env::var_os("KNOCKABOUT_GPU_PNG").is_some() {
@@ -469,7 +501,10 @@ mod tests {
             pixmap.save_png("target/gpu.png").unwrap();
             want.save_png("target/cpu.png").unwrap();
         }
-        eprintln!("wgpu ({:?}) vs tiny-skia: mean difference {mean:.2}, {far} pixels over 48", adapter.get_info().backend);
+        eprintln!(
+            "wgpu ({:?}) vs tiny-skia: mean difference {mean:.2}, {far} pixels over 48",
+            adapter.get_info().backend
+        );
         assert!(mean < 2.0 && far < (w * h / 100) as usize, "mean {mean:.2}, {far} pixels differ by over 48");
     }
 }

@@ -109,12 +109,25 @@ pub struct Camera {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Primitive {
     /// The segment a–b swept by `radius`: round ends.
-    Capsule { a: Vec2, b: Vec2, radius: f32 },
-    Circle { center: Vec2, radius: f32 },
+    Capsule {
+        a: Vec2,
+        b: Vec2,
+        radius: f32,
+    },
+    Circle {
+        center: Vec2,
+        radius: f32,
+    },
     /// A straight stroke `width` wide with square-cut ends.
-    Line { a: Vec2, b: Vec2, width: f32 },
+    Line {
+        a: Vec2,
+        b: Vec2,
+        width: f32,
+    },
     /// Closed and filled.
-    Polygon { points: Vec<Vec2> },
+    Polygon {
+        points: Vec<Vec2>,
+    },
 }
 
 /// A primitive filled with `fill` (a line's stroke colour), outlined
@@ -186,7 +199,12 @@ impl Scene {
             .iter()
             .map(|r| Item {
                 primitive: Primitive::Polygon {
-                    points: vec![world(r.min.x, r.min.y), world(r.max.x, r.min.y), world(r.max.x, r.max.y), world(r.min.x, r.max.y)],
+                    points: vec![
+                        world(r.min.x, r.min.y),
+                        world(r.max.x, r.min.y),
+                        world(r.max.x, r.max.y),
+                        world(r.min.x, r.max.y),
+                    ],
                 },
                 fill: r.fill,
                 outline: None,
@@ -216,7 +234,10 @@ impl Scene {
                 .map(|x| Vec2::new(x, terrain.height_at(x)))
                 .collect();
             let (left, right) = soles.iter().fold((None::<Vec2>, None::<Vec2>), |(lo, hi), &p| {
-                (Some(lo.map_or(p, |q| if p.x < q.x { p } else { q })), Some(hi.map_or(p, |q| if p.x > q.x { p } else { q })))
+                (
+                    Some(lo.map_or(p, |q| if p.x < q.x { p } else { q })),
+                    Some(hi.map_or(p, |q| if p.x > q.x { p } else { q })),
+                )
             });
             if let (Some(a), Some(b)) = (left, right) {
                 let line = Primitive::Line { a, b, width: SUPPORT_WIDTH };
@@ -284,7 +305,9 @@ impl Scene {
                     (Some(Primitive::Line { a: a0, b: b0, .. }), &Primitive::Line { a, b, width }) => {
                         Primitive::Line { a: mix(*a0, a), b: mix(*b0, b), width }
                     }
-                    (Some(Primitive::Polygon { points: p0 }), Primitive::Polygon { points }) if p0.len() == points.len() => {
+                    (Some(Primitive::Polygon { points: p0 }), Primitive::Polygon { points })
+                        if p0.len() == points.len() =>
+                    {
                         Primitive::Polygon { points: p0.iter().zip(points).map(|(&a, &b)| mix(a, b)).collect() }
                     }
                     (_, other) => other.clone(),
@@ -475,7 +498,13 @@ mod tests {
         assert_eq!(after.lerp_from(&before, 0.0), before);
         assert_eq!(after.lerp_from(&before, 1.0), after);
         let half = after.lerp_from(&before, 0.5);
-        let centers = |s: &Scene| match s.items.iter().find(|it| matches!(it.primitive, Primitive::Circle { .. })).unwrap().primitive {
+        let centers = |s: &Scene| match s
+            .items
+            .iter()
+            .find(|it| matches!(it.primitive, Primitive::Circle { .. }))
+            .unwrap()
+            .primitive
+        {
             Primitive::Circle { center, .. } => center,
             _ => unreachable!(),
         };
@@ -507,7 +536,8 @@ mod tests {
         }
         let debug = Scene::of(&arena).with_debug(&arena);
         assert_eq!((count(&debug, SUPPORT), count(&debug, CAPTURE)), (2, 2));
-        let supports: Vec<_> = debug.items.iter().filter(|it| it.fill == SUPPORT).map(|it| ends(&it.primitive)).collect();
+        let supports: Vec<_> =
+            debug.items.iter().filter(|it| it.fill == SUPPORT).map(|it| ends(&it.primitive)).collect();
         for (i, f) in arena.fighters().iter().enumerate() {
             let x = f.center_of_mass(arena.world()).x;
             let (a, b) = supports[i];
@@ -518,7 +548,8 @@ mod tests {
     #[test]
     fn the_debug_overlay_marks_where_a_stepping_foot_will_land() {
         let mut arena = two_fighters();
-        let count = |arena: &Arena| Scene::of(arena).with_debug(arena).items.iter().filter(|it| it.fill == STEP_TARGET).count();
+        let count =
+            |arena: &Arena| Scene::of(arena).with_debug(arena).items.iter().filter(|it| it.fill == STEP_TARGET).count();
         assert_eq!(count(&arena), 0, "no step yet");
         arena.act(0, crate::character::Action::StepForward);
         let mut seen = false;

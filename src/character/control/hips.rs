@@ -51,7 +51,8 @@ const STUMBLE_SPEED: f32 = 0.4;
 impl Controller {
     /// How far forward of the pose the torso is aimed (`STUMBLE_LEAN`).
     pub(super) fn stumble_lean(&self, s: &Senses) -> f32 {
-        let stumbling = self.get_up.is_none() && self.legs.iter().any(|l| matches!(l, Leg::Swing { recovery: true, .. }));
+        let stumbling =
+            self.get_up.is_none() && self.legs.iter().any(|l| matches!(l, Leg::Swing { recovery: true, .. }));
         if stumbling {
             STUMBLE_LEAN * (-s.com_velocity.x - STUMBLE_SPEED).max(0.0)
         } else {
@@ -66,7 +67,11 @@ impl Controller {
         let sloped = self.planted_at.iter().all(|a| ground(a.x).1.abs() > LEVEL);
         if self.get_up.is_some() || !sloped {
             self.slope_lean = 0.0;
-        } else if self.balancing() && self.pending.is_none() && self.action == Action::Stand && s.com_velocity.x.abs() < SLOPE_LEAN_STILL {
+        } else if self.balancing()
+            && self.pending.is_none()
+            && self.action == Action::Stand
+            && s.com_velocity.x.abs() < SLOPE_LEAN_STILL
+        {
             let middle = 0.5 * (self.planted_at[FRONT].x + self.planted_at[REAR].x) + geo.sole_offset();
             let off = middle - s.com.x;
             let beyond = off.signum() * (off.abs() - SLOPE_LEAN_BAND).max(0.0);
@@ -156,7 +161,9 @@ impl Controller {
                             let (_, slope) = ground(foot.x);
                             let tan = |a: f32| crate::math::sin(a) / crate::math::cos(a);
                             let rise = (s.hip.y - foot.y).max(0.0);
-                            x = x.max(foot.x + rise * tan(-slope - FRICTION_ANGLE)).min(foot.x + rise * tan(-slope + FRICTION_ANGLE));
+                            x = x
+                                .max(foot.x + rise * tan(-slope - FRICTION_ANGLE))
+                                .min(foot.x + rise * tan(-slope + FRICTION_ANGLE));
                         }
                     }
                 }
@@ -169,12 +176,18 @@ impl Controller {
                 // of 30 kicks facing down 15°, 15 fell, 6 without it.)
                 let reach = KNEE_SLACK * (geo.thigh + geo.shank);
                 let downhill = self.legs.iter().filter_map(|l| match *l {
-                    Leg::Swing { to, recovery: false, steps, .. } if to.y < ground_y && steps >= (RECOVERY_STEP_TIME / DT) as u64 => Some(to),
+                    Leg::Swing { to, recovery: false, steps, .. }
+                        if to.y < ground_y && steps >= (RECOVERY_STEP_TIME / DT) as u64 =>
+                    {
+                        Some(to)
+                    }
                     _ => None,
                 });
                 // A step forward up the slope raises the body halfway to where it lands.
                 let base = self.legs.iter().fold(ground_y, |base, l| match *l {
-                    Leg::Swing { to, recovery: false, .. } if to.y > ground_y && to.x > x => base.max(0.5 * (ground_y + to.y)),
+                    Leg::Swing { to, recovery: false, .. } if to.y > ground_y && to.x > x => {
+                        base.max(0.5 * (ground_y + to.y))
+                    }
                     _ => base,
                 });
                 let y = stance.iter().map(|&l| spot(l)).chain(downhill).fold(base + height, |y, foot| {

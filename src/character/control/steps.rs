@@ -82,7 +82,10 @@ impl Controller {
                 }
             }
         }
-        if takes_off(self.action) && self.elapsed(now) < TAKE_OFF_WAIT && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. })) {
+        if takes_off(self.action)
+            && self.elapsed(now) < TAKE_OFF_WAIT
+            && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. }))
+        {
             self.started = now;
         }
         if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
@@ -101,7 +104,8 @@ impl Controller {
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
         let kicking = self.action == Action::Kick && (KICK_LIFT..0.39).contains(&t);
-        let jumping = self.action == Action::Jump && t >= JUMP_LIFT && !(self.airborne && s.grounded.iter().any(|&g| g));
+        let jumping =
+            self.action == Action::Jump && t >= JUMP_LIFT && !(self.airborne && s.grounded.iter().any(|&g| g));
         if self.action == Action::Jump && t >= JUMP_LIFT && !s.grounded.iter().any(|&g| g) {
             self.airborne = true;
         }
@@ -122,7 +126,13 @@ impl Controller {
                     // gone on ahead (a kick falls forward onto its foot).
                     let x = self.planted_at[leg].x.max(recovery_landing(s, geo, true));
                     let to = ground_ankle(ground, geo, x);
-                    self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps: (KICK_LANDING_TIME / DT) as u64, recovery: false };
+                    self.legs[leg] = Leg::Swing {
+                        from: s.ankles[leg],
+                        to,
+                        start: now,
+                        steps: (KICK_LANDING_TIME / DT) as u64,
+                        recovery: false,
+                    };
                     // It lands as a deliberate step does: the other foot
                     // follows it, the weight first carried off that foot (swung
                     // in loaded from the lunge a kick ends in, it pitched the
