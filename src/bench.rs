@@ -29,7 +29,7 @@ pub fn crowd(fighters: usize) -> Arena {
 /// Steps the crowd for `seconds` of game time; `now_ms` reads a clock.
 pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> BenchReport {
     let mut arena = crowd(fighters);
-    let steps = ((seconds / 0.01).round() as u64).max(BLOCK);
+    let steps = ((seconds / crate::tick::DT_F64).round() as u64).max(BLOCK);
     let mut blocks = Vec::new();
     let mut done = 0;
     while done < steps {

@@ -5,22 +5,18 @@
 use crate::arena::Spawn;
 use crate::character::{key_pose, link, upside_down, Action, Drive, Fighter, Lying, REST_SPEED, REST_TICKS};
 use crate::math::{Vec2, PI};
-use crate::physics::{MotorModel, Shape, World};
-use crate::scenario::{Event, EventKind, Run, Scenario, TerrainKind};
+use crate::physics::{MotorModel, Shape, TerrainKind, World};
+use crate::scenario::{Event, EventKind, Run, Scenario};
+use crate::tick::{ticks, DT};
 use std::cell::Cell;
 
-const DT: f32 = 0.01;
 /// Pushes start at this time, once the fighter has settled.
 const PUSH_AT: f32 = 1.0;
 const PUSH_SECONDS: f32 = 0.2;
 
-fn steps(t: f32) -> u64 {
-    (t / DT).round() as u64
-}
-
 /// One fighter at the origin facing +x, with these inputs.
 pub fn solo(terrain: TerrainKind, seconds: f32, events: Vec<Event>) -> Scenario {
-    Scenario { steps: steps(seconds), terrain, spawns: vec![fighter(0.0, 1.0)], events }
+    Scenario { steps: ticks(seconds), terrain, spawns: vec![fighter(0.0, 1.0)], events }
 }
 
 thread_local! {
@@ -49,7 +45,7 @@ fn fighter(x: f32, facing: f32) -> Spawn {
 }
 
 fn at(t: f32, kind: EventKind) -> Event {
-    Event { step: steps(t), fighter: 0, link: link::TORSO, kind }
+    Event { step: ticks(t), fighter: 0, link: link::TORSO, kind }
 }
 
 /// Plays a scenario, calling `watch` after every step.
@@ -91,7 +87,7 @@ impl PushOutcome {
 /// A torso push of `newtons` for 0.2 s, forward when positive.
 pub fn push(newtons: f32, terrain: TerrainKind) -> PushOutcome {
     let end = PUSH_AT + PUSH_SECONDS;
-    let force = EventKind::Force { force: Vec2::new(newtons, 0.0), steps: steps(PUSH_SECONDS) };
+    let force = EventKind::Force { force: Vec2::new(newtons, 0.0), steps: ticks(PUSH_SECONDS) };
     // A push can leave the guard intact for a moment and the body stepping
     // on after: the time counts to the last return.
     let mut recovered = None;
@@ -279,7 +275,7 @@ pub struct AskedDuring {
 /// for 7 s after.
 pub fn asked_during(first: Action, then: Action, delay: u64) -> AskedDuring {
     let events =
-        vec![at(1.0, EventKind::Action(first)), Event { step: steps(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
+        vec![at(1.0, EventKind::Action(first)), Event { step: ticks(1.0) + delay, ..at(1.0, EventKind::Action(then)) }];
     let (mut rise, mut off) = (0.0f32, 0u32);
     let run = play(solo(TerrainKind::Flat, 8.0, events), |w, f, _| {
         rise = rise.max(w.body(f.body(link::FOOT_L)).position().y);
@@ -294,7 +290,7 @@ pub fn asked_during(first: Action, then: Action, delay: u64) -> AskedDuring {
 pub fn blows_in_step(step: Action, sign: f32) -> usize {
     let fell = |n: u32, k: u64| {
         let blow = EventKind::Push { impulse: Vec2::new(sign * 10.0 * n as f32, 0.0) };
-        let events = vec![at(1.0, EventKind::Action(step)), Event { step: steps(1.0) + 5 * k, ..at(1.0, blow) }];
+        let events = vec![at(1.0, EventKind::Action(step)), Event { step: ticks(1.0) + 5 * k, ..at(1.0, blow) }];
         play(solo(TerrainKind::Flat, 6.0, events), |_, _, _| {}).arena.fighters()[0].falls() > 0
     };
     (3..=6).flat_map(|n| (5..=12).map(move |k| (n, k))).filter(|&(n, k)| fell(n, k)).count()
@@ -306,7 +302,7 @@ pub fn kick_floors_kicker(gap: f32, seconds: f32) -> bool {
     let spawns = [fighter(-0.5 * gap, 1.0), fighter(0.5 * gap, -1.0)];
     let mut arena =
         crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
-    for now in 0..100 + steps(seconds) {
+    for now in 0..100 + ticks(seconds) {
         if now == 100 {
             arena.act(0, Action::Kick);
         }
@@ -374,7 +370,7 @@ pub fn knockdown_on(terrain: TerrainKind, seed: u64) -> GetUpOutcome {
     let direction = if rng.next_f32() < 0.5 { 1.0 } else { -1.0 };
     let push = newtons * Vec2::new(direction * crate::math::cos(angle), crate::math::sin(angle));
     let end = PUSH_AT + PUSH_SECONDS;
-    let force = EventKind::Force { force: push, steps: steps(PUSH_SECONDS) };
+    let force = EventKind::Force { force: push, steps: ticks(PUSH_SECONDS) };
     let (mut fell, mut still, mut rested, mut up, mut risen, mut lying, mut inverted) =
         (false, 0u32, None, None, None, None, false);
     play(solo(terrain, end + 10.0, vec![at(PUSH_AT, force)]), |w, f, t| {

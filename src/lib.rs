@@ -17,6 +17,7 @@ pub mod rng;
 pub mod robustness;
 pub mod scenario;
 pub mod snapshot;
+pub mod tick;
 #[cfg(target_arch = "wasm32")]
 mod web;
 

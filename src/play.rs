@@ -7,8 +7,8 @@ mod cpu;
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, Action, Drive, Proportions};
 use crate::math::Vec2;
+use crate::physics::TerrainKind;
 use crate::render::Scene;
-use crate::scenario::TerrainKind;
 pub use cpu::Cpu;
 
 /// Button bits, one per entry of `BUTTON_NAMES`; the page builds its masks

@@ -9,8 +9,9 @@ use crate::eval::{
     asked_during, blow, blows_in_step, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push,
     step_travel_on,
 };
+use crate::physics::TerrainKind;
 use crate::play::{button, Cpu, Mode, Play};
-use crate::scenario::TerrainKind;
+use crate::tick::DT;
 
 fn terrain(degrees: f32) -> TerrainKind {
     if degrees == 0.0 {
@@ -177,7 +178,7 @@ fn buttons() -> String {
                 .count();
             out += &format!(
                 "walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n",
-                settle as f32 * 0.01,
+                settle as f32 * DT,
                 holds.len()
             );
         }
@@ -251,10 +252,10 @@ pub fn matches(seeds: std::ops::Range<u64>) -> String {
         first_falls.push(first);
     }
     first_falls.sort_unstable();
-    let median = first_falls.get(first_falls.len() / 2).map_or(0.0, |&t| t as f32 * 0.01);
+    let median = first_falls.get(first_falls.len() / 2).map_or(0.0, |&t| t as f32 * DT);
     format!(
         "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s, {unprovoked} of them with no blow in the 1.5 s before\n",
-        down as f32 * 0.01,
+        down as f32 * DT,
         100.0 * apart as f32 / ticks.max(1) as f32
     )
 }

@@ -5,7 +5,8 @@
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, link_index, Action, Drive, Proportions, LINK_NAMES};
 use crate::math::Vec2;
-use crate::physics::{MotorModel, Terrain};
+use crate::physics::{MotorModel, TerrainKind, GROUND_HALF_WIDTH};
+use crate::tick::DT_F64;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -13,10 +14,8 @@ use std::fmt;
 pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
 pub const MAX_SECONDS: f64 = 600.0;
 pub const MAX_EVENTS: usize = 1000;
-/// Fighters stand within this distance of the origin; the ground spans twice it.
-pub const ARENA_HALF_WIDTH: f64 = 20.0;
-const TERRAIN_HALF_WIDTH: f32 = 2.0 * ARENA_HALF_WIDTH as f32;
-pub const DT: f64 = 0.01;
+/// Fighters stand within this distance of the origin, m: half the ground's extent.
+pub const ARENA_HALF_WIDTH: f64 = 0.5 * GROUND_HALF_WIDTH as f64;
 
 /// The scenario's `controller` names, as listed in errors.
 pub const CONTROLLERS: &str = "stable_pd, explicit_pd, joint_spring, kinematic";
@@ -120,23 +119,6 @@ pub struct Scenario {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum TerrainKind {
-    Flat,
-    Slope { degrees: f32 },
-    Bumps { height: f32, seed: u64 },
-}
-
-impl TerrainKind {
-    pub fn build(&self) -> Terrain {
-        match *self {
-            TerrainKind::Flat => Terrain::flat(TERRAIN_HALF_WIDTH),
-            TerrainKind::Slope { degrees } => Terrain::slope(degrees, TERRAIN_HALF_WIDTH),
-            TerrainKind::Bumps { height, seed } => Terrain::bumps(height, seed, TERRAIN_HALF_WIDTH),
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Event {
     pub step: u64,
     pub fighter: usize,
@@ -179,7 +161,7 @@ fn link_named(field: &str, name: &str) -> Result<usize, ScenarioError> {
 
 /// The step at which something at time `t` happens.
 fn step_at(t: f64) -> u64 {
-    (t / DT).round() as u64
+    (t / DT_F64).round() as u64
 }
 
 impl Scenario {
@@ -237,7 +219,7 @@ impl Scenario {
                     EventKind::Push { impulse: vector(&format!("{at}.push.impulse"), p.impulse, 1000.0)? },
                 ),
                 (None, Some(f), None) => {
-                    let duration = in_range(&format!("{at}.force.duration"), f.duration, DT, 10.0)?;
+                    let duration = in_range(&format!("{at}.force.duration"), f.duration, DT_F64, 10.0)?;
                     (
                         link_named(&format!("{at}.force.link"), &f.link)?,
                         EventKind::Force {

@@ -34,6 +34,12 @@ pub fn bench(fighters: usize, seconds: f64) -> String {
     serde_json::to_string(&report).expect("a report always serialises")
 }
 
+/// Ticks per second: the page runs `Game::tick` this often (`tick::HZ`).
+#[wasm_bindgen]
+pub fn tick_hz() -> u32 {
+    crate::tick::HZ
+}
+
 /// The button names in bit order: bit `i` of a `tick` mask is `names[i]`.
 #[wasm_bindgen]
 pub fn button_names() -> Vec<String> {

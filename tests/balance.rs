@@ -3,7 +3,7 @@
 
 use knockabout::character::{link, Action, Lying};
 use knockabout::eval;
-use knockabout::scenario::TerrainKind;
+use knockabout::physics::TerrainKind;
 
 #[test]
 fn stands_a_minute_without_the_feet_sliding() {

@@ -3,11 +3,13 @@
 // real time at any display rate; what is left over gives the interpolation
 // alpha. The backlog is clamped so that a stall drops time instead of
 // spiralling, and a pause forgets the time spent paused.
-export const TICK_MS = 10;
+// The tick's length is the core's (`tick_hz` in the wasm module): the page
+// passes it in.
 export const MAX_BACKLOG_MS = 250;
 
 export class FixedStep {
-  constructor(tickMs = TICK_MS, maxBacklogMs = MAX_BACKLOG_MS) {
+  constructor(tickMs, maxBacklogMs = MAX_BACKLOG_MS) {
+    if (!(tickMs > 0)) throw new RangeError(`FixedStep: tick length ${tickMs} ms`);
     this.tickMs = tickMs;
     this.maxBacklogMs = maxBacklogMs;
     this.backlog = 0;

@@ -1,6 +1,9 @@
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { FixedStep, TICK_MS } from './loop.js';
+import { FixedStep } from './loop.js';
+
+// The core's tick, 100 Hz (`tick_hz()` in the wasm module).
+const TICK_MS = 10;
 
 // Runs `seconds` of frames at `hz`; returns the ticks run and the alphas seen.
 function play(step, hz, seconds, start = 0) {
@@ -15,14 +18,14 @@ function play(step, hz, seconds, start = 0) {
 
 test('100 ticks per second at any display rate', () => {
   for (const hz of [30, 60, 120, 144, 165]) {
-    const { ticks, alphas } = play(new FixedStep(), hz, 10);
+    const { ticks, alphas } = play(new FixedStep(TICK_MS), hz, 10);
     assert.ok(Math.abs(ticks - 1000) <= 1, `${hz} Hz: ${ticks} ticks in 10 s`);
     assert.ok(alphas.every((a) => a >= 0 && a < 1), `${hz} Hz: alpha out of [0, 1)`);
   }
 });
 
 test('a 2 s stall drops time instead of spiralling', () => {
-  const step = new FixedStep();
+  const step = new FixedStep(TICK_MS);
   play(step, 60, 1);
   const burst = step.advance(1000 + 2000);
   assert.equal(burst, 250 / TICK_MS);
@@ -30,7 +33,7 @@ test('a 2 s stall drops time instead of spiralling', () => {
 });
 
 test('a pause forgets the time spent paused', () => {
-  const step = new FixedStep();
+  const step = new FixedStep(TICK_MS);
   play(step, 60, 1);
   step.pause();
   assert.equal(step.advance(60_000), 0);
@@ -39,7 +42,7 @@ test('a pause forgets the time spent paused', () => {
 });
 
 test('time never runs backwards', () => {
-  const step = new FixedStep();
+  const step = new FixedStep(TICK_MS);
   step.advance(100);
   assert.equal(step.advance(50), 0);
   assert.equal(step.advance(60), 1);

@@ -2,12 +2,11 @@
 // requestAnimationFrame, and owns the screens, the HUD's text and input. The
 // game itself (buttons → actions → physics → scene → pixels, the health bars
 // and the CPU opponent) is all in Rust.
-import init, { Game, button_names } from '../pkg/knockabout.js';
+import init, { Game, button_names, tick_hz } from '../pkg/knockabout.js';
 import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
 
 const MATCH_SECONDS = 60;
-const TICKS_PER_SECOND = 100;
 const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
 const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (Canvas 2D)' };
 
@@ -30,7 +29,8 @@ function fitCanvas() {
   canvas.height = Math.max(1, Math.round(canvas.clientHeight * dpr));
 }
 
-const step = new FixedStep();
+// The tick rate comes from the wasm core once it has loaded (`tick_hz`).
+let TICKS_PER_SECOND, step;
 let game, input;
 let screen = 'title';
 let mode = 'training';
@@ -184,6 +184,8 @@ function wire() {
 
 async function start() {
   await init();
+  TICKS_PER_SECOND = tick_hz();
+  step = new FixedStep(1000 / TICKS_PER_SECOND);
   input = new Input(button_names());
   fitCanvas();
   const want = params.get('renderer') === 'cpu' ? 'cpu' : 'auto';

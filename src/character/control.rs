@@ -13,14 +13,13 @@ use crate::character::poses;
 use crate::character::skeleton::link;
 use crate::math::{Vec2, PI};
 use crate::snapshot::{Reader, SnapshotError, Writer};
+use crate::tick::DT;
 
 mod hips;
 mod steps;
 
 use hips::SLOPE_LEAN_MAX;
 
-/// Seconds per tick.
-pub(crate) const DT: f32 = 0.01;
 /// Transition time into a held pose.
 const EASE_IN: f32 = 0.15;
 /// Steeper than this (rad, 6°) under the staying foot, a tidy-up steps at

@@ -7,9 +7,10 @@
 //! controller takes over. Nothing but its own joint torques and the ground
 //! lifts it (the seed's stated limitation, fixed).
 
-use crate::character::control::{Senses, DT, FRONT};
+use crate::character::control::{Senses, FRONT};
 use crate::character::poses::{self, sample};
 use crate::snapshot::{Reader, SnapshotError, Writer};
+use crate::tick::DT;
 
 /// Bracing while falling: into `BRACE` over 0.15 s.
 const BRACING: &[(f32, &[f32; 12])] = &[(0.15, &poses::BRACE)];

@@ -48,8 +48,8 @@ mod tests {
         assert_ne!(a, IdleNoise::new(2));
         let (mut lo, mut hi) = (f32::MAX, f32::MIN);
         for k in 0..1000 {
-            let t = k as f32 * 0.01;
-            let (now, next) = (a.offsets(t), a.offsets(t + 0.01));
+            let t = k as f32 * crate::tick::DT;
+            let (now, next) = (a.offsets(t), a.offsets(t + crate::tick::DT));
             for j in 0..5 {
                 assert!(now[j].abs() <= AMPLITUDE_DEG[j].to_radians() + 1e-6);
                 // No jumps: at most ~0.1° per tick.

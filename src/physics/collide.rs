@@ -8,7 +8,7 @@
 
 use crate::math::{cross, Transform, Vec2};
 use crate::physics::shape::Shape;
-use crate::physics::terrain::Terrain;
+use crate::physics::terrain::{Features, Terrain};
 
 pub const MAX_MANIFOLD_POINTS: usize = 4;
 
@@ -60,9 +60,6 @@ const PARALLEL_SIN: f32 = 0.1;
 /// A capsule pair only gets two points when its closest-point normal is
 /// this close to the reference segment's normal (not an end-cap contact).
 const FACE_COS: f32 = 0.99;
-/// Ground vertices that bend by less than this (sine of the angle) are
-/// treated as flat rather than as peaks.
-const PEAK_SIN: f32 = 1.0e-4;
 /// Ground candidates closer than this to a kept point add nothing.
 const MIN_SPREAD: f32 = 2.0 * LINEAR_SLOP;
 /// Ground candidates kept before reduction (the shallowest are dropped).
@@ -507,76 +504,6 @@ pub fn collide_shapes(a: &Shape, xa: Transform, b: &Shape, xb: Transform, margin
     m
 }
 
-/// The polyline split into "features": 0 is the flat extension left of the
-/// first point, `f` in 1..n is segment `f - 1`, and n is the flat extension
-/// right of the last point (n = number of points), matching `height_at`.
-struct Ground<'a> {
-    terrain: &'a Terrain,
-    pts: &'a [Vec2],
-}
-
-impl Ground<'_> {
-    #[inline]
-    fn last(&self) -> usize {
-        self.pts.len()
-    }
-
-    #[inline]
-    fn feature_under(&self, x: f32) -> usize {
-        if x < self.pts[0].x {
-            0
-        } else if x > self.pts[self.pts.len() - 1].x {
-            self.last()
-        } else {
-            self.terrain.segment_index(x) + 1
-        }
-    }
-
-    #[inline]
-    fn normal(&self, f: usize) -> Vec2 {
-        if f == 0 || f == self.last() {
-            Vec2::Y
-        } else {
-            self.terrain.segment_normal(f - 1)
-        }
-    }
-
-    /// A point on the feature's line.
-    #[inline]
-    fn anchor(&self, f: usize) -> Vec2 {
-        self.pts[f.saturating_sub(1).min(self.pts.len() - 1)]
-    }
-
-    /// Where `c`'s perpendicular foot falls on feature `f`: -1 before its
-    /// start, 0 on it, 1 past its end.
-    #[inline]
-    fn foot_side(&self, f: usize, c: Vec2) -> i32 {
-        if f == 0 {
-            return if c.x < self.pts[0].x { 0 } else { 1 };
-        }
-        if f == self.last() {
-            return if c.x > self.pts[f - 1].x { 0 } else { -1 };
-        }
-        let (p0, p1) = (self.pts[f - 1], self.pts[f]);
-        let d = p1 - p0;
-        let t = (c - p0).dot(d);
-        if t < 0.0 {
-            -1
-        } else if t > d.dot(d) {
-            1
-        } else {
-            0
-        }
-    }
-
-    /// Vertex `i` sits between features `i` and `i + 1`; it is a peak when
-    /// the ground turns clockwise there.
-    #[inline]
-    fn is_peak(&self, i: usize) -> bool {
-        cross(self.normal(i), self.normal(i + 1)) < -PEAK_SIN
-    }
-}
-
 /// Ground candidates, bounded so a shape sunk into fine terrain costs no
 /// allocation: once full, a new point replaces the shallowest if deeper.
 struct Candidates {
@@ -668,7 +595,7 @@ fn peak_id(i: usize) -> u32 {
 /// Core point `c` (index `k`, radius `r`) against the line of the feature
 /// under it and of either neighbour whose perpendicular foot it lies over
 /// (so a valley's far wall is seen).
-fn core_point_contacts(g: &Ground, c: Vec2, r: f32, k: usize, out: &mut Candidates) {
+fn core_point_contacts(g: &Features, c: Vec2, r: f32, k: usize, out: &mut Candidates) {
     let under = g.feature_under(c.x);
     for f in under.saturating_sub(1)..=(under + 1).min(g.last()) {
         let side = g.foot_side(f, c);
@@ -692,7 +619,7 @@ fn core_point_contacts(g: &Ground, c: Vec2, r: f32, k: usize, out: &mut Candidat
 }
 
 /// Peak vertex `i` against the shape core.
-fn peak_contact(g: &Ground, i: usize, core: &Core, out: &mut Candidates) {
+fn peak_contact(g: &Features, i: usize, core: &Core, out: &mut Candidates) {
     let v = g.pts[i];
     let nv = (g.normal(i) + g.normal(i + 1)).normalize_or(Vec2::Y);
     let (to_shape, dist) = if core.count == 4 {
@@ -739,7 +666,7 @@ pub fn collide_ground(ground: &Terrain, b: &Shape, xb: Transform, margin: f32) -
     if !(lo.is_finite() && hi.is_finite() && core.v[0].y.is_finite()) {
         return Manifold::default();
     }
-    let g = Ground { terrain: ground, pts: ground.points() };
+    let g = ground.features();
     let mut out = Candidates { pts: [ManifoldPoint::default(); MAX_CANDIDATES], len: 0, margin };
     for (k, &c) in core.v[..core.count].iter().enumerate() {
         core_point_contacts(&g, c, core.radius, k, &mut out);

@@ -4,7 +4,7 @@
 use crate::math::{cross, cross_sv, Vec2};
 use crate::physics::body::{Body, BodyId};
 use crate::physics::collide::{Manifold, MAX_MANIFOLD_POINTS};
-use crate::physics::world::StepContext;
+use crate::physics::solver::StepContext;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(crate) struct ContactPoint {

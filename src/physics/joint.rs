@@ -3,8 +3,7 @@
 
 use crate::math::{cross, cross_sv, wrap_angle, Vec2, PI};
 use crate::physics::body::{Body, BodyId};
-use crate::physics::soft::Softness;
-use crate::physics::world::StepContext;
+use crate::physics::solver::{Softness, StepContext};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub struct JointId(pub u32);

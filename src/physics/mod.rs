@@ -6,13 +6,13 @@ pub mod collide;
 mod contact;
 mod joint;
 mod shape;
-mod soft;
+mod solver;
 mod terrain;
 mod world;
 
 pub use body::{Body, BodyDef, BodyId};
 pub use joint::{Joint, JointDef, JointId, JointMotor, MotorModel};
 pub use shape::{Aabb, Shape};
-pub use soft::Softness;
-pub use terrain::Terrain;
-pub use world::{World, WorldConfig};
+pub use solver::{Softness, WorldConfig};
+pub use terrain::{Terrain, TerrainKind, GROUND_HALF_WIDTH};
+pub use world::World;

@@ -1,6 +1,6 @@
 //! The ground: a polyline heightfield, solid below the line.
 
-use crate::math::{atan2, cos, sin, Vec2, PI};
+use crate::math::{atan2, cos, cross, sin, Vec2, PI};
 use crate::rng::Rng;
 
 /// Constructors clamp sizes to this so that coordinates, point counts and
@@ -11,6 +11,11 @@ const MIN_HALF_WIDTH: f32 = 1.0e-3;
 const MAX_SLOPE_DEGREES: f32 = 89.0;
 const BUMP_SPACING: f32 = 0.1;
 const BUMP_KNOT_SPACING: f32 = 0.6;
+/// How far the arena's ground reaches either side of the origin, m.
+pub const GROUND_HALF_WIDTH: f32 = 40.0;
+/// Ground vertices that bend by less than this (sine of the angle) are
+/// treated as flat rather than as peaks.
+const PEAK_SIN: f32 = 1.0e-4;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Terrain {
@@ -127,6 +132,11 @@ impl Terrain {
         &self.points
     }
 
+    /// The polyline's features, as the ground collider walks them.
+    pub(crate) fn features(&self) -> Features<'_> {
+        Features { terrain: self, pts: &self.points }
+    }
+
     /// Index of the segment whose x-range holds `x`, clamped to the end
     /// segments (a point exactly on a vertex belongs to the segment to its right,
     /// except the last vertex).
@@ -175,6 +185,94 @@ impl Terrain {
         let i = self.segment_index(x);
         let d = self.points[i + 1] - self.points[i];
         atan2(d.y, d.x)
+    }
+}
+
+/// The grounds a scenario or a match is played on (`TerrainKind::build`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TerrainKind {
+    Flat,
+    Slope { degrees: f32 },
+    Bumps { height: f32, seed: u64 },
+}
+
+impl TerrainKind {
+    pub fn build(&self) -> Terrain {
+        match *self {
+            TerrainKind::Flat => Terrain::flat(GROUND_HALF_WIDTH),
+            TerrainKind::Slope { degrees } => Terrain::slope(degrees, GROUND_HALF_WIDTH),
+            TerrainKind::Bumps { height, seed } => Terrain::bumps(height, seed, GROUND_HALF_WIDTH),
+        }
+    }
+}
+
+/// The polyline split into "features": 0 is the flat extension left of the
+/// first point, `f` in 1..n is segment `f - 1`, and n is the flat extension
+/// right of the last point (n = number of points), matching `height_at`.
+pub(crate) struct Features<'a> {
+    terrain: &'a Terrain,
+    pub(crate) pts: &'a [Vec2],
+}
+
+impl Features<'_> {
+    #[inline]
+    pub(crate) fn last(&self) -> usize {
+        self.pts.len()
+    }
+
+    #[inline]
+    pub(crate) fn feature_under(&self, x: f32) -> usize {
+        if x < self.pts[0].x {
+            0
+        } else if x > self.pts[self.pts.len() - 1].x {
+            self.last()
+        } else {
+            self.terrain.segment_index(x) + 1
+        }
+    }
+
+    #[inline]
+    pub(crate) fn normal(&self, f: usize) -> Vec2 {
+        if f == 0 || f == self.last() {
+            Vec2::Y
+        } else {
+            self.terrain.segment_normal(f - 1)
+        }
+    }
+
+    /// A point on the feature's line.
+    #[inline]
+    pub(crate) fn anchor(&self, f: usize) -> Vec2 {
+        self.pts[f.saturating_sub(1).min(self.pts.len() - 1)]
+    }
+
+    /// Where `c`'s perpendicular foot falls on feature `f`: -1 before its
+    /// start, 0 on it, 1 past its end.
+    #[inline]
+    pub(crate) fn foot_side(&self, f: usize, c: Vec2) -> i32 {
+        if f == 0 {
+            return if c.x < self.pts[0].x { 0 } else { 1 };
+        }
+        if f == self.last() {
+            return if c.x > self.pts[f - 1].x { 0 } else { -1 };
+        }
+        let (p0, p1) = (self.pts[f - 1], self.pts[f]);
+        let d = p1 - p0;
+        let t = (c - p0).dot(d);
+        if t < 0.0 {
+            -1
+        } else if t > d.dot(d) {
+            1
+        } else {
+            0
+        }
+    }
+
+    /// Vertex `i` sits between features `i` and `i + 1`; it is a peak when
+    /// the ground turns clockwise there.
+    #[inline]
+    pub(crate) fn is_peak(&self, i: usize) -> bool {
+        cross(self.normal(i), self.normal(i + 1)) < -PEAK_SIN
     }
 }
 

@@ -7,7 +7,7 @@ use crate::physics::collide::{collide_ground, collide_shapes};
 use crate::physics::contact::Contact;
 use crate::physics::joint::{Joint, JointDef, JointId, JointMotor, MotorModel};
 use crate::physics::shape::{Aabb, Shape};
-use crate::physics::soft::Softness;
+use crate::physics::solver::{StepContext, WorldConfig};
 use crate::physics::terrain::Terrain;
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 
@@ -16,72 +16,6 @@ use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 /// once all are.
 const JOINT_POSITION_ITERATIONS: usize = 6;
 const JOINT_POSITION_TOLERANCE: f32 = 5e-5;
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WorldConfig {
-    pub gravity: Vec2,
-    /// The fixed step, seconds (the seed's 0.01 s).
-    pub dt: f32,
-    pub substeps: u32,
-    /// Box2D v3 defaults: contacts 30 Hz / ζ 10, joints twice the contact rate / ζ 2.
-    pub contact_hertz: f32,
-    pub contact_damping_ratio: f32,
-    pub joint_damping_ratio: f32,
-    /// Cap on the speed at which overlap is pushed out, m/s.
-    pub max_push_out_speed: f32,
-    /// Contacts are made this far ahead of touching (speculative margin), m.
-    pub contact_margin: f32,
-    /// Last-resort velocity clamps so nothing explodes (seed §10).
-    pub max_linear_speed: f32,
-    pub max_angular_speed: f32,
-    /// Per-body clamps on the force and torque accumulated for one step (seed §9).
-    pub max_force: f32,
-    pub max_torque: f32,
-}
-
-impl Default for WorldConfig {
-    fn default() -> WorldConfig {
-        WorldConfig {
-            gravity: Vec2::new(0.0, -9.81),
-            dt: 0.01,
-            substeps: 4,
-            contact_hertz: 60.0,
-            contact_damping_ratio: 10.0,
-            joint_damping_ratio: 2.0,
-            max_push_out_speed: 3.0,
-            contact_margin: 0.02,
-            max_linear_speed: 50.0,
-            max_angular_speed: 100.0,
-            max_force: 20_000.0,
-            max_torque: 2_000.0,
-        }
-    }
-}
-
-/// Everything a step derives from the config once (Box2D's `b2StepContext`).
-pub struct StepContext {
-    pub h: f32,
-    pub inv_h: f32,
-    pub contact_soft: Softness,
-    pub joint_soft: Softness,
-    pub max_push_out_speed: f32,
-}
-
-impl StepContext {
-    fn new(config: &WorldConfig) -> StepContext {
-        let substeps = config.substeps.max(1);
-        let h = config.dt / substeps as f32;
-        // Keep springs at or below a quarter of the substep rate.
-        let contact_hertz = config.contact_hertz.min(0.25 / h);
-        StepContext {
-            h,
-            inv_h: 1.0 / h,
-            contact_soft: Softness::new(contact_hertz, config.contact_damping_ratio, h),
-            joint_soft: Softness::new(2.0 * contact_hertz, config.joint_damping_ratio, h),
-            max_push_out_speed: config.max_push_out_speed,
-        }
-    }
-}
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct World {

@@ -116,8 +116,8 @@ mod tests {
     use crate::arena::Spawn;
     use crate::character::{link_index, Action, Proportions, LINK_COUNT};
     use crate::physics::collide::collide_shapes;
+    use crate::physics::TerrainKind;
     use crate::play::{action_for, ask, Mode, Play};
-    use crate::scenario::TerrainKind;
 
     /// Whether fighter `a` is striking and the striking limb (a forearm for
     /// punches, a shank or foot for kicks) touches any link of fighter `b`.
