@@ -26,7 +26,7 @@ pub struct Spawn {
 impl Spawn {
     /// A fighter with the defaults: stable PD servos, idle noise on.
     pub const fn new(x: f32, facing: f32) -> Spawn {
-        Spawn { x, facing, drive: Drive::Servos(MotorModel::Implicit), idle: true }
+        Spawn { x, facing, drive: Drive::Servos(MotorModel::StablePd), idle: true }
     }
 }
 

@@ -6,15 +6,13 @@
 //! wasm-bindgen surface.
 
 pub mod arena;
-pub mod bench;
 pub mod character;
-pub mod eval;
 pub mod math;
+pub mod measure;
 pub mod physics;
 pub mod play;
 pub mod render;
 pub mod rng;
-pub mod robustness;
 pub mod scenario;
 pub mod snapshot;
 pub mod tick;

@@ -116,11 +116,6 @@ impl Transform {
     pub fn apply(self, v: Vec2) -> Vec2 {
         self.p + self.q.rotate(v)
     }
-
-    #[inline]
-    pub fn inv_apply(self, v: Vec2) -> Vec2 {
-        self.q.inv_rotate(v - self.p)
-    }
 }
 
 #[cfg(test)]

@@ -361,30 +361,6 @@ mod tests {
     }
 
     #[test]
-    fn a_tapped_step_button_takes_one_whole_step() {
-        // Let go halfway through, the step is still finished, and only one.
-        for (key, lo, hi) in [(button::RIGHT, 0.1, 0.3), (button::LEFT, -0.3, -0.1)] {
-            for hold in [5, 30, 60] {
-                let (moved, _, still) = crate::robustness::press(key, 0, hold);
-                assert!((lo..=hi).contains(&moved), "held {hold} ticks: moved {moved} m");
-                assert!(still, "held {hold} ticks: fell or not still");
-            }
-        }
-    }
-
-    #[test]
-    fn a_walk_begun_at_the_spawn_stops_when_let_go() {
-        // Let go after 1.4-2.6 s, these walks used to go on 0.5-0.8 m: the
-        // guard's last correction lifted a foot bearing half the weight.
-        for (key, sign) in [(button::RIGHT, 1.0), (button::LEFT, -1.0)] {
-            for hold in (140..=260).step_by(20) {
-                let (_, after, still) = crate::robustness::press(key, 0, hold);
-                assert!(still && sign * after < 0.4, "held {hold} ticks: {after} m on after letting go, still {still}");
-            }
-        }
-    }
-
-    #[test]
     fn in_cpu_mode_player_2s_buttons_are_ignored() {
         let mut play = Play::new(Mode::Cpu);
         play.tick([0, button::JAB]);

@@ -23,9 +23,9 @@ pub const CONTROLLERS: &str = "stable_pd, explicit_pd, joint_spring, kinematic";
 /// A fighter's drive by its `controller` name (`CONTROLLERS`).
 pub fn controller(name: &str) -> Option<Drive> {
     match name {
-        "stable_pd" => Some(Drive::Servos(MotorModel::Implicit)),
-        "explicit_pd" => Some(Drive::Servos(MotorModel::Explicit)),
-        "joint_spring" => Some(Drive::Servos(MotorModel::Spring)),
+        "stable_pd" => Some(Drive::Servos(MotorModel::StablePd)),
+        "explicit_pd" => Some(Drive::Servos(MotorModel::ExplicitPd)),
+        "joint_spring" => Some(Drive::Servos(MotorModel::JointSpring)),
         "kinematic" => Some(Drive::Kinematic),
         _ => None,
     }
@@ -190,7 +190,7 @@ impl Scenario {
                 return err(format!("fighters[{i}].facing"), format!("must be 1 or -1, got {}", f.facing));
             }
             let drive = match f.controller.as_deref() {
-                None => Drive::Servos(MotorModel::Implicit),
+                None => Drive::Servos(MotorModel::StablePd),
                 Some(name) => match controller(name) {
                     Some(drive) => drive,
                     None => {

@@ -142,15 +142,6 @@ impl<'a> Reader<'a> {
         self.take(n)
     }
 
-    pub fn expect_tag(&mut self, tag: &[u8; 4]) -> Result<(), SnapshotError> {
-        let got = self.take(4)?;
-        if got == tag {
-            Ok(())
-        } else {
-            Err(SnapshotError(format!("expected section {:?}", String::from_utf8_lossy(tag))))
-        }
-    }
-
     pub fn finish(self) -> Result<(), SnapshotError> {
         if self.pos == self.buf.len() {
             Ok(())

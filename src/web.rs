@@ -30,7 +30,7 @@ pub fn run_scenario(json: &str) -> Result<String, JsError> {
 /// The crowd benchmark, timed with `performance.now()`.
 #[wasm_bindgen]
 pub fn bench(fighters: usize, seconds: f64) -> String {
-    let report = crate::bench::run(fighters, seconds, &mut performance_now);
+    let report = crate::measure::bench::run(fighters, seconds, &mut performance_now);
     serde_json::to_string(&report).expect("a report always serialises")
 }
 

@@ -2,12 +2,16 @@
 //! prints), each with a margin a broken controller would miss.
 
 use knockabout::character::{link, Action, Lying};
-use knockabout::eval;
+use knockabout::measure::eval::{self, Lab};
+use knockabout::Spawn;
+
+/// The default fighter, as `knockabout eval` measures it.
+const LAB: Lab = Lab { drive: Spawn::new(0.0, 1.0).drive };
 use knockabout::physics::TerrainKind;
 
 #[test]
 fn stands_a_minute_without_the_feet_sliding() {
-    let s = eval::stand(TerrainKind::Flat, 60.0, &[]);
+    let s = LAB.stand(TerrainKind::Flat, 60.0, &[]);
     assert!(!s.fell, "fell while standing");
     assert!(s.max_foot_slip < 0.01, "a stance foot slid {} m", s.max_foot_slip);
     assert_eq!(s.steps_taken, 0, "stepped while standing still");
@@ -16,7 +20,7 @@ fn stands_a_minute_without_the_feet_sliding() {
 #[test]
 fn a_300_newton_shove_either_way_is_survived_and_the_guard_restored() {
     for newtons in [300.0, -300.0] {
-        let p = eval::push(newtons, TerrainKind::Flat);
+        let p = LAB.push(newtons, TerrainKind::Flat);
         assert!(!p.fell, "{newtons} N: fell");
         let t = p.recovered_after.expect("never back in guard");
         assert!(t <= 3.0, "{newtons} N: back in guard only after {t} s");
@@ -25,7 +29,7 @@ fn a_300_newton_shove_either_way_is_survived_and_the_guard_restored() {
 
 #[test]
 fn a_200_newton_shove_forwards_is_survived_and_the_guard_restored() {
-    let p = eval::push(200.0, TerrainKind::Flat);
+    let p = LAB.push(200.0, TerrainKind::Flat);
     assert!(p.survived(), "{p:?}");
 }
 
@@ -35,7 +39,7 @@ fn a_shove_the_ankles_can_take_is_ridden_out_without_a_step() {
     // is absorbed on the spot (with the stable PD's weak ankles, 220 N
     // forward took two steps).
     for newtons in [220.0, -250.0] {
-        let p = eval::push(newtons, TerrainKind::Flat);
+        let p = LAB.push(newtons, TerrainKind::Flat);
         assert!(p.survived() && p.steps_taken == 0, "{newtons} N: {p:?}");
         assert!(p.recovered_after.is_some_and(|t| t < 1.0), "{newtons} N: {p:?}");
     }
@@ -44,7 +48,7 @@ fn a_shove_the_ankles_can_take_is_ridden_out_without_a_step() {
 #[test]
 fn a_shove_too_hard_to_absorb_is_met_with_steps() {
     // 260 N forward is more than the ankles can hold: it steps, and stays up.
-    let p = eval::push(260.0, TerrainKind::Flat);
+    let p = LAB.push(260.0, TerrainKind::Flat);
     assert!(!p.fell, "fell");
     assert!(p.steps_taken >= 1, "took no step");
 }
@@ -55,7 +59,7 @@ fn a_stumble_comes_to_rest_before_the_feet_are_tidied_against_it() {
     // step lands. Stepping a foot back to the guard then left it over one
     // foot and it ran on into more steps: 24 of these 36 were back in guard
     // within 3 s; waiting until it slows (`STILL_ENOUGH`), 27.
-    let good = (250..=320).step_by(2).filter(|&n| eval::push(n as f32, TerrainKind::Flat).survived()).count();
+    let good = (250..=320).step_by(2).filter(|&n| LAB.push(n as f32, TerrainKind::Flat).survived()).count();
     assert!(good >= 26, "only {good} of 36 forward shoves of 250-320 N back in guard within 3 s");
 }
 
@@ -69,7 +73,7 @@ fn knocked_back_hard_it_leans_into_its_steps_and_stays_up() {
     let fell: Vec<_> = blows
         .iter()
         .flat_map(|&(l, n)| (0..6).map(move |k| (l, n, k)))
-        .filter(|&(l, n, k)| eval::blow(l, n, 100 + 7 * k).0)
+        .filter(|&(l, n, k)| LAB.blow(l, n, 100 + 7 * k).0)
         .collect();
     assert!(fell.len() <= 2, "{} of 18 fell: {fell:?}", fell.len());
 }
@@ -82,7 +86,7 @@ fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
     // (`RECOVERY_BACK_LIFT`). Now they stop within 0.75 m and it is over 500 N.
     for n in (46..=52).step_by(2) {
         for k in 0..6 {
-            let (fell, furthest) = eval::blow(link::HEAD, -n as f32, 100 + 7 * k);
+            let (fell, furthest) = LAB.blow(link::HEAD, -n as f32, 100 + 7 * k);
             assert!(
                 !fell && furthest < 0.9,
                 "a {n} N s blow at step {}: fell {fell}, ran {furthest:.2} m",
@@ -90,7 +94,7 @@ fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
             );
         }
     }
-    let back = eval::largest_push(-1.0, 2000.0);
+    let back = LAB.largest_push(-1.0, 2000.0);
     assert!(back >= 450.0, "survives backward pushes only up to {back} N");
 }
 
@@ -99,9 +103,9 @@ fn a_blow_in_mid_step_is_caught_by_the_swinging_foot() {
     // Blows of 30-60 N·s backward into a step forward and forward into a
     // step back, while a foot swings. Held to its target, the swinging foot
     // let the body fall off the other one: 12 and 16 of these 32 fell.
-    let back = eval::blows_in_step(Action::StepForward, -1.0);
+    let back = LAB.blows_in_step(Action::StepForward, -1.0);
     assert!(back <= 4, "{back} of 32 blows back in a step forward floored the fighter");
-    let forward = eval::blows_in_step(Action::StepBack, 1.0);
+    let forward = LAB.blows_in_step(Action::StepBack, 1.0);
     assert!(forward <= 12, "{forward} of 32 blows forward in a step back floored the fighter");
 }
 
@@ -114,7 +118,7 @@ fn a_stumble_back_that_crosses_the_feet_is_tidied_in_short_steps() {
     let fell: Vec<_> = (38..=66)
         .step_by(2)
         .flat_map(|n| (0..6).map(move |k| (n, k)))
-        .filter(|&(n, k)| eval::blow(link::HEAD, -n as f32, 100 + 7 * k).0)
+        .filter(|&(n, k)| LAB.blow(link::HEAD, -n as f32, 100 + 7 * k).0)
         .collect();
     assert!(fell.len() <= 3, "{} of 90 fell: {fell:?}", fell.len());
 }
@@ -122,7 +126,7 @@ fn a_stumble_back_that_crosses_the_feet_is_tidied_in_short_steps() {
 #[test]
 fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
     for action in [Action::Jab, Action::Upper, Action::Kick] {
-        let p = eval::perform(action);
+        let p = LAB.perform(action);
         assert!(p.best_error_deg < 5.0, "{}: {:.1}° off the key pose", action.name(), p.best_error_deg);
         assert!(p.standing_after, "{}: fell afterwards", action.name());
     }
@@ -130,7 +134,7 @@ fn strikes_reach_their_key_pose_and_the_fighter_stays_up() {
 
 #[test]
 fn a_kick_raises_the_lead_foot_to_hip_height_on_one_leg_and_stays_up() {
-    let (height, standing) = eval::kick_height();
+    let (height, standing) = LAB.kick_height();
     assert!(height >= 0.6, "the lead foot rose only {height:.2} m");
     assert!(standing, "fell after the kick");
 }
@@ -147,7 +151,7 @@ fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
     let outcomes = |then| -> Vec<eval::AskedDuring> {
         [Action::StepForward, Action::StepBack]
             .into_iter()
-            .flat_map(|step| (0..41).map(move |k| eval::asked_during(step, then, 5 + 2 * k)))
+            .flat_map(|step| (0..41).map(move |k| LAB.asked_during(step, then, 5 + 2 * k)))
             .collect()
     };
     let kicks = outcomes(Action::Kick);
@@ -169,7 +173,7 @@ fn a_step_asked_for_in_mid_kick_waits_for_the_landing_and_stays_up() {
     // foot moved before the landing's follow-up: 12 of these 32 fell.
     let falls = [Action::StepForward, Action::StepBack]
         .into_iter()
-        .flat_map(|step| (1..=16).map(move |k| eval::asked_during(Action::Kick, step, 5 * k)))
+        .flat_map(|step| (1..=16).map(move |k| LAB.asked_during(Action::Kick, step, 5 * k)))
         .filter(|o| o.fell)
         .count();
     assert!(falls <= 3, "{falls} of 32 steps in mid-kick fell");
@@ -184,7 +188,7 @@ fn a_kick_into_a_standing_opponent_does_not_floor_the_kicker() {
     // the opponent, which falls 3.4 s after the kick, and falls across it
     // half a second later (the robustness report's 4 s count shows that).
     let floored: Vec<f32> =
-        (0..13).map(|k| 0.9 + 0.06 * k as f32).filter(|&gap| eval::kick_floors_kicker(gap, 3.0)).collect();
+        (0..13).map(|k| 0.9 + 0.06 * k as f32).filter(|&gap| LAB.kick_floors_kicker(gap, 3.0)).collect();
     assert!(floored.is_empty(), "the kicker fell at gaps {floored:?} m");
 }
 
@@ -193,7 +197,7 @@ fn a_kick_facing_up_a_slope_rises_as_on_flat_ground() {
     // Lifted at once, before the weight was over the rear foot, the lead
     // foot rose 0.34 m on +5° and 0.20 on +10° (1.01 on flat ground).
     for (degrees, least) in [(5.0, 0.8), (10.0, 0.5)] {
-        let (height, standing) = eval::kick_height_on(TerrainKind::Slope { degrees });
+        let (height, standing) = LAB.kick_height_on(TerrainKind::Slope { degrees });
         assert!(height >= least, "{degrees}°: the lead foot rose only {height:.2} m");
         assert!(standing, "{degrees}°: fell after the kick");
     }
@@ -202,7 +206,7 @@ fn a_kick_facing_up_a_slope_rises_as_on_flat_ground() {
 /// Kicks from ten start times (the idle noise differs) on a slope: how
 /// many end in a fall. A first fast kick fell after every one of them.
 fn kick_falls_on(degrees: f32) -> usize {
-    (0..10).filter(|k| eval::kick_outcome(TerrainKind::Slope { degrees }, 100 + 7 * k).0).count()
+    (0..10).filter(|k| LAB.kick_outcome(TerrainKind::Slope { degrees }, 100 + 7 * k).0).count()
 }
 
 #[test]
@@ -237,7 +241,7 @@ fn a_kick_ends_standing_still_on_flat_ground_and_mostly_down_5_degrees() {
     // it; standing tall and still 6 s after rules that out. (Down 5°, all
     // 10 end standing still, as do the robustness report's 30.)
     let standing = |terrain: TerrainKind| {
-        (0..10).filter(|k| matches!(eval::kick_outcome(terrain, 100 + 7 * k), (false, true))).count()
+        (0..10).filter(|k| matches!(LAB.kick_outcome(terrain, 100 + 7 * k), (false, true))).count()
     };
     assert_eq!(standing(TerrainKind::Flat), 10, "flat: not every kick ends standing still");
     let down = standing(TerrainKind::Slope { degrees: -5.0 });
@@ -246,13 +250,13 @@ fn a_kick_ends_standing_still_on_flat_ground_and_mostly_down_5_degrees() {
 
 #[test]
 fn a_jab_reaches_a_point_80_cm_ahead_at_shoulder_height() {
-    let miss = eval::jab_miss();
+    let miss = LAB.jab_miss();
     assert!(miss <= 0.05, "the fist passed {miss} m from the point");
 }
 
 #[test]
 fn a_jump_leaves_the_ground_and_lands_standing() {
-    let (airborne, landed) = eval::jump();
+    let (airborne, landed) = LAB.jump();
     assert!(airborne, "never left the ground");
     assert!(landed, "fell on landing");
 }
@@ -261,8 +265,8 @@ fn a_jump_leaves_the_ground_and_lands_standing() {
 fn stands_and_steps_on_15_degree_slopes_up_and_down() {
     for degrees in [15.0, -15.0] {
         let slope = TerrainKind::Slope { degrees };
-        assert!(!eval::stand(slope, 30.0, &[]).fell, "{degrees}°: fell standing");
-        let s = eval::stand(slope, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
+        assert!(!LAB.stand(slope, 30.0, &[]).fell, "{degrees}°: fell standing");
+        let s = LAB.stand(slope, 8.0, &[(2.0, Action::StepForward), (5.0, Action::StepBack)]);
         assert!(!s.fell, "{degrees}°: fell stepping");
         assert!(s.steps_taken >= 4, "{degrees}°: took {} steps", s.steps_taken);
     }
@@ -275,7 +279,7 @@ fn facing_down_13_to_15_degrees_it_stands_still() {
     // then slid its foot down the slope and it was stepped back, over and
     // over: 11-19 steps in 30 s, now none (`SLOPE_LEAN_RATE`).
     for degrees in [-13.0, -14.0, -15.0] {
-        let s = eval::stand(TerrainKind::Slope { degrees }, 30.0, &[]);
+        let s = LAB.stand(TerrainKind::Slope { degrees }, 30.0, &[]);
         assert!(!s.fell, "{degrees}°: fell standing");
         assert!(s.steps_taken <= eval::SLOPE_STAND_STEPS, "{degrees}°: took {} steps standing 30 s", s.steps_taken);
     }
@@ -291,7 +295,7 @@ fn steps_down_and_up_15_degrees_do_not_fall_whenever_they_begin() {
     for k in 0..9 {
         let at = 1.0 + 0.25 * k as f32;
         for action in [Action::StepForward, Action::StepBack] {
-            let (_, _, fell) = eval::step_travel_on(slope, at, action);
+            let (_, _, fell) = LAB.step_travel_on(slope, at, action);
             assert!(!fell, "{} at {at} s down 15° fell", action.name());
         }
     }
@@ -301,7 +305,7 @@ fn steps_down_and_up_15_degrees_do_not_fall_whenever_they_begin() {
 fn a_step_action_moves_about_one_foot_length_and_stops() {
     // A foot is 0.175 m long; walking on covers metres in the 4 s watched.
     for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {
-        let (travel, still, fell) = eval::step_travel(action);
+        let (travel, still, fell) = LAB.step_travel(action);
         assert!(!fell && still, "{}: fell {fell}, still {still}", action.name());
         assert!((lo..=hi).contains(&travel), "{}: moved {travel} m", action.name());
     }
@@ -314,7 +318,7 @@ fn a_stand_during_a_step_lets_it_finish_one_foot_length() {
     for (action, lo, hi) in [(Action::StepForward, 0.1, 0.3), (Action::StepBack, -0.3, -0.1)] {
         for k in 1..=16 {
             let after = 0.05 * k as f32;
-            let (travel, still, fell) = eval::interrupted_step_travel(action, after);
+            let (travel, still, fell) = LAB.interrupted_step_travel(action, after);
             assert!(!fell && still, "{} stood at {after} s: fell {fell}, still {still}", action.name());
             assert!((lo..=hi).contains(&travel), "{} stood at {after} s: moved {travel} m", action.name());
         }
@@ -332,7 +336,7 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
     for at in [1.0, 1.3, 1.6, 1.9, 2.2] {
         for degrees in [8.0, -8.0] {
             let slope = TerrainKind::Slope { degrees };
-            let (travel, still, fell) = eval::step_travel_on(slope, at, Action::StepBack);
+            let (travel, still, fell) = LAB.step_travel_on(slope, at, Action::StepBack);
             assert!(!fell && still, "{degrees}° at {at} s: fell {fell}, still {still}");
             assert!((-0.3..=-0.1).contains(&travel), "{degrees}° at {at} s: moved {travel} m");
         }
@@ -340,7 +344,7 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
         // the step came to nothing; now it goes 0.06-0.10 m, just short of
         // a foot length (0.12 m with the torso leant back).
         let slope = TerrainKind::Slope { degrees: 15.0 };
-        let (travel, still, fell) = eval::step_travel_on(slope, at, Action::StepBack);
+        let (travel, still, fell) = LAB.step_travel_on(slope, at, Action::StepBack);
         assert!(!fell && still, "+15° at {at} s: fell {fell}, still {still}");
         assert!((-0.3..=-0.05).contains(&travel), "+15° at {at} s: moved {travel} m");
     }
@@ -354,16 +358,16 @@ fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthe
     // Every fifth of them:
     for k in (0..41).step_by(5) {
         let at = 1.0 + 0.05 * k as f32;
-        let (travel, still, fell) = eval::step_travel_on(TerrainKind::Slope { degrees: -4.0 }, at, Action::StepBack);
+        let (travel, still, fell) = LAB.step_travel_on(TerrainKind::Slope { degrees: -4.0 }, at, Action::StepBack);
         assert!(
             !fell && still && (-0.3..=-0.1).contains(&travel),
             "at {at} s: moved {travel} m, still {still}, fell {fell}"
         );
     }
     // Held 4 s from 20 start times, back walks went a median 0.27 m, now 0.35.
-    use knockabout::{play::button, robustness::press};
+    use knockabout::{measure::robustness::press, play::button};
     let mut walked: Vec<f32> =
-        (0..20).map(|k| press(button::LEFT, 60 + 7 * k, 400)).map(|(all, after, _)| after - all).collect();
+        (0..20).map(|k| press(&LAB, button::LEFT, 60 + 7 * k, 400)).map(|(all, after, _)| after - all).collect();
     walked.sort_by(f32::total_cmp);
     assert!(walked[10] >= 0.31, "a median back walk of {:.2} m in 4 s: {walked:.2?}", walked[10]);
 }
@@ -379,7 +383,7 @@ fn steps_forward_down_4_and_8_degrees_move_one_foot_length() {
         let slope = TerrainKind::Slope { degrees };
         let right = (0..10)
             .filter(|k| {
-                let (travel, still, fell) = eval::step_travel_on(slope, 1.0 + 0.2 * *k as f32, Action::StepForward);
+                let (travel, still, fell) = LAB.step_travel_on(slope, 1.0 + 0.2 * *k as f32, Action::StepForward);
                 !fell && still && (0.1..=0.3).contains(&travel)
             })
             .count();
@@ -398,7 +402,7 @@ fn held_poses_are_reached_within_a_third_of_a_second() {
         Action::StepForward,
         Action::StepBack,
     ] {
-        let p = eval::perform(action);
+        let p = LAB.perform(action);
         assert!(p.best_error_deg < 5.0, "{}: {:.1}° off the key pose", action.name(), p.best_error_deg);
         assert!(p.standing_after, "{}: fell afterwards", action.name());
     }
@@ -413,7 +417,7 @@ fn a_stand_is_not_the_guard_until_its_pose_has_eased_in() {
     let act = |t: f32, action| Event { step: (t * 100.0) as u64, fighter: 0, link: 0, kind: EventKind::Action(action) };
     let events = vec![act(0.5, Action::Crouch), act(2.0, Action::Stand)];
     let (mut easing, mut held) = (0, 0);
-    eval::play(eval::solo(TerrainKind::Flat, 3.0, events), |_, f, t| {
+    eval::play(LAB.solo(TerrainKind::Flat, 3.0, events), |_, f, t| {
         let guard = f.controller().guard_held();
         if (0.6..2.0).contains(&t) || (2.0..2.14).contains(&t) {
             easing += guard as u32;
@@ -428,7 +432,8 @@ fn a_stand_is_not_the_guard_until_its_pose_has_eased_in() {
 /// The knockdowns of seeds 1 to 100 that leave the fighter lying this way
 /// and the right way up; at least `at_least` of them.
 fn knockdowns_lying(lying: Lying, at_least: usize) -> Vec<eval::GetUpOutcome> {
-    let them: Vec<_> = (1..=100).map(eval::knockdown).filter(|k| k.lying == Some(lying) && !k.upside_down).collect();
+    let them: Vec<_> =
+        (1..=100).map(|seed| LAB.knockdown(seed)).filter(|k| k.lying == Some(lying) && !k.upside_down).collect();
     assert!(them.len() >= at_least, "too few of the seeded pushes leave it {lying:?}: {}", them.len());
     them
 }
@@ -459,22 +464,19 @@ fn knocked_down_face_up_it_rolls_over_and_gets_up_into_guard() {
 fn the_evals_twenty_knockdowns_are_up_in_guard_within_4_s() {
     // The eval's own row, upside-down rests included (none of these twenty
     // rests so; they take 5.1-5.2 s, README).
-    let up = (1..=eval::KNOCKDOWNS).map(eval::knockdown).filter(|k| k.got_up()).count() as u64;
+    let up = (1..=eval::KNOCKDOWNS).map(|seed| LAB.knockdown(seed)).filter(|k| k.got_up()).count() as u64;
     assert!(up * 20 >= eval::KNOCKDOWNS * 19, "only {up} of {} up within 4 s", eval::KNOCKDOWNS);
 }
 
 #[test]
 fn on_the_joint_spring_too_the_evals_knockdowns_are_up_within_4_s() {
     // Risen on the spring itself, none of these was up within 4 s; on the
-    // one-joint law but with the lunge not waiting for its front foot, 16.
+    // stable PD but with the lunge not waiting for its front foot, 16.
     use knockabout::character::Drive;
     use knockabout::physics::MotorModel;
-    let drive = || eval::solo(TerrainKind::Flat, 1.0, vec![]).spawns[0].drive;
-    let up = eval::with_servos(MotorModel::Spring, || {
-        assert_eq!(drive(), Drive::Servos(MotorModel::Spring));
-        (1..=eval::KNOCKDOWNS).map(eval::knockdown).filter(|k| k.got_up()).count() as u64
-    });
-    assert_eq!(drive(), Drive::Servos(MotorModel::Implicit), "with_servos must restore the default");
+    let lab = Lab::on(MotorModel::JointSpring);
+    assert_eq!(lab.solo(TerrainKind::Flat, 1.0, vec![]).spawns[0].drive, Drive::Servos(MotorModel::JointSpring));
+    let up = (1..=eval::KNOCKDOWNS).map(|seed| lab.knockdown(seed)).filter(|k| k.got_up()).count() as u64;
     assert!(up * 20 >= eval::KNOCKDOWNS * 19, "only {up} of {} up within 4 s", eval::KNOCKDOWNS);
 }
 
@@ -486,7 +488,7 @@ fn knocked_down_on_a_5_degree_slope_it_gets_back_on_its_feet() {
     // slope, the backward roll goes uphill and sticks: not asserted.)
     let rest = |degrees: f32| {
         (1..=20)
-            .map(move |s| eval::knockdown_on(TerrainKind::Slope { degrees }, s))
+            .map(move |s| LAB.knockdown_on(TerrainKind::Slope { degrees }, s))
             .filter(|k| k.rested_after.is_some() && !k.upside_down)
     };
     let up_slope: Vec<_> = rest(5.0).collect();
@@ -506,7 +508,7 @@ fn knocked_down_on_a_5_degree_slope_it_gets_back_on_its_feet() {
 fn come_to_rest_upside_down_it_topples_over_and_gets_up() {
     // On its head and shoulders, hips up: 15 of 160 seeded knockdowns came
     // to rest so, and not one got up until it stretched out to topple over.
-    let upside_down: Vec<_> = (21..=100).map(eval::knockdown).filter(|k| k.upside_down).collect();
+    let upside_down: Vec<_> = (21..=100).map(|seed| LAB.knockdown(seed)).filter(|k| k.upside_down).collect();
     assert!(upside_down.len() >= 5, "too few knockdowns rest upside down: {}", upside_down.len());
     let up = upside_down.iter().filter(|k| k.up_after.is_some()).count();
     assert!(up * 10 >= upside_down.len() * 8, "only {up} of {} got up at all: {upside_down:?}", upside_down.len());
@@ -573,7 +575,7 @@ fn a_fall_that_ends_on_the_feet_hands_over_to_the_balance_at_once() {
     use knockabout::play::{Cpu, Mode, Play};
     let mut longest = (0, 0);
     for seed in 0..10 {
-        let mut play = Play::driven(Mode::Cpu, eval::drive());
+        let mut play = Play::driven(Mode::Cpu, LAB.drive);
         play.set_cpu_seed(seed);
         let mut cpu = Cpu::new(seed + 1000);
         let mut spell = [0; 2];

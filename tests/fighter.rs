@@ -94,7 +94,7 @@ fn a_kinematic_fighter_follows_its_key_poses_and_ignores_shoves() {
 
 #[test]
 fn on_the_joint_spring_the_guard_stands_still_on_a_steep_slope() {
-    // Facing down −15° for 30 s. Under the one-joint stable PD (the
+    // Facing down −15° for 30 s. Under the stable PD (the
     // default) the uphill knee, loaded, keeps a ninth of its stiffness: it
     // sags 20–25° past its target and the torso leans 16–20° back (9°
     // with the slope lean, which also stopped it shuffling: 19 steps, now

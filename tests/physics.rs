@@ -136,7 +136,7 @@ fn undriven_pendulum_chain_does_not_gain_energy_in_a_minute() {
 
 #[test]
 fn joints_hold_together_under_violent_motion() {
-    for model in [MotorModel::Implicit, MotorModel::Spring] {
+    for model in [MotorModel::StablePd, MotorModel::JointSpring] {
         thrown_about(model);
     }
 }
@@ -220,9 +220,9 @@ fn implicit_servos_are_stable_where_explicit_explodes() {
         }
         (fastest, world.joint(joint).angle(world.bodies()))
     };
-    let (explicit_speed, _) = run(MotorModel::Explicit);
+    let (explicit_speed, _) = run(MotorModel::ExplicitPd);
     assert!(explicit_speed > 50.0, "explicit PD should blow up here ({explicit_speed} rad/s)");
-    for model in [MotorModel::Implicit, MotorModel::Spring] {
+    for model in [MotorModel::StablePd, MotorModel::JointSpring] {
         let (speed, angle) = run(model);
         assert!(speed < 20.0, "{model:?} spun at {speed} rad/s");
         assert!((angle - 1.0).abs() < 0.02, "{model:?} settled at {angle}");
@@ -232,7 +232,7 @@ fn implicit_servos_are_stable_where_explicit_explodes() {
 #[test]
 fn the_joint_spring_holds_a_load_with_its_full_stiffness() {
     // A link held level by its end against gravity: the load, m·g·r =
-    // 1.47 N·m, should sag the servo by load / kp. The one-joint stable
+    // 1.47 N·m, should sag the servo by load / kp. The stable
     // PD divides its torque by 1 + h·k·(kd + h·kp) (about 4 here): it
     // sags 3.5 times as far. The spring, solved with gravity acting, meets
     // the load with the full kp.
@@ -245,13 +245,13 @@ fn the_joint_spring_holds_a_load_with_its_full_stiffness() {
         -world.joint(joint).angle(world.bodies())
     };
     let expected = 9.81 * 0.15 / 100.0;
-    let spring = sag(MotorModel::Spring);
+    let spring = sag(MotorModel::JointSpring);
     assert!(
         (spring - expected).abs() < 0.1 * expected,
         "the spring sagged {spring} rad, the load calls for {expected}"
     );
-    let one_joint = sag(MotorModel::Implicit);
-    assert!(one_joint > 3.0 * expected, "the one-joint stable PD sagged only {one_joint} rad");
+    let one_joint = sag(MotorModel::StablePd);
+    assert!(one_joint > 3.0 * expected, "the stable PD sagged only {one_joint} rad");
 }
 
 #[test]

@@ -10,6 +10,8 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use knockabout::character::Drive;
+use knockabout::measure::eval::Lab;
+use knockabout::measure::robustness;
 use knockabout::render::{contact_sheet, rasterize, Scene};
 use knockabout::scenario::{Run, Scenario};
 use tiny_skia::Pixmap;
@@ -32,8 +34,8 @@ fn main() -> ExitCode {
         Some("run") => run(&args[1..]),
         Some("render") => render(&args[1..]),
         Some("bench") => bench(&args[1..]),
-        Some("eval") => measure(&args[1..], knockabout::eval::report),
-        Some("robustness") => measure(&args[1..], knockabout::robustness::report),
+        Some("eval") => measure(&args[1..], Lab::report),
+        Some("robustness") => measure(&args[1..], robustness::report),
         Some("matches") => matches(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
@@ -51,11 +53,11 @@ fn main() -> ExitCode {
 
 /// `eval` and `robustness`: the default fighter, or with
 /// `--controller NAME` one on that servo law.
-fn measure(args: &[String], report: fn() -> String) -> Result<String, String> {
+fn measure(args: &[String], report: fn(&Lab) -> String) -> Result<String, String> {
     let out = match args {
-        [] => report(),
+        [] => report(&Lab::default()),
         [flag, name] if flag == "--controller" => match knockabout::scenario::controller(name) {
-            Some(Drive::Servos(model)) => knockabout::eval::with_servos(model, report),
+            Some(Drive::Servos(model)) => report(&Lab::on(model)),
             _ => {
                 return Err(format!(
                     "--controller: {name:?} is not a servo law; they are stable_pd, explicit_pd, joint_spring"
@@ -80,7 +82,7 @@ fn matches(args: &[String]) -> Result<String, String> {
             _ => return Err(USAGE.to_string()),
         }
     }
-    Ok(knockabout::robustness::matches(from..from + seeds).trim_end().to_string())
+    Ok(robustness::matches(&Lab::default(), from..from + seeds).trim_end().to_string())
 }
 
 fn read_input(path: &str) -> Result<String, String> {
@@ -174,6 +176,6 @@ fn bench(args: &[String]) -> Result<String, String> {
         }
     }
     let start = Instant::now();
-    let report = knockabout::bench::run(fighters, seconds, &mut || start.elapsed().as_secs_f64() * 1000.0);
+    let report = knockabout::measure::bench::run(fighters, seconds, &mut || start.elapsed().as_secs_f64() * 1000.0);
     Ok(serde_json::to_string(&report).expect("a report always serialises"))
 }

@@ -10,7 +10,8 @@ use crate::character::idle::IdleNoise;
 use crate::character::ik::{swing_path, two_bone};
 use crate::character::pose::Pose;
 use crate::character::poses;
-use crate::character::skeleton::link;
+use crate::character::senses::{Ground, Senses, FRONT, REAR};
+use crate::character::skeleton::{joint, link};
 use crate::math::{Vec2, PI};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::tick::DT;
@@ -128,23 +129,6 @@ const KICK_SLOPE_LEAN: f32 = 0.5;
 /// A deliberate step moves the fighter about one foot length.
 const STEP_LENGTH: f32 = 0.175;
 
-/// What the controller reads from the world each tick (facing frame).
-#[derive(Clone, Copy, Debug)]
-pub struct Senses {
-    pub hip: Vec2,
-    pub ankles: [Vec2; 2],
-    pub torso_angle: f32,
-    pub com: Vec2,
-    pub com_velocity: Vec2,
-    /// Is each foot on the ground?
-    pub grounded: [bool; 2],
-    /// Is the fighter down (`Fighter::fallen`)?
-    pub down: bool,
-}
-
-/// Ground height and slope angle (facing frame) under a facing-frame x.
-pub type Ground<'a> = &'a dyn Fn(f32) -> (f32, f32);
-
 /// Body measurements the controller needs, from the body plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Geometry {
@@ -165,7 +149,7 @@ impl Geometry {
     }
 
     pub fn of(p: &crate::character::Proportions, plan: &crate::character::BodyPlan) -> Geometry {
-        let guard = Pose::stand().with_flat_feet(plan, 0.0);
+        let guard = poses::guard().with_flat_feet(plan, 0.0);
         let frames = crate::character::forward_kinematics(plan, &guard, Vec2::ZERO);
         let ankle = |foot: usize| frames[foot].apply(plan.links[foot].joint_anchor);
         let mass = plan.total_mass();
@@ -232,9 +216,6 @@ pub struct Controller {
     /// The lean learnt standing on a slope (m, facing-wise; `SLOPE_LEAN_RATE`).
     slope_lean: f32,
 }
-
-pub const FRONT: usize = 0;
-pub const REAR: usize = 1;
 
 impl Controller {
     pub fn new(ankles: [Vec2; 2], idle: Option<IdleNoise>) -> Controller {
@@ -431,7 +412,7 @@ impl Controller {
         let hip = self.hip_target(s, ground, geo, &pose, now) + Vec2::new(self.slope_lean, 0.0);
         let mut support = [false; 2];
         for leg in [FRONT, REAR] {
-            let (hip_j, knee_j, ankle_j) = if leg == FRONT { (5, 6, 7) } else { (8, 9, 10) };
+            let [hip_j, knee_j, ankle_j] = joint::LEGS[leg];
             let ankle = match self.legs[leg] {
                 // Where it was put down, on the ground: an unloaded foot is held
                 // there rather than left to float.
@@ -649,7 +630,7 @@ fn unhurried_swing(leg: Leg) -> bool {
 /// 1–60 back on their feet within 12 s: 0, with it 60), and facing down it
 /// forwards (1, 18).
 fn level_knees(mut pose: Pose, s: &Senses, ground: Ground) -> Pose {
-    for (leg, knee) in [(FRONT, 6), (REAR, 9)] {
+    for (leg, knee) in [(FRONT, joint::KNEE_L), (REAR, joint::KNEE_R)] {
         pose.joints[knee] += ground(s.ankles[leg].x).1;
     }
     pose
@@ -702,7 +683,7 @@ pub fn pose_hip_height(pose: &Pose, geo: &Geometry) -> f32 {
 
 /// One leg's vertical extent, hip to ankle, in a pose.
 fn pose_leg_height(pose: &Pose, geo: &Geometry, leg: usize) -> f32 {
-    let (hip, knee) = if leg == FRONT { (5, 6) } else { (8, 9) };
+    let [hip, knee, _] = joint::LEGS[leg];
     let thigh = 0.5 * PI + pose.root - PI + pose.joints[hip];
     let shank = thigh + pose.joints[knee];
     -(geo.thigh * crate::math::sin(thigh) + geo.shank * crate::math::sin(shank))

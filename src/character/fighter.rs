@@ -2,9 +2,11 @@
 //! the target pose, and what it knows about itself (centre of mass, fallen).
 
 use crate::character::action::Action;
-use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry, Senses};
+use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry};
 use crate::character::idle::IdleNoise;
 use crate::character::pose::{facing_to_world, forward_kinematics, Pose};
+use crate::character::poses;
+use crate::character::senses::Senses;
 use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World};
@@ -40,6 +42,15 @@ fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &
     frames
 }
 
+/// The ground as the controller reads it (`Ground`): height and slope angle
+/// under a facing-frame x, for a fighter facing `facing` from `origin`.
+fn facing_ground(terrain: &Terrain, facing: f32, origin: f32) -> impl Fn(f32) -> (f32, f32) + '_ {
+    move |fx| {
+        let wx = origin + facing * fx;
+        (terrain.height_at(wx), facing * terrain.angle_at(wx))
+    }
+}
+
 /// Each foot's share of the weight `weight` (N), from where the centre of
 /// mass lies between the ankles, times the lever `toe` (m): the most
 /// torque its ankle can apply before the sole tips.
@@ -64,7 +75,7 @@ const SWING_ANKLE_SCALE: f32 = 0.2;
 /// toe: the foot's share of the weight times the toe's length
 /// (`ankle_caps`); a fixed cap tipped the lighter foot, which then stepped.
 const BALANCING_ANKLE: JointMotor =
-    JointMotor { target_angle: 0.0, kp: 150.0, kd: 7.5, max_torque: 0.0, model: MotorModel::Explicit };
+    JointMotor { target_angle: 0.0, kp: 150.0, kd: 7.5, max_torque: 0.0, model: MotorModel::ExplicitPd };
 
 /// How a fighter's body is moved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -111,20 +122,23 @@ impl Fighter {
         let facing = if facing < 0.0 { -1.0 } else { 1.0 };
         // The guard, with both feet put flat on the ground under them by IK
         // (on a slope or bumps they stand at different heights).
-        let terrain = world.terrain();
-        let ground = |fx: f32| (terrain.height_at(x + facing * fx), facing * terrain.angle_at(x + facing * fx));
-        let mut pose = Pose::stand();
-        let flat = forward_kinematics(&plan, &pose.with_flat_feet(&plan, 0.0), Vec2::ZERO);
-        let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
-        let hip_flat = flat[link::TORSO].apply(hip_anchor);
-        let ankles = [link::FOOT_L, link::FOOT_R]
-            .map(|f| ground_ankle(&ground, &geometry, flat[f].apply(plan.links[f].joint_anchor).x - hip_flat.x));
-        let hip = Vec2::new(0.0, 0.5 * (ankles[0].y + ankles[1].y) + pose_hip_height(&pose, &geometry));
-        let torso = 0.5 * crate::math::PI + pose.root;
-        for (leg, [h, k, a]) in [(0, [5, 6, 7]), (1, [8, 9, 10])] {
-            let (_, slope) = ground(ankles[leg].x);
-            [pose.joints[h], pose.joints[k], pose.joints[a]] = leg_angles(hip, ankles[leg], torso, slope, &geometry);
-        }
+        let pose = {
+            let ground = facing_ground(world.terrain(), facing, x);
+            let mut pose = poses::guard();
+            let flat = forward_kinematics(&plan, &pose.with_flat_feet(&plan, 0.0), Vec2::ZERO);
+            let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
+            let hip_flat = flat[link::TORSO].apply(hip_anchor);
+            let ankles = [link::FOOT_L, link::FOOT_R]
+                .map(|f| ground_ankle(&ground, &geometry, flat[f].apply(plan.links[f].joint_anchor).x - hip_flat.x));
+            let hip = Vec2::new(0.0, 0.5 * (ankles[0].y + ankles[1].y) + pose_hip_height(&pose, &geometry));
+            let torso = 0.5 * crate::math::PI + pose.root;
+            for (leg, [h, k, a]) in joint::LEGS.into_iter().enumerate() {
+                let (_, slope) = ground(ankles[leg].x);
+                [pose.joints[h], pose.joints[k], pose.joints[a]] =
+                    leg_angles(hip, ankles[leg], torso, slope, &geometry);
+            }
+            pose
+        };
         let frames = standing_frames(&plan, &pose, x, facing, world.terrain());
 
         let mirror = |v: Vec2| Vec2::new(v.x, facing * v.y);
@@ -257,6 +271,7 @@ impl Fighter {
             com_velocity: f(self.center_of_mass_velocity(world)),
             grounded: [link::FOOT_L, link::FOOT_R].map(|l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE)),
             down: self.fallen,
+            gravity: -world.config().gravity.y,
         }
     }
 
@@ -271,21 +286,18 @@ impl Fighter {
         let model = match self.drive {
             // Down, the joint spring's body follows the get-up's open-loop
             // keys exactly, and none of the eval's 20 knockdowns was up
-            // within 4 s: it rises on the one-joint law, whose give under
+            // within 4 s: it rises on stable PD, whose give under
             // load lets the body settle into its contacts (19 of 20, and
             // 191 of seeds 1–200, the other 9 come to rest upside down).
-            Drive::Servos(MotorModel::Spring) if self.controller.getting_up() => MotorModel::Implicit,
+            Drive::Servos(MotorModel::JointSpring) if self.controller.getting_up() => MotorModel::StablePd,
             Drive::Servos(model) => model,
             Drive::Kinematic => unreachable!("handled above"),
         };
         let senses = self.senses(world);
-        let facing = self.facing;
-        let terrain = world.terrain();
-        let ground = |x: f32| {
-            let wx = facing * x;
-            (terrain.height_at(wx), facing * terrain.angle_at(wx))
+        let (pose, support) = {
+            let ground = facing_ground(world.terrain(), self.facing, 0.0);
+            self.controller.update(&senses, &ground, &self.geometry, world.steps())
         };
-        let (pose, support) = self.controller.update(&senses, &ground, &self.geometry, world.steps());
         self.target = pose;
         // Ankle caps while balancing, none otherwise.
         let caps = (support == [true; 2] && self.controller.balancing()).then(|| {
@@ -360,6 +372,13 @@ impl Fighter {
         sum / mass
     }
 
+    /// The capture point the controller steps to (`Senses::capture_point`),
+    /// in the world frame, on the ground under it.
+    pub fn capture_point(&self, world: &World) -> Vec2 {
+        let x = self.facing * self.senses(world).capture_point(self.geometry.ankle_height);
+        Vec2::new(x, world.terrain().height_at(x))
+    }
+
     pub fn total_mass(&self, world: &World) -> f32 {
         self.bodies.iter().map(|&id| world.body(id).mass()).sum()
     }
@@ -420,6 +439,7 @@ mod tests {
             com_velocity: Vec2::ZERO,
             grounded: [true; 2],
             down: false,
+            gravity: 9.81,
         }
     }
 

@@ -7,8 +7,8 @@
 //! controller takes over. Nothing but its own joint torques and the ground
 //! lifts it (the seed's stated limitation, fixed).
 
-use crate::character::control::{Senses, FRONT};
 use crate::character::poses::{self, sample};
+use crate::character::senses::{Senses, FRONT};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::tick::DT;
 
@@ -24,8 +24,23 @@ pub fn upside_down(torso_angle: f32) -> bool {
     crate::math::sin(torso_angle) < -0.5
 }
 /// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
-pub const REST_SPEED: f32 = 0.25;
-pub const REST_TICKS: u32 = 30;
+const REST_SPEED: f32 = 0.25;
+const REST_TICKS: u32 = 30;
+
+/// The rest test, one tick of it: how many ticks in a row the centre of mass
+/// has now moved slower than `REST_SPEED`, given the count so far.
+pub fn still_ticks(still: u32, com_speed: f32) -> u32 {
+    if com_speed < REST_SPEED {
+        still + 1
+    } else {
+        0
+    }
+}
+
+/// At rest: still (`still_ticks`) for `REST_TICKS` ticks (0.3 s).
+pub fn at_rest(still: u32) -> bool {
+    still >= REST_TICKS
+}
 /// A rise that has not handed over this long after its last key starts again.
 const RETRY_AFTER: f32 = 1.0;
 /// Crouched on its feet at least this long (s) before the guard returns
@@ -39,7 +54,7 @@ const REACH: f32 = 0.3;
 /// most `LUNGE_WAIT` (s). Eased on into the squat short of that, the bending
 /// knee drew the foot back under the body, which pitched forward over it
 /// and ran off on recovery steps. Knockdowns of seeds 1–200 up within 4 s,
-/// without the wait → with it: the joint spring 154 → 191, the one-joint
+/// without the wait → with it: the joint spring 154 → 191, stable PD
 /// law 184 → 185; facing up a 5° slope, seeds 1–60 in guard 31 → 47. Face
 /// up the foot reaches only some 0.06 m there: at 0.07 m the wait runs
 /// out, and 9 of the 20 rises in tests/balance.rs get back on their feet.
@@ -173,9 +188,9 @@ impl GetUp {
             }
             Phase::Falling { still } | Phase::Unfolding { still } => {
                 let track = if matches!(self.phase, Phase::Falling { .. }) { BRACING } else { UNFOLDING };
-                let still = if s.com_velocity.length() < REST_SPEED { still + 1 } else { 0 };
+                let still = still_ticks(still, s.com_velocity.length());
                 match self.phase {
-                    _ if still < REST_TICKS => self.phase = self.phase.with_still(still),
+                    _ if !at_rest(still) => self.phase = self.phase.with_still(still),
                     // Still upside down: stretched out it should topple; wait.
                     Phase::Unfolding { .. } if upside_down(s.torso_angle) => {
                         self.phase = self.phase.with_still(REST_TICKS)

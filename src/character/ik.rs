@@ -34,12 +34,6 @@ pub fn swing_path(from: Vec2, to: Vec2, lift: f32, t: f32) -> Vec2 {
     s * s * s * p0 + 3.0 * s * s * t * p1 + 3.0 * s * t * t * p2 + t * t * t * p3
 }
 
-/// Smoothstep easing in [0, 1].
-pub fn ease(t: f32) -> f32 {
-    let t = t.clamp(0.0, 1.0);
-    t * t * (3.0 - 2.0 * t)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

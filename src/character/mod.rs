@@ -9,14 +9,15 @@ mod idle;
 mod ik;
 mod pose;
 mod poses;
+mod senses;
 mod skeleton;
 
 pub use action::Action;
 pub use control::{key_pose, Controller, Leg};
 pub use fighter::{Drive, Fighter};
-pub use getup::{upside_down, Lying, REST_SPEED, REST_TICKS};
+pub use getup::{at_rest, still_ticks, upside_down, Lying};
 pub use pose::{facing_to_world, forward_kinematics, world_angles, Pose};
 pub use skeleton::{
-    link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES, LINK_COUNT,
-    LINK_NAMES,
+    joint, link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES,
+    LINK_COUNT, LINK_NAMES,
 };

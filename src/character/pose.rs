@@ -19,11 +19,6 @@ impl Pose {
         Pose { root: root.to_radians(), joints: joints.map(f32::to_radians) }
     }
 
-    /// The guard (see `poses::STAND`).
-    pub fn stand() -> Pose {
-        crate::character::poses::pose(&crate::character::poses::STAND)
-    }
-
     /// The same pose with each ankle set so its foot lies at `ground_angle`
     /// (facing frame) when the rest of the chain is as posed.
     pub fn with_flat_feet(mut self, plan: &BodyPlan, ground_angle: f32) -> Pose {
@@ -85,16 +80,5 @@ mod tests {
         assert!((f[link::SHANK_L].p - Vec2::new(0.0, hip_y - 0.55 - 0.195)).length() < 1e-5);
         // The foot points forward.
         assert!(f[link::FOOT_L].q.angle().abs() < 1e-5);
-    }
-
-    #[test]
-    fn stand_pose_puts_both_soles_level_and_flat() {
-        let plan = BodyPlan::new(&Proportions::default());
-        let pose = Pose::stand().with_flat_feet(&plan, 0.0);
-        let f = forward_kinematics(&plan, &pose, Vec2::ZERO);
-        let (l, r) = (f[link::FOOT_L], f[link::FOOT_R]);
-        assert!(l.q.angle().abs() < 1e-5 && r.q.angle().abs() < 1e-5);
-        assert!((l.p.y - r.p.y).abs() < 0.002, "{} vs {}", l.p.y, r.p.y);
-        assert!(l.p.x > 0.15 && r.p.x < -0.15, "front foot ahead, rear behind");
     }
 }

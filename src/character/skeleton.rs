@@ -69,9 +69,19 @@ pub mod link {
 }
 
 pub mod joint {
+    pub const NECK: usize = 0;
+    pub const SHOULDER_L: usize = 1;
+    pub const ELBOW_L: usize = 2;
+    pub const SHOULDER_R: usize = 3;
+    pub const ELBOW_R: usize = 4;
     pub const HIP_L: usize = 5;
+    pub const KNEE_L: usize = 6;
     pub const ANKLE_L: usize = 7;
+    pub const HIP_R: usize = 8;
+    pub const KNEE_R: usize = 9;
     pub const ANKLE_R: usize = 10;
+    /// Each leg's hip, knee and ankle: the front (`_l`) leg, then the rear.
+    pub const LEGS: [[usize; 3]; 2] = [[HIP_L, KNEE_L, ANKLE_L], [HIP_R, KNEE_R, ANKLE_R]];
 }
 
 pub fn link_index(name: &str) -> Option<usize> {
@@ -266,6 +276,36 @@ impl BodyPlan {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_named_indices_name_what_the_tables_hold() {
+        use joint::*;
+        let joints = [NECK, SHOULDER_L, ELBOW_L, SHOULDER_R, ELBOW_R, HIP_L, KNEE_L, ANKLE_L, HIP_R, KNEE_R, ANKLE_R];
+        for (name, j) in JOINT_NAMES.iter().zip(joints) {
+            assert_eq!(JOINT_NAMES[j], *name);
+        }
+        for (leg, side) in LEGS.iter().zip(["l", "r"]) {
+            let names = leg.map(|j| JOINT_NAMES[j]);
+            assert_eq!(
+                names,
+                [format!("hip_{side}"), format!("knee_{side}"), format!("ankle_{side}")].map(|s| s.leak() as &str)
+            );
+        }
+        let links = [
+            link::TORSO,
+            link::HEAD,
+            link::THIGH_L,
+            link::SHANK_L,
+            link::FOOT_L,
+            link::THIGH_R,
+            link::SHANK_R,
+            link::FOOT_R,
+        ];
+        let names = ["torso", "head", "thigh_l", "shank_l", "foot_l", "thigh_r", "shank_r", "foot_r"];
+        for (l, name) in links.into_iter().zip(names) {
+            assert_eq!(LINK_NAMES[l], name);
+        }
+    }
 
     #[test]
     fn default_body_weighs_sixty_kilograms() {

@@ -123,10 +123,6 @@ impl Body {
     pub fn is_kinematic(&self) -> bool {
         self.kinematic
     }
-    /// Velocity of a world point attached to the body.
-    pub fn point_velocity(&self, point: Vec2) -> Vec2 {
-        self.v + crate::math::cross_sv(self.w, point - self.p)
-    }
     pub fn kinetic_energy(&self) -> f32 {
         0.5 * self.mass * self.v.length_squared() + 0.5 * self.inertia() * self.w * self.w
     }

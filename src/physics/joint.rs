@@ -26,7 +26,7 @@ pub struct JointDef {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum MotorModel {
     /// The seed's eq. 7-1 at the current state: τ = kp·(q̄ − q) − kd·q̇.
-    Explicit,
+    ExplicitPd,
     /// Stable PD (Tan, Liu, Turk 2011) for one joint alone: the same law
     /// evaluated at the end of the substep, τ = kp·(q̄ − q − h·q̇′) − kd·q̇′
     /// with q̇′ = q̇ + h·k·τ and k the joint's axial inverse inertia, as if
@@ -36,7 +36,7 @@ pub enum MotorModel {
     /// joint under load keeps only 1 / (1 + h·k·(kd + h·kp)) of its
     /// stiffness: about a ninth for a planted knee, a third for a hip.
     #[default]
-    Implicit,
+    StablePd,
     /// The same law with q̇′ the speed that everything acting on the links
     /// leaves (gravity, contacts, the other joints): an implicit joint
     /// spring, solved as a soft angular constraint among the others
@@ -44,7 +44,7 @@ pub enum MotorModel {
     /// gains). Per substep its impulse P satisfies
     ///   Ċ′ + kp/(kd + h·kp)·C + P/(h·(kd + h·kp)) = 0,  C = q − q̄,
     /// clamped to ±max_torque·h. As stable, and a load meets the full kp.
-    Spring,
+    JointSpring,
 }
 
 /// A PD servo evaluated at every substep, clamped to ±max_torque and
@@ -120,7 +120,7 @@ impl Joint {
         (pb - pa).length()
     }
 
-    /// Applies the explicit and one-joint laws' torque ahead of the solve
+    /// Applies the explicit and stable PD laws' torque ahead of the solve
     /// (the spring is solved in it); `angle` is this joint's current angle
     /// (computed once per substep).
     pub(crate) fn apply_motor(&self, bodies: &mut [Body], angle: f32, h: f32) {
@@ -132,14 +132,14 @@ impl Joint {
         let error = wrap_angle(m.target_angle - angle);
         let q_dot = self.angular_speed(bodies);
         let tau = match m.model {
-            MotorModel::Explicit => m.kp * error - m.kd * q_dot,
-            MotorModel::Implicit => {
+            MotorModel::ExplicitPd => m.kp * error - m.kd * q_dot,
+            MotorModel::StablePd => {
                 // k: the axial inverse inertia, 1/I_parent + 1/I_child.
                 let k = bodies[a].inv_inertia + bodies[b].inv_inertia;
                 let d = m.kd + h * m.kp;
                 (m.kp * error - d * q_dot) / (1.0 + h * k * d)
             }
-            MotorModel::Spring => return,
+            MotorModel::JointSpring => return,
         }
         .clamp(-m.max_torque, m.max_torque);
         bodies[a].w -= h * bodies[a].inv_inertia * tau;
@@ -167,7 +167,7 @@ impl Joint {
 
         let m = self.motor;
         let damping = m.kd + ctx.h * m.kp;
-        if m.model == MotorModel::Spring && m.max_torque > 0.0 && damping > 0.0 && ia + ib > 0.0 {
+        if m.model == MotorModel::JointSpring && m.max_torque > 0.0 && damping > 0.0 && ia + ib > 0.0 {
             let compliance = 1.0 / (ctx.h * damping);
             let c = -wrap_angle(m.target_angle - angle);
             let impulse = -(wb - wa + m.kp / damping * c + compliance * self.spring_impulse) / (ia + ib + compliance);

@@ -18,9 +18,12 @@ pub struct WorldConfig {
     /// The fixed step, seconds (the seed's 0.01 s).
     pub dt: f32,
     pub substeps: u32,
-    /// Box2D v3 defaults: contacts 30 Hz / ζ 10, joints twice the contact rate / ζ 2.
+    /// Contact stiffness, Hz (capped at a quarter of the substep rate); soft
+    /// joints get twice it. Box2D v3's default is 30 Hz; here 60.
     pub contact_hertz: f32,
+    /// Contact damping ratio ζ (Box2D v3's default, 10).
     pub contact_damping_ratio: f32,
+    /// Soft joints' damping ratio ζ (Box2D v3's default, 2).
     pub joint_damping_ratio: f32,
     /// Cap on the speed at which overlap is pushed out, m/s.
     pub max_push_out_speed: f32,

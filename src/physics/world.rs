@@ -305,10 +305,6 @@ impl World {
         self.jointed.binary_search(&(i.min(j), i.max(j))).is_err()
     }
 
-    pub fn total_kinetic_energy(&self) -> f32 {
-        self.bodies.iter().map(Body::kinetic_energy).sum()
-    }
-
     /// Every bit that influences the future: config, terrain, bodies, joints
     /// (with their servos and accumulated impulses), contacts' warm-start
     /// impulses and the step count.
@@ -388,9 +384,9 @@ impl World {
                 w.f32(v);
             }
             w.u8(match m.model {
-                MotorModel::Explicit => 0,
-                MotorModel::Implicit => 1,
-                MotorModel::Spring => 2,
+                MotorModel::ExplicitPd => 0,
+                MotorModel::StablePd => 1,
+                MotorModel::JointSpring => 2,
             });
             w.vec2(j.linear_impulse);
             w.f32(j.lower_impulse);
@@ -508,9 +504,9 @@ impl World {
                 kd: r.f32()?,
                 max_torque: r.f32()?,
                 model: match r.u8()? {
-                    0 => MotorModel::Explicit,
-                    1 => MotorModel::Implicit,
-                    2 => MotorModel::Spring,
+                    0 => MotorModel::ExplicitPd,
+                    1 => MotorModel::StablePd,
+                    2 => MotorModel::JointSpring,
                     k => return Err(SnapshotError(format!("unknown servo law {k}"))),
                 },
             };

@@ -214,13 +214,12 @@ impl Scene {
 
     /// Adds the debug overlay on top: each fighter's target pose drawn as a
     /// ghost at its torso (seed Figure 9-1), its support region (the span of
-    /// the feet touching the ground) and capture point (Pratt et al. 2006:
-    /// x + v·√(h/g) for the centre of mass at height h), then every contact
-    /// point with its normal.
+    /// the feet touching the ground) and the capture point its controller
+    /// steps to (`Fighter::capture_point`), then every contact point with
+    /// its normal.
     pub fn with_debug(mut self, arena: &Arena) -> Scene {
         let world = arena.world();
         let terrain = world.terrain();
-        let g = world.config().gravity.length();
         for fighter in arena.fighters() {
             let soles: Vec<Vec2> = [link::FOOT_L, link::FOOT_R]
                 .into_iter()
@@ -243,13 +242,8 @@ impl Scene {
                 let line = Primitive::Line { a, b, width: SUPPORT_WIDTH };
                 self.items.push(Item { primitive: line, fill: SUPPORT, outline: None });
             }
-            let com = fighter.center_of_mass(world);
-            let height = com.y - terrain.height_at(com.x);
-            if height > 0.0 && g > 0.0 {
-                let x = com.x + fighter.center_of_mass_velocity(world).x * (height / g).sqrt();
-                let dot = Primitive::Circle { center: Vec2::new(x, terrain.height_at(x)), radius: CAPTURE_RADIUS };
-                self.items.push(Item { primitive: dot, fill: CAPTURE, outline: Some(MARKER_OUTLINE) });
-            }
+            let dot = Primitive::Circle { center: fighter.capture_point(world), radius: CAPTURE_RADIUS };
+            self.items.push(Item { primitive: dot, fill: CAPTURE, outline: Some(MARKER_OUTLINE) });
             // Where a stepping foot is headed: its ankle's landing point
             // (the controller works in the facing frame: x is mirrored).
             for leg in fighter.controller().legs() {
@@ -542,6 +536,41 @@ mod tests {
             let x = f.center_of_mass(arena.world()).x;
             let (a, b) = supports[i];
             assert!(a.x < x && x < b.x, "fighter {i}: COM x {x} outside {a}..{b}");
+        }
+    }
+
+    #[test]
+    fn the_overlays_capture_point_is_the_one_the_controller_steps_to() {
+        // Both shoved towards -x: each capture point runs ahead of its centre
+        // of mass by v·√(h/g), whichever way the fighter faces.
+        let mut arena = two_fighters();
+        for _ in 0..50 {
+            arena.step();
+        }
+        for i in 0..2 {
+            arena.push(i, link::TORSO, Vec2::new(-25.0, 0.0));
+        }
+        for _ in 0..5 {
+            arena.step();
+        }
+        let debug = Scene::of(&arena).with_debug(&arena);
+        let dots: Vec<Vec2> = debug
+            .items
+            .iter()
+            .filter(|it| it.fill == CAPTURE)
+            .map(|it| match it.primitive {
+                Primitive::Circle { center, .. } => center,
+                _ => panic!("a capture point is a dot"),
+            })
+            .collect();
+        assert_eq!(dots.len(), 2);
+        let world = arena.world();
+        for (f, dot) in arena.fighters().iter().zip(dots) {
+            assert_eq!(dot, f.capture_point(world));
+            let (com, v) = (f.center_of_mass(world), f.center_of_mass_velocity(world));
+            let lead = (dot.x - com.x) / v.x;
+            let (low, high) = ((0.3f32 / 9.81).sqrt(), (1.2f32 / 9.81).sqrt());
+            assert!(v.x < -0.1 && (low..=high).contains(&lead), "facing {}: lead {lead} s at {v}", f.facing());
         }
     }
 

@@ -16,7 +16,7 @@ const KNEE_SLACK: f32 = 0.998;
 /// feet, the hips' placement learns a lean: it integrates, at this rate
 /// (1/s), how far the centre of mass sits from the middle of the support
 /// beyond `SLOPE_LEAN_BAND` (m), up to `SLOPE_LEAN_MAX` (m). The stable PD
-/// gives under load (`MotorModel::Implicit`), and facing down 15° the bent
+/// gives under load (`MotorModel::StablePd`), and facing down 15° the bent
 /// uphill knee sagged until the centre of mass sat 0.12–0.15 m behind the
 /// middle: the straight downhill leg then slid its foot down the slope and
 /// the fighter re-stepped it every 1.4 s (19 steps in 30 s standing, now 0).
@@ -121,7 +121,7 @@ impl Controller {
                 let mut recovering = false;
                 for leg in [FRONT, REAR] {
                     if let Leg::Unloading { since, .. } = self.legs[leg] {
-                        let k = crate::character::ik::ease(now.saturating_sub(since) as f32 * DT / UNLOAD_TIME);
+                        let k = crate::character::poses::ease(now.saturating_sub(since) as f32 * DT / UNLOAD_TIME);
                         center += k * (sole(1 - leg) - center);
                         // And down (or up) to the pose's height over that foot:
                         // on a slope, hips left at the mean height over the

@@ -75,7 +75,9 @@ impl Controller {
                     continue;
                 }
                 // Lift once the body could come to rest over the other foot.
-                if on_sole(geo, s.ankles[1 - leg].x, capture_point(s, geo)) || now >= since + (UNLOAD_MAX / DT) as u64 {
+                if on_sole(geo, s.ankles[1 - leg].x, s.capture_point(geo.ankle_height))
+                    || now >= since + (UNLOAD_MAX / DT) as u64
+                {
                     let time = if to.x < s.ankles[leg].x { UNLOADED_STEP_BACK_TIME } else { UNLOADED_STEP_TIME };
                     let steps = (time / DT) as u64;
                     self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
@@ -91,7 +93,7 @@ impl Controller {
         if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
             // The kick's clock waits at its start while the weight is still
             // ahead of the rear foot.
-            let ahead = capture_point(s, geo) > s.ankles[REAR].x + geo.toe;
+            let ahead = s.capture_point(geo.ankle_height) > s.ankles[REAR].x + geo.toe;
             match self.legs[FRONT] {
                 Leg::Planted if ahead && self.legs[REAR] == Leg::Planted => {
                     self.legs[FRONT] = Leg::Unloading { to: self.planted_at[FRONT], since: now };
@@ -175,7 +177,7 @@ impl Controller {
             if steps < (DELIBERATE_STEP_TIME / DT) as u64 || !(on_ground(self.legs[stance]) && s.grounded[stance]) {
                 continue;
             }
-            let capture = capture_point(s, geo);
+            let capture = s.capture_point(geo.ankle_height);
             let foot = s.ankles[stance].x;
             let back = capture < foot - geo.heel - STEP_MARGIN && capture < to.x - geo.heel;
             let level = ground(foot).1.abs() <= LEVEL;
@@ -196,7 +198,7 @@ impl Controller {
     pub(super) fn plan_step(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
         let ahead = if s.ankles[FRONT].x >= s.ankles[REAR].x { FRONT } else { REAR };
         let behind = 1 - ahead;
-        let capture = capture_point(s, geo);
+        let capture = s.capture_point(geo.ankle_height);
         let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
         let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
         // A step asked for while the last one's follow-up is due (a kick's
@@ -271,13 +273,6 @@ impl Controller {
     }
 }
 
-/// Where the body would come to rest over a single point of support: the
-/// centre of mass, ahead by its velocity times the pendulum's time constant.
-fn capture_point(s: &Senses, geo: &Geometry) -> f32 {
-    let h = (s.com.y - 0.5 * (s.ankles[FRONT].y + s.ankles[REAR].y) + geo.ankle_height).max(0.3);
-    s.com.x + s.com_velocity.x * (h / 9.81).sqrt()
-}
-
 /// Is `x` over the sole of the foot whose ankle is at `ankle`?
 fn on_sole(geo: &Geometry, ankle: f32, x: f32) -> bool {
     (ankle - geo.heel..=ankle + geo.toe).contains(&x)
@@ -286,7 +281,7 @@ fn on_sole(geo: &Geometry, ankle: f32, x: f32) -> bool {
 /// Where a recovery step is aimed, before its margin: the capture point as
 /// it will be when the foot comes down, the body having travelled on meanwhile.
 fn landing(s: &Senses, geo: &Geometry) -> f32 {
-    capture_point(s, geo) + s.com_velocity.x * RECOVERY_STEP_TIME
+    s.capture_point(geo.ankle_height) + s.com_velocity.x * RECOVERY_STEP_TIME
 }
 
 /// Where a recovery step forward or back lands: past the capture point by

@@ -5,10 +5,7 @@
 //! the parts that hold (tests/balance.rs, the play tests).
 
 use crate::character::{link, Action};
-use crate::eval::{
-    asked_during, blow, blows_in_step, drive, kick_floors_kicker, kick_height_on, kick_outcome, perform, push,
-    step_travel_on,
-};
+use crate::measure::eval::Lab;
 use crate::physics::TerrainKind;
 use crate::play::{button, Cpu, Mode, Play};
 use crate::tick::DT;
@@ -23,10 +20,10 @@ fn terrain(degrees: f32) -> TerrainKind {
 
 /// Forward and backward torso pushes of 150–320 N every 2 N: how many are
 /// not back in guard within 3 s (the eval's rule), and how many fell.
-fn pushes() -> String {
+fn pushes(lab: &Lab) -> String {
     let mut out = String::new();
     for (name, sign) in [("forward", 1.0), ("backward", -1.0)] {
-        let outcomes: Vec<_> = (150..=320).step_by(2).map(|n| push(sign * n as f32, TerrainKind::Flat)).collect();
+        let outcomes: Vec<_> = (150..=320).step_by(2).map(|n| lab.push(sign * n as f32, TerrainKind::Flat)).collect();
         let short = outcomes.iter().filter(|p| !p.survived()).count();
         let fell = outcomes.iter().filter(|p| p.fell).count();
         out += &format!(
@@ -42,11 +39,11 @@ fn pushes() -> String {
 /// ran on more than 1 m before they stopped; and blows backward in a step
 /// forward and forward in a step back while a foot swings (`blows_in_step`):
 /// how many fell.
-fn blows() -> String {
+fn blows(lab: &Lab) -> String {
     let mut out = String::new();
     for (name, link) in [("head", link::HEAD), ("torso", link::TORSO)] {
         let outcomes: Vec<_> =
-            (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| blow(link, -n as f32, 100 + 7 * k))).collect();
+            (38..=66).step_by(2).flat_map(|n| (0..6).map(move |k| lab.blow(link, -n as f32, 100 + 7 * k))).collect();
         let fell = outcomes.iter().filter(|(fell, _)| *fell).count();
         let ran = outcomes.iter().filter(|&&(fell, far)| !fell && far > 1.0).count();
         out += &format!("blows 38-66 N s back, {name:<5}  {fell} of {} fell, {ran} ran on over 1 m\n", outcomes.len());
@@ -55,7 +52,7 @@ fn blows() -> String {
     for (step, name, sign) in
         [(Action::StepForward, "back in step_forward", -1.0), (Action::StepBack, "forward in step_back", 1.0)]
     {
-        out += &format!("  {name} {}", blows_in_step(step, sign));
+        out += &format!("  {name} {}", lab.blows_in_step(step, sign));
     }
     out.push('\n');
     out
@@ -65,14 +62,14 @@ fn blows() -> String {
 /// move a foot length (0.1–0.3 m the right way) and stop, and how many go
 /// astray: still moving after 4 s, or ending the wrong way or past 0.3 m
 /// (a step that runs on into more steps). The rest fall short.
-fn steps() -> String {
+fn steps(lab: &Lab) -> String {
     let mut out = String::new();
     for (action, sign) in [(Action::StepForward, 1.0), (Action::StepBack, -1.0)] {
         let mut row = format!("{:<12} falls/right/astray of 41:", action.name());
         for degrees in [-15.0, -8.0, -4.0, 0.0, 4.0, 8.0, 15.0] {
             let (mut falls, mut right, mut astray) = (0, 0, 0);
             for k in 0..41 {
-                let (travel, still, fell) = step_travel_on(terrain(degrees), 1.0 + 0.05 * k as f32, action);
+                let (travel, still, fell) = lab.step_travel_on(terrain(degrees), 1.0 + 0.05 * k as f32, action);
                 let travel = sign * travel;
                 falls += fell as u32;
                 right += (!fell && still && (0.1..=0.3).contains(&travel)) as u32;
@@ -95,24 +92,24 @@ fn steps() -> String {
 /// many of the rest rose under 0.6 m (kicks) or never left the ground
 /// (jumps); and steps forward and back asked for 0.05–0.8 s into a kick
 /// (16 times each): how many fell.
-fn kicks() -> String {
+fn kicks(lab: &Lab) -> String {
     let mut row = String::from("kicks, falls/not standing of 30:");
     for degrees in [0.0, 5.0, -5.0, 10.0, -10.0, 15.0, -15.0] {
-        let outcomes: Vec<_> = (0..30).map(|k| kick_outcome(terrain(degrees), 100 + 2 * k)).collect();
+        let outcomes: Vec<_> = (0..30).map(|k| lab.kick_outcome(terrain(degrees), 100 + 2 * k)).collect();
         let falls = outcomes.iter().filter(|o| o.0).count();
         let unsettled = outcomes.iter().filter(|o| !o.0 && !o.1).count();
         row += &format!("  {degrees:+}° {falls}/{unsettled}");
     }
     let mut heights = String::from("kick height, lead foot over the ground:");
     for degrees in [-15.0, -5.0, 0.0, 3.0, 5.0, 8.0, 15.0] {
-        heights += &format!("  {degrees:+}° {:.2} m", kick_height_on(terrain(degrees)).0);
+        heights += &format!("  {degrees:+}° {:.2} m", lab.kick_height_on(terrain(degrees)).0);
     }
-    let into = (0..37).filter(|k| kick_floors_kicker(0.9 + 0.02 * *k as f32, 4.0)).count();
+    let into = (0..37).filter(|k| lab.kick_floors_kicker(0.9 + 0.02 * *k as f32, 4.0)).count();
     let mut mid_step = String::new();
     for (then, name, short) in [(Action::Kick, "kicks", "low"), (Action::Jump, "jumps", "grounded")] {
         mid_step += &format!("{name} in mid-step, falls/{short} of 41:");
         for step in [Action::StepForward, Action::StepBack] {
-            let outcomes: Vec<_> = (0..41).map(|k| asked_during(step, then, 5 + 2 * k)).collect();
+            let outcomes: Vec<_> = (0..41).map(|k| lab.asked_during(step, then, 5 + 2 * k)).collect();
             let falls = outcomes.iter().filter(|o| o.fell).count();
             let failed = outcomes
                 .iter()
@@ -124,21 +121,21 @@ fn kicks() -> String {
     }
     mid_step += "steps in mid-kick, falls of 16:";
     for step in [Action::StepForward, Action::StepBack] {
-        let falls = (1..=16).filter(|k| asked_during(Action::Kick, step, 5 * k).fell).count();
+        let falls = (1..=16).filter(|k| lab.asked_during(Action::Kick, step, 5 * k).fell).count();
         mid_step += &format!("  {} {falls}", step.name());
     }
     mid_step += "\n";
     format!(
         "{row}\n{heights}\nkicks into a standing opponent  {into} of 37 kickers fell (pose {:.1}°)\n{mid_step}",
-        perform(Action::Kick).best_error_deg
+        lab.perform(Action::Kick).best_error_deg
     )
 }
 
 /// The game's step buttons, player 1 after `settle` ticks: held `hold`
 /// ticks, then 4 s let go. Metres moved in all and after letting go, and
 /// whether it ended standing still.
-pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
-    let mut game = Play::driven(Mode::Versus, drive());
+pub fn press(lab: &Lab, key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
+    let mut game = Play::driven(Mode::Versus, lab.drive);
     let x = |game: &Play| game.arena().fighters()[0].center_of_mass(game.arena().world()).x;
     for _ in 0..settle {
         game.tick([0, 0]);
@@ -158,14 +155,14 @@ pub fn press(key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
 /// Taps of 0.05–1.2 s (one step each), walks held 0.5–4 s either way,
 /// started 0, 0.5 and 1 s after the spawn, which should stop within 0.4 m
 /// of where they are let go, and how far a 4 s walk goes each way.
-fn buttons() -> String {
+fn buttons(lab: &Lab) -> String {
     let taps = [5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 120];
     let ways = [("forward", button::RIGHT, 1.0), ("back", button::LEFT, -1.0)];
     let mut out = String::new();
     for (name, key, sign) in ways {
         let good = taps
             .iter()
-            .filter(|&&hold| matches!(press(key, 100, hold), (d, _, true) if (0.1..=0.3).contains(&(sign * d))))
+            .filter(|&&hold| matches!(press(lab, key, 100, hold), (d, _, true) if (0.1..=0.3).contains(&(sign * d))))
             .count();
         out += &format!("taps {name:<8} {good} of {} one step, then still\n", taps.len());
     }
@@ -174,7 +171,7 @@ fn buttons() -> String {
             let holds: Vec<u32> = (50..=400).step_by(10).collect();
             let good = holds
                 .iter()
-                .filter(|&&hold| matches!(press(key, settle, hold), (_, after, true) if sign * after < 0.4))
+                .filter(|&&hold| matches!(press(lab, key, settle, hold), (_, after, true) if sign * after < 0.4))
                 .count();
             out += &format!(
                 "walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n",
@@ -186,7 +183,7 @@ fn buttons() -> String {
     // How fast it walks: slower weight shifts that steadied the steps on
     // slopes cost a third of this, which no count above shows.
     for (name, key, _) in ways {
-        let (moved, ..) = press(key, 100, 400);
+        let (moved, ..) = press(lab, key, 100, 400);
         out += &format!("walk {name:<7} held 4 s  {moved:+.2} m\n");
     }
     out
@@ -203,7 +200,7 @@ fn buttons() -> String {
 /// fell over by itself. (A blow is a touch between the fighters' bodies,
 /// fists, feet or any other part, that pushed with 8 N·s or more.)
 /// The report plays seeds 0–39; `knockabout matches` more.
-pub fn matches(seeds: std::ops::Range<u64>) -> String {
+pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
     const RUN: usize = 200;
     const TICKS: usize = 6000;
     const BLOW: f32 = 8.0;
@@ -213,7 +210,7 @@ pub fn matches(seeds: std::ops::Range<u64>) -> String {
     let mut unprovoked = 0;
     let count = seeds.end.saturating_sub(seeds.start);
     for seed in seeds {
-        let mut game = Play::driven(Mode::Cpu, drive());
+        let mut game = Play::driven(Mode::Cpu, lab.drive);
         game.set_cpu_seed(seed);
         let mut player = Cpu::new(seed + 1000);
         let mut seen = [0; 2];
@@ -261,6 +258,6 @@ pub fn matches(seeds: std::ops::Range<u64>) -> String {
 }
 
 /// The whole report, as printed by `knockabout robustness`.
-pub fn report() -> String {
-    [pushes(), blows(), steps(), kicks(), buttons(), matches(0..40)].concat()
+pub fn report(lab: &Lab) -> String {
+    [pushes(lab), blows(lab), steps(lab), kicks(lab), buttons(lab), matches(lab, 0..40)].concat()
 }
