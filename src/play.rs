@@ -2,6 +2,7 @@
 //! held buttons (or the CPU's) into actions, steps the arena once, and keeps
 //! the last two scenes so that drawing can interpolate between steps.
 
+pub mod button;
 mod cpu;
 
 use crate::arena::{Arena, Spawn};
@@ -9,22 +10,8 @@ use crate::character::{link, Action, Drive, Proportions};
 use crate::math::Vec2;
 use crate::physics::TerrainKind;
 use crate::render::Scene;
+pub use button::BUTTON_NAMES;
 pub use cpu::Cpu;
-
-/// Button bits, one per entry of `BUTTON_NAMES`; the page builds its masks
-/// from the names, so this order is the only place they are defined.
-pub const BUTTON_NAMES: [&str; 9] = ["left", "right", "up", "down", "jab", "upper", "kick", "protect", "push"];
-pub mod button {
-    pub const LEFT: u32 = 1 << 0;
-    pub const RIGHT: u32 = 1 << 1;
-    pub const UP: u32 = 1 << 2;
-    pub const DOWN: u32 = 1 << 3;
-    pub const JAB: u32 = 1 << 4;
-    pub const UPPER: u32 = 1 << 5;
-    pub const KICK: u32 = 1 << 6;
-    pub const PROTECT: u32 = 1 << 7;
-    pub const PUSH: u32 = 1 << 8;
-}
 
 /// The training shove (N·s on the torso): 1 m/s to a 60 kg fighter.
 const PUSH_IMPULSE: f32 = 60.0;

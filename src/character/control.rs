@@ -19,8 +19,8 @@ use crate::tick::DT;
 mod hips;
 mod steps;
 
-use hips::SLOPE_LEAN_MAX;
-
+/// The most the lean learnt on a slope may move the hips, m (`hips`).
+const SLOPE_LEAN_MAX: f32 = 0.15;
 /// Transition time into a held pose.
 const EASE_IN: f32 = 0.15;
 /// Steeper than this (rad, 6°) under the staying foot, a tidy-up steps at

@@ -27,7 +27,6 @@ const KNEE_SLACK: f32 = 0.998;
 /// 19 of 41 back steps fell short.
 const SLOPE_LEAN_RATE: f32 = 1.0;
 const SLOPE_LEAN_BAND: f32 = 0.08;
-pub(super) const SLOPE_LEAN_MAX: f32 = 0.15;
 const SLOPE_LEAN_FADE: f32 = 0.97;
 /// Below this speed (m/s) the body is still enough to learn the lean from.
 /// At 0.05 the drift back after the spawn (0.07–0.15 m/s for 1.5 s) went
