@@ -20,3 +20,7 @@ done
 for g in tests/golden/*.hash; do
     [ -e "tests/scenarios/$(basename "$g" .hash).json" ] || echo "bless: warning: $g has no scenario (left alone)" >&2
 done
+# The golden snapshots that pin the snapshot layout (refused if the layout
+# changed without a bump of snapshot::FORMAT_VERSION).
+KNOCKABOUT_BLESS=1 cargo test --release --quiet --test determinism the_golden_snapshots_read_back_byte_for_byte
+echo "  tests/golden/*.snapshot rewritten"

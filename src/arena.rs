@@ -100,7 +100,7 @@ impl Arena {
 
     pub fn snapshot(&self) -> Vec<u8> {
         let mut w = Writer::new();
-        w.bytes(b"KNKA1");
+        w.header(b"KNKA");
         self.world.write(&mut w);
         w.len(self.fighters.len());
         for f in &self.fighters {
@@ -117,9 +117,7 @@ impl Arena {
     /// On error nothing changes.
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
         let mut r = Reader::new(bytes);
-        if r.bytes()? != b"KNKA1" {
-            return Err(SnapshotError("not a Knockabout arena (version 1)".into()));
-        }
+        r.header(b"KNKA", "arena")?;
         let world = World::read(&mut r)?;
         if r.len(1)? != self.fighters.len() {
             return Err(SnapshotError("the snapshot has a different number of fighters".into()));

@@ -1,11 +1,19 @@
 //! Plain little-endian byte encoding for snapshots, and the state hash.
 //!
 //! A snapshot is the whole future-relevant state; the hash is FNV-1a over its
-//! bytes, so "what is hashed" and "what is saved" can never drift apart.
+//! bytes, so "what is hashed" and "what is saved" can never drift apart. Each
+//! snapshot opens with a four-byte kind and `FORMAT_VERSION`.
 
 use crate::math::{Rot, Vec2};
 use std::fmt;
 
+/// The snapshot layout's version. Bump it with any change to what a
+/// snapshot holds or in what order; `tests/golden/arena.snapshot` fails
+/// until the bump (and `make bless` rewrites it).
+pub const FORMAT_VERSION: u32 = 2;
+
+/// Why a snapshot was refused: truncated, of another kind or version, or
+/// holding a value no state can have.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SnapshotError(pub String);
 
@@ -17,32 +25,46 @@ impl fmt::Display for SnapshotError {
 
 impl std::error::Error for SnapshotError {}
 
+/// Appends values to a snapshot, little-endian.
 #[derive(Default)]
 pub struct Writer {
     buf: Vec<u8>,
 }
 
 impl Writer {
+    /// An empty snapshot.
     pub fn new() -> Writer {
         Writer::default()
     }
 
+    /// Opens a snapshot of `kind` (`b"KNKA"` an arena, `b"KNKW"` a world):
+    /// the kind, then `FORMAT_VERSION`.
+    pub fn header(&mut self, kind: &[u8; 4]) {
+        self.buf.extend_from_slice(kind);
+        self.u32(FORMAT_VERSION);
+    }
+
+    /// The bytes written.
     pub fn into_bytes(self) -> Vec<u8> {
         self.buf
     }
 
+    /// A byte.
     pub fn u8(&mut self, v: u8) {
         self.buf.push(v);
     }
 
+    /// A 32-bit unsigned integer.
     pub fn u32(&mut self, v: u32) {
         self.buf.extend_from_slice(&v.to_le_bytes());
     }
 
+    /// A 64-bit unsigned integer.
     pub fn u64(&mut self, v: u64) {
         self.buf.extend_from_slice(&v.to_le_bytes());
     }
 
+    /// A flag, as one byte 0 or 1.
     pub fn bool(&mut self, v: bool) {
         self.u8(v as u8);
     }
@@ -52,34 +74,48 @@ impl Writer {
         self.u32(if v.is_nan() { 0x7fc0_0000 } else { v.to_bits() });
     }
 
+    /// A vector, x then y.
     pub fn vec2(&mut self, v: Vec2) {
         self.f32(v.x);
         self.f32(v.y);
     }
 
+    /// A rotation, cosine then sine.
     pub fn rot(&mut self, q: Rot) {
         self.f32(q.c);
         self.f32(q.s);
     }
 
+    /// A count of the items that follow.
     pub fn len(&mut self, n: usize) {
         self.u32(n as u32);
     }
-
-    pub fn bytes(&mut self, b: &[u8]) {
-        self.len(b.len());
-        self.buf.extend_from_slice(b);
-    }
 }
 
+/// Reads a snapshot back, refusing whatever is truncated or out of range.
 pub struct Reader<'a> {
     buf: &'a [u8],
     pos: usize,
 }
 
 impl<'a> Reader<'a> {
+    /// Reads `buf` from its start.
     pub fn new(buf: &'a [u8]) -> Reader<'a> {
         Reader { buf, pos: 0 }
+    }
+
+    /// Checks the header `Writer::header` wrote: the snapshot is a `what`
+    /// (of `kind`) in this build's `FORMAT_VERSION`.
+    pub fn header(&mut self, kind: &[u8; 4], what: &str) -> Result<(), SnapshotError> {
+        if self.take(4)? != kind {
+            return Err(SnapshotError(format!("not a Knockabout {what} snapshot")));
+        }
+        match self.u32()? {
+            FORMAT_VERSION => Ok(()),
+            v => Err(SnapshotError(format!(
+                "a {what} snapshot of format version {v}; this build reads version {FORMAT_VERSION}"
+            ))),
+        }
     }
 
     fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
@@ -90,18 +126,22 @@ impl<'a> Reader<'a> {
         Ok(out)
     }
 
+    /// A byte.
     pub fn u8(&mut self) -> Result<u8, SnapshotError> {
         Ok(self.take(1)?[0])
     }
 
+    /// A 32-bit unsigned integer.
     pub fn u32(&mut self) -> Result<u32, SnapshotError> {
         Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
     }
 
+    /// A 64-bit unsigned integer.
     pub fn u64(&mut self) -> Result<u64, SnapshotError> {
         Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
     }
 
+    /// A flag; any byte but 0 or 1 is refused.
     pub fn bool(&mut self) -> Result<bool, SnapshotError> {
         match self.u8()? {
             0 => Ok(false),
@@ -120,10 +160,12 @@ impl<'a> Reader<'a> {
         }
     }
 
+    /// A vector of finite numbers.
     pub fn vec2(&mut self) -> Result<Vec2, SnapshotError> {
         Ok(Vec2::new(self.f32()?, self.f32()?))
     }
 
+    /// A rotation of finite numbers.
     pub fn rot(&mut self) -> Result<Rot, SnapshotError> {
         Ok(Rot { c: self.f32()?, s: self.f32()? })
     }
@@ -137,11 +179,7 @@ impl<'a> Reader<'a> {
         Ok(n)
     }
 
-    pub fn bytes(&mut self) -> Result<&'a [u8], SnapshotError> {
-        let n = self.len(1)?;
-        self.take(n)
-    }
-
+    /// Ends the read: every byte must have been taken.
     pub fn finish(self) -> Result<(), SnapshotError> {
         if self.pos == self.buf.len() {
             Ok(())
@@ -183,6 +221,20 @@ mod tests {
         let mut huge = Writer::new();
         huge.u32(u32::MAX);
         assert!(Reader::new(&huge.into_bytes()).len(8).is_err());
+    }
+
+    #[test]
+    fn a_header_names_the_kind_and_the_version() {
+        let mut w = Writer::new();
+        w.header(b"KNKA");
+        let bytes = w.into_bytes();
+        assert!(Reader::new(&bytes).header(b"KNKA", "arena").is_ok());
+        let other = Reader::new(&bytes).header(b"KNKW", "world").unwrap_err();
+        assert!(other.0.contains("not a Knockabout world"), "{other}");
+        let mut old = bytes.clone();
+        old[4..8].copy_from_slice(&(FORMAT_VERSION - 1).to_le_bytes());
+        let old = Reader::new(&old).header(b"KNKA", "arena").unwrap_err();
+        assert!(old.0.contains(&format!("version {}", FORMAT_VERSION - 1)), "{old}");
     }
 
     #[test]

@@ -99,3 +99,49 @@ fn every_corpus_scenario_matches_its_golden_hash() {
     }
     assert!(wrong.is_empty(), "hashes changed:\n{}", wrong.join("\n"));
 }
+
+/// The states whose snapshots pin the layout: one fighter getting up, and two
+/// mid-exchange (a kick's posed leg, contacts between them).
+const GOLDEN_SNAPSHOTS: [(&str, u64); 2] = [("knockdown", 250), ("exchange", 320)];
+
+#[test]
+fn the_golden_snapshots_read_back_byte_for_byte() {
+    // Restoring a golden snapshot and writing it again must give its bytes:
+    // a change to the layout fails here until `snapshot::FORMAT_VERSION` is
+    // bumped and `make bless` (KNOCKABOUT_BLESS=1) rewrites the files.
+    use knockabout::snapshot::FORMAT_VERSION;
+    let bless = std::env::var_os("KNOCKABOUT_BLESS").is_some();
+    for (name, steps) in GOLDEN_SNAPSHOTS {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/{name}.snapshot"));
+        let mut run = Run::new(scenario(&format!("{name}.json")));
+        for _ in 0..steps {
+            run.step();
+        }
+        let golden = std::fs::read(&path).unwrap_or_default();
+        let version = golden.get(4..8).map(|v| u32::from_le_bytes(v.try_into().unwrap()));
+        let mut again = run.arena.clone();
+        let reads_back = again.restore(&golden).is_ok() && again.snapshot() == golden;
+        if bless {
+            assert!(
+                version != Some(FORMAT_VERSION) || reads_back,
+                "{name}: the layout changed but FORMAT_VERSION is still {FORMAT_VERSION}: bump it first"
+            );
+            std::fs::write(&path, run.arena.snapshot()).unwrap();
+            continue;
+        }
+        assert_eq!(
+            version,
+            Some(FORMAT_VERSION),
+            "{}: not a snapshot of format {FORMAT_VERSION}: run `make bless`",
+            path.display()
+        );
+        run.arena.restore(&golden).unwrap_or_else(|e| {
+            panic!("{name}: {e}: the snapshot layout changed; bump snapshot::FORMAT_VERSION, then `make bless`")
+        });
+        assert!(
+            run.arena.snapshot() == golden,
+            "{name}: restored and written again, the golden snapshot changed: the layout moved; \
+             bump snapshot::FORMAT_VERSION, then `make bless`"
+        );
+    }
+}

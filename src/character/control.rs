@@ -517,9 +517,9 @@ impl Controller {
         for leg in &self.legs {
             match *leg {
                 Leg::Planted => w.u8(0),
-                Leg::Posed => w.u8(1),
+                Leg::Posed => w.u8(3),
                 Leg::Unloading { to, since } => {
-                    w.u8(3);
+                    w.u8(1);
                     w.vec2(to);
                     w.u64(since);
                 }
@@ -548,9 +548,8 @@ impl Controller {
         if let Some(g) = &self.get_up {
             g.write(w);
         }
-        // 0 for none, else the action's index + 1 (a waiting `stand` reads
-        // as the flag this byte once was).
-        w.u8(self.waiting.map_or(0, |a| a.index() + 1));
+        w.bool(self.waiting.is_some());
+        w.u8(self.waiting.map_or(0, Action::index));
         w.f32(self.slope_lean);
     }
 
@@ -568,7 +567,7 @@ impl Controller {
         for leg in &mut legs {
             *leg = match r.u8()? {
                 0 => Leg::Planted,
-                1 => Leg::Posed,
+                1 => Leg::Unloading { to: r.vec2()?, since: r.u64()? },
                 2 => Leg::Swing {
                     from: r.vec2()?,
                     to: r.vec2()?,
@@ -576,7 +575,7 @@ impl Controller {
                     steps: r.u64()?.max(1),
                     recovery: r.bool()?,
                 },
-                3 => Leg::Unloading { to: r.vec2()?, since: r.u64()? },
+                3 => Leg::Posed,
                 k => return Err(SnapshotError(format!("unknown leg state {k}"))),
             };
         }
@@ -598,9 +597,11 @@ impl Controller {
             idle: self.idle,
             airborne: r.bool()?,
             get_up: if r.bool()? { Some(GetUp::read(r)?) } else { None },
-            waiting: match r.u8()? {
-                0 => None,
-                i => Some(Action::from_index(i - 1).ok_or_else(|| SnapshotError("unknown waiting action".into()))?),
+            waiting: {
+                let (waiting, action) = (r.bool()?, r.u8()?);
+                let action =
+                    Action::from_index(action).ok_or_else(|| SnapshotError("unknown waiting action".into()))?;
+                waiting.then_some(action)
             },
             slope_lean: r.f32()?.clamp(-SLOPE_LEAN_MAX, SLOPE_LEAN_MAX),
         })

@@ -18,6 +18,10 @@ pub struct BenchReport {
     /// Median over blocks of ten steps, microseconds per step.
     pub us_per_step: f64,
     pub us_per_step_mean: f64,
+    /// Median over blocks of ten, microseconds to snapshot the arena, and
+    /// to restore it from that snapshot.
+    pub us_per_snapshot: f64,
+    pub us_per_restore: f64,
 }
 
 pub fn crowd(fighters: usize) -> Arena {
@@ -42,6 +46,31 @@ pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> Be
         done += n;
     }
     let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
-    blocks.sort_by(f64::total_cmp);
-    BenchReport { fighters, steps, us_per_step: blocks[blocks.len() / 2], us_per_step_mean: mean }
+    let us_per_step = median(&mut blocks);
+    let snapshot = arena.snapshot();
+    let us_per_snapshot = timed(now_ms, || drop(std::hint::black_box(arena.snapshot())));
+    let us_per_restore = timed(now_ms, || arena.restore(std::hint::black_box(&snapshot)).expect("its own snapshot"));
+    BenchReport { fighters, steps, us_per_step, us_per_step_mean: mean, us_per_snapshot, us_per_restore }
+}
+
+/// Snapshot and restore are timed over this many blocks of `BLOCK` calls.
+const SNAPSHOT_BLOCKS: usize = 20;
+
+/// The median over `SNAPSHOT_BLOCKS` blocks of `BLOCK` calls of `f`, µs per call.
+fn timed(now_ms: &mut dyn FnMut() -> f64, mut f: impl FnMut()) -> f64 {
+    let mut blocks: Vec<f64> = (0..SNAPSHOT_BLOCKS)
+        .map(|_| {
+            let start = now_ms();
+            for _ in 0..BLOCK {
+                f();
+            }
+            (now_ms() - start) * 1000.0 / BLOCK as f64
+        })
+        .collect();
+    median(&mut blocks)
+}
+
+fn median(xs: &mut [f64]) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
 }

@@ -310,6 +310,7 @@ impl World {
     /// impulses and the step count.
     pub fn snapshot(&self) -> Vec<u8> {
         let mut w = Writer::new();
+        w.header(b"KNKW");
         self.write(&mut w);
         w.into_bytes()
     }
@@ -322,6 +323,7 @@ impl World {
     /// world is left as it was.
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
         let mut r = Reader::new(bytes);
+        r.header(b"KNKW", "world")?;
         let world = World::read(&mut r)?;
         r.finish()?;
         *self = world;
@@ -329,7 +331,6 @@ impl World {
     }
 
     pub(crate) fn write(&self, w: &mut Writer) {
-        w.bytes(b"KNKW1");
         let c = &self.config;
         w.vec2(c.gravity);
         w.f32(c.dt);
@@ -415,9 +416,6 @@ impl World {
     }
 
     pub(crate) fn read(r: &mut Reader) -> Result<World, SnapshotError> {
-        if r.bytes()? != b"KNKW1" {
-            return Err(SnapshotError("not a Knockabout world (version 1)".into()));
-        }
         let gravity = r.vec2()?;
         let dt = r.f32()?;
         let substeps = r.u32()?;
