@@ -6,6 +6,7 @@ use crate::math::Vec2;
 use crate::physics::{MotorModel, Terrain, World, WorldConfig};
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 
+/// A world and the fighters in it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arena {
     world: World,
@@ -16,8 +17,11 @@ pub struct Arena {
 /// and how its body is moved.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Spawn {
+    /// The x the hips stand above, m.
     pub x: f32,
+    /// +1 faces +x, −1 faces −x.
     pub facing: f32,
+    /// How the fighter's body is moved: servos or kinematic.
     pub drive: Drive,
     /// Life-like idle noise on the upper body (seed §11).
     pub idle: bool,
@@ -31,6 +35,8 @@ impl Spawn {
 }
 
 impl Arena {
+    /// Default-configured physics on `terrain` with one fighter per spawn,
+    /// built to `proportions`; fighter `i`'s collision group is `i + 1`.
     pub fn new(terrain: Terrain, spawns: &[Spawn], proportions: &Proportions) -> Arena {
         let mut world = World::new(WorldConfig::default(), terrain);
         let fighters = spawns
@@ -45,18 +51,22 @@ impl Arena {
         Arena { world, fighters }
     }
 
+    /// The physics world.
     pub fn world(&self) -> &World {
         &self.world
     }
 
+    /// The fighters, in spawn order.
     pub fn fighters(&self) -> &[Fighter] {
         &self.fighters
     }
 
+    /// Steps taken since the arena was built.
     pub fn steps(&self) -> u64 {
         self.world.steps()
     }
 
+    /// One tick: each fighter's controller acts, physics steps, then each fighter observes.
     pub fn step(&mut self) {
         for f in &mut self.fighters {
             f.control(&mut self.world);
@@ -84,20 +94,22 @@ impl Arena {
         self.fighters[fighter].act(action, now);
     }
 
-    /// An instantaneous push on a link's centre of mass.
+    /// An instantaneous push (N·s) on a link's centre of mass.
     pub fn push(&mut self, fighter: usize, link: usize, impulse: Vec2) {
         let body = self.fighters[fighter].body(link);
         let at = self.world.body(body).position();
         self.world.apply_impulse(body, impulse, at);
     }
 
-    /// A force on a link's centre of mass for the coming step.
+    /// A force (N) on a link's centre of mass for the coming step.
     pub fn force(&mut self, fighter: usize, link: usize, force: Vec2) {
         let body = self.fighters[fighter].body(link);
         let at = self.world.body(body).position();
         self.world.apply_force(body, force, at);
     }
 
+    /// The arena's state as bytes: the world's snapshot, then each fighter's
+    /// state (`restore` reads it back).
     pub fn snapshot(&self) -> Vec<u8> {
         let mut w = Writer::new();
         w.bytes(b"KNKA1");
@@ -109,6 +121,7 @@ impl Arena {
         w.into_bytes()
     }
 
+    /// The 64-bit FNV-1a hash of `snapshot()` (a report's `hash`).
     pub fn hash(&self) -> u64 {
         fnv1a64(&self.snapshot())
     }

@@ -6,23 +6,28 @@
 
 pub use glam::Vec2;
 
+/// π as an `f32`.
 pub const PI: f32 = core::f32::consts::PI;
 
+/// The sine of `x` (rad), from `libm`.
 #[inline]
 pub fn sin(x: f32) -> f32 {
     libm::sinf(x)
 }
 
+/// The cosine of `x` (rad), from `libm`.
 #[inline]
 pub fn cos(x: f32) -> f32 {
     libm::cosf(x)
 }
 
+/// The angle (rad, in [-π, π]) of the point (x, y), from `libm`.
 #[inline]
 pub fn atan2(y: f32, x: f32) -> f32 {
     libm::atan2f(y, x)
 }
 
+/// e to the power `x`, from `libm`.
 #[inline]
 pub fn exp(x: f32) -> f32 {
     libm::expf(x)
@@ -51,26 +56,33 @@ pub fn wrap_angle(a: f32) -> f32 {
 /// integrating it needs no trigonometry at all.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rot {
+    /// The cosine of the angle.
     pub c: f32,
+    /// The sine of the angle.
     pub s: f32,
 }
 
 impl Rot {
+    /// No rotation.
     pub const IDENTITY: Rot = Rot { c: 1.0, s: 0.0 };
 
+    /// The rotation by `angle`, rad (counter-clockwise).
     pub fn from_angle(angle: f32) -> Rot {
         Rot { c: cos(angle), s: sin(angle) }
     }
 
+    /// The rotation's angle, rad, in [-π, π].
     pub fn angle(self) -> f32 {
         atan2(self.s, self.c)
     }
 
+    /// `v` rotated by this rotation.
     #[inline]
     pub fn rotate(self, v: Vec2) -> Vec2 {
         Vec2::new(self.c * v.x - self.s * v.y, self.s * v.x + self.c * v.y)
     }
 
+    /// `v` rotated by the inverse of this rotation.
     #[inline]
     pub fn inv_rotate(self, v: Vec2) -> Vec2 {
         Vec2::new(self.c * v.x + self.s * v.y, -self.s * v.x + self.c * v.y)
@@ -105,13 +117,17 @@ impl Rot {
 /// A rigid transform: rotate, then translate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Transform {
+    /// The translation, m.
     pub p: Vec2,
+    /// The rotation.
     pub q: Rot,
 }
 
 impl Transform {
+    /// No rotation, no translation.
     pub const IDENTITY: Transform = Transform { p: Vec2::ZERO, q: Rot::IDENTITY };
 
+    /// `v` (local) in the outer frame: rotated, then translated.
     #[inline]
     pub fn apply(self, v: Vec2) -> Vec2 {
         self.p + self.q.rotate(v)

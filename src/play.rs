@@ -27,12 +27,14 @@ const CPU_SEED: u64 = 1;
 pub enum Mode {
     /// Player 2 is the CPU.
     Cpu,
+    /// Player 2 is a person too.
     Versus,
     /// Player 2 is a person too, and push shoves the other fighter.
     Training,
 }
 
 impl Mode {
+    /// The mode named `cpu`, `versus` or `training`; `None` for any other name.
     pub fn from_name(name: &str) -> Option<Mode> {
         match name {
             "cpu" => Some(Mode::Cpu),
@@ -43,6 +45,7 @@ impl Mode {
     }
 }
 
+/// A live session: the arena, who plays it, and the last two scenes.
 pub struct Play {
     arena: Arena,
     mode: Mode,
@@ -65,6 +68,7 @@ pub struct Play {
 }
 
 impl Play {
+    /// A session in `mode`, both fighters on the default servos.
     pub fn new(mode: Mode) -> Play {
         Play::driven(mode, Spawn::new(0.0, 1.0).drive)
     }
@@ -89,14 +93,17 @@ impl Play {
         }
     }
 
+    /// The arena being played.
     pub fn arena(&self) -> &Arena {
         &self.arena
     }
 
+    /// Ticks since the session started.
     pub fn ticks(&self) -> u64 {
         self.ticks
     }
 
+    /// Whether the fighters are under kinematic control.
     pub fn kinematic(&self) -> bool {
         self.kinematic
     }
@@ -132,6 +139,7 @@ impl Play {
         self.prev = self.current.clone();
     }
 
+    /// Whether the debug overlay is shown.
     pub fn debug(&self) -> bool {
         self.debug
     }
@@ -273,9 +281,8 @@ mod tests {
 
     #[test]
     fn a_tapped_strike_plays_its_whole_move() {
-        // Letting go of the button (a `stand`) used to cut the strike short:
-        // a 0.03 s tap of jab stopped it in its wind-up. Each strike tapped
-        // now reaches as far as one held throughout.
+        // Letting go of the button (a `stand`) does not cut a strike short:
+        // each strike tapped for 0.03 s reaches as far as one held throughout.
         let reach = |b: u32, held: u64| {
             let mut play = Play::new(Mode::Versus);
             let mut far = f32::MIN;
@@ -327,9 +334,7 @@ mod tests {
     #[test]
     fn a_held_step_button_walks_on_either_way() {
         // A step action is one foot length and stops: held, it is asked
-        // again. Backward it once stepped back and stopped (4 steps, the
-        // follow-ups counted, and 0.13 m in 8 s): back steps in a row then
-        // drifted forward into a fall. Now 11 steps and 0.43 m.
+        // again, so holding walks on, backward as well as forward.
         for (key, ticks, steps, least) in [(button::RIGHT, 500, 6, 0.45f32), (button::LEFT, 800, 8, -0.3)] {
             let mut play = Play::new(Mode::Versus);
             let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;

@@ -3,12 +3,14 @@
 //! Integer-only state updates give bit-identical streams on every target,
 //! and the whole generator is one `u64`, so snapshots are trivial.
 
+/// A SplitMix64 generator: its whole state is one `u64`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Rng {
     state: u64,
 }
 
 impl Rng {
+    /// A generator seeded with `seed`.
     pub fn new(seed: u64) -> Rng {
         Rng { state: seed }
     }
@@ -18,10 +20,12 @@ impl Rng {
         Rng { state }
     }
 
+    /// The generator's state, for snapshots (`Rng::from_state` restores it).
     pub fn state(&self) -> u64 {
         self.state
     }
 
+    /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.state;

@@ -12,7 +12,9 @@ use std::fmt;
 
 /// Scenarios larger than this are refused before parsing.
 pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
+/// The longest scenario, s.
 pub const MAX_SECONDS: f64 = 600.0;
+/// The most events a scenario may list.
 pub const MAX_EVENTS: usize = 1000;
 /// Fighters stand within this distance of the origin, m: half the ground's extent.
 pub const ARENA_HALF_WIDTH: f64 = 0.5 * GROUND_HALF_WIDTH as f64;
@@ -31,6 +33,7 @@ pub fn controller(name: &str) -> Option<Drive> {
     }
 }
 
+/// Why a scenario was refused: a message naming the field.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ScenarioError(pub String);
 
@@ -111,31 +114,45 @@ struct ForceJson {
 /// A validated scenario.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scenario {
+    /// How long it runs, steps.
     pub steps: u64,
+    /// The ground it is played on.
     pub terrain: TerrainKind,
+    /// The fighters, one or two.
     pub spawns: Vec<Spawn>,
     /// Sorted by start step; equal steps keep file order.
     pub events: Vec<Event>,
 }
 
+/// One input: something done to or asked of a fighter at a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Event {
+    /// The step it happens on (it starts there, for a force).
     pub step: u64,
+    /// Which fighter, by index.
     pub fighter: usize,
+    /// The link pushed or forced, by index (the torso for an action).
     pub link: usize,
+    /// What happens.
     pub kind: EventKind,
 }
 
+/// What an event does.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum EventKind {
+    /// An instantaneous push on the link's centre of mass.
     Push {
+        /// N·s.
         impulse: Vec2,
     },
     /// Applied for `steps` consecutive steps.
     Force {
+        /// N, on the link's centre of mass.
         force: Vec2,
+        /// How many steps it lasts.
         steps: u64,
     },
+    /// The fighter is told to do this (`Arena::act`).
     Action(Action),
 }
 
@@ -165,6 +182,7 @@ fn step_at(t: f64) -> u64 {
 }
 
 impl Scenario {
+    /// Parses and validates scenario JSON.
     pub fn parse(text: &str) -> Result<Scenario, ScenarioError> {
         if text.len() > MAX_SCENARIO_BYTES {
             return err("scenario", format!("larger than {MAX_SCENARIO_BYTES} bytes"));
@@ -243,6 +261,7 @@ impl Scenario {
         Ok(Scenario { steps: step_at(seconds as f64), terrain, spawns, events })
     }
 
+    /// The arena at the scenario's start, default proportions.
     pub fn arena(&self) -> Arena {
         Arena::new(self.terrain.build(), &self.spawns, &Proportions::default())
     }
@@ -250,16 +269,20 @@ impl Scenario {
 
 /// Plays a scenario: the arena plus the scenario's inputs, step by step.
 pub struct Run {
+    /// What is played.
     pub scenario: Scenario,
+    /// Where it is played, at its current step.
     pub arena: Arena,
 }
 
 impl Run {
+    /// The scenario at its start.
     pub fn new(scenario: Scenario) -> Run {
         let arena = scenario.arena();
         Run { scenario, arena }
     }
 
+    /// Whether the arena has taken the scenario's steps.
     pub fn done(&self) -> bool {
         self.arena.steps() >= self.scenario.steps
     }
@@ -281,6 +304,7 @@ impl Run {
         self.arena.step();
     }
 
+    /// Plays the remaining steps and reports the end state.
     pub fn finish(&mut self) -> Report {
         while !self.done() {
             self.step();
@@ -289,18 +313,27 @@ impl Run {
     }
 }
 
+/// A scenario's outcome, as the runner prints it.
 #[derive(Serialize, Debug, Clone, PartialEq)]
 pub struct Report {
+    /// Steps played.
     pub steps: u64,
+    /// The arena's hash (`Arena::hash`) at the end, 16 hex digits.
     pub hash: String,
+    /// Each fighter's end state, in spawn order.
     pub fighters: Vec<FighterReport>,
 }
 
+/// One fighter's end state in a report.
 #[derive(Serialize, Debug, Clone, PartialEq)]
 pub struct FighterReport {
+    /// Down at the end.
     pub fallen: bool,
+    /// Separate falls during the run.
     pub falls: u32,
+    /// The whole-body centre of mass at the end, m.
     pub com: [f32; 2],
+    /// The head's centre at the end, m.
     pub head: [f32; 2],
     /// Stays 100 until hits land (the match-rules issue).
     pub health: f32,
@@ -313,6 +346,7 @@ pub struct FighterReport {
 }
 
 impl Report {
+    /// The report on `arena` as it stands.
     pub fn of(arena: &Arena) -> Report {
         let world = arena.world();
         let fighters = arena
@@ -336,6 +370,7 @@ impl Report {
         Report { steps: arena.steps(), hash: format!("{:016x}", arena.hash()), fighters }
     }
 
+    /// The report as one line of JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string(self).expect("a report always serialises")
     }

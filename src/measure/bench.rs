@@ -11,15 +11,21 @@ const SPACING: f32 = 1.5;
 /// Steps timed together; the median block is reported.
 const BLOCK: u64 = 10;
 
+/// What `knockabout bench` prints.
 #[derive(Serialize, Debug, Clone, PartialEq)]
 pub struct BenchReport {
+    /// Fighters in the crowd.
     pub fighters: usize,
+    /// Steps timed.
     pub steps: u64,
     /// Median over blocks of ten steps, microseconds per step.
     pub us_per_step: f64,
+    /// Mean over the same blocks, microseconds per step.
     pub us_per_step_mean: f64,
 }
 
+/// `fighters` fighters 1.5 m apart, all facing +x, centred on flat ground
+/// that reaches 5 m past the outermost.
 pub fn crowd(fighters: usize) -> Arena {
     let half = 0.5 * SPACING * fighters as f32;
     let spawns: Vec<Spawn> = (0..fighters).map(|i| Spawn::new(-half + SPACING * (i as f32 + 0.5), 1.0)).collect();

@@ -178,8 +178,8 @@ impl Lab {
     /// (some that never fall end squatting, the feet slid wide). Tall: the
     /// centre of mass at least 0.8 m above the ground (0.9 in the guard; the
     /// guard's pose error is over 5° on ±15° standing still, so `in_guard`
-    /// cannot tell). Watched for 3 s, every kick on −5° passed as up: each was
-    /// running on down the slope, and fell 3–4 s after it.
+    /// cannot tell). Watched for 6 s because a kick on a slope can run on down
+    /// it and fall 3–4 s after.
     pub fn kick_outcome(&self, terrain: TerrainKind, step: u64) -> (bool, bool) {
         let kick = Event { step, fighter: 0, link: link::TORSO, kind: EventKind::Action(Action::Kick) };
         let run = play(self.solo(terrain, step as f32 * DT + 6.0, vec![kick]), |_, _, _| {});
@@ -453,12 +453,15 @@ pub fn in_guard(world: &World, f: &Fighter) -> bool {
         && f.pose_error_deg(world) < 5.0
 }
 
+/// What a push did (`Lab::push`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PushOutcome {
+    /// The fighter fell during the trial.
     pub fell: bool,
     /// Seconds from the end of the push until back in guard for good, if
     /// ever: the last return, still held when the trial ends.
     pub recovered_after: Option<f32>,
+    /// Steps the fighter took during the trial.
     pub steps_taken: u32,
 }
 
@@ -469,10 +472,14 @@ impl PushOutcome {
     }
 }
 
+/// How a stand went (`Lab::stand`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Standing {
+    /// The fighter fell.
     pub fell: bool,
+    /// The furthest a planted foot slid, m.
     pub max_foot_slip: f32,
+    /// Steps the fighter took.
     pub steps_taken: u32,
 }
 
@@ -494,16 +501,19 @@ pub fn key_pose_error_deg(world: &World, f: &Fighter, action: Action) -> f32 {
     (sum / (joints.len() + 1) as f32).sqrt().to_degrees()
 }
 
+/// How well an action reached its key pose (`Lab::perform`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PoseOutcome {
     /// The smallest key-pose error within 0.3 s of the action, degrees.
     pub best_error_deg: f32,
+    /// The fighter never fell in the trial.
     pub standing_after: bool,
 }
 
 /// What became of one action asked for during another (`asked_during`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AskedDuring {
+    /// The fighter fell within the trial.
     pub fell: bool,
     /// Highest the lead foot rose, m.
     pub rise: f32,
@@ -514,15 +524,19 @@ pub struct AskedDuring {
 /// Knockdowns for the get-up figure: this many seeded pushes.
 pub const KNOCKDOWNS: u64 = 20;
 /// Most steps a fighter may take standing 30 s on a slope: it stands, not
-/// shuffles (down 15° it used to re-step its sliding front foot 19 times).
+/// shuffles.
 pub const SLOPE_STAND_STEPS: u32 = 2;
 
+/// What became of a knockdown (`Lab::knockdown_on`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GetUpOutcome {
+    /// The push that knocked it down, N (for 0.2 s).
     pub push: Vec2,
+    /// The fighter went down.
     pub fell: bool,
-    /// How it lay when it came to rest, and whether upside down.
+    /// How it lay when it came to rest.
     pub lying: Option<Lying>,
+    /// Whether it came to rest upside down.
     pub upside_down: bool,
     /// Seconds from the end of the push until at rest on the ground.
     pub rested_after: Option<f32>,

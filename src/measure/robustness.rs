@@ -180,8 +180,7 @@ fn buttons(lab: &Lab) -> String {
             );
         }
     }
-    // How fast it walks: slower weight shifts that steadied the steps on
-    // slopes cost a third of this, which no count above shows.
+    // How fast it walks, which no count above shows.
     for (name, key, _) in ways {
         let (moved, ..) = press(lab, key, 100, 400);
         out += &format!("walk {name:<7} held 4 s  {moved:+.2} m\n");

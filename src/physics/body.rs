@@ -8,15 +8,23 @@ use crate::physics::shape::Shape;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub struct BodyId(pub u32);
 
+/// What a body is made from: `World::add_body` builds the body it describes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BodyDef {
+    /// The collision shape, centred on the body's origin.
     pub shape: Shape,
     /// Kilograms; 0 makes the body static.
     pub mass: f32,
+    /// Where the body's centre starts, m (world).
     pub position: Vec2,
+    /// The body's starting rotation, rad (counter-clockwise).
     pub angle: f32,
+    /// The starting velocity of its centre, m/s (ignored for static bodies).
     pub velocity: Vec2,
+    /// The starting angular velocity, rad/s (ignored for static bodies).
     pub angular_velocity: f32,
+    /// Coulomb friction coefficient; a contact uses the geometric mean of its
+    /// two bodies'.
     pub friction: f32,
     /// Bodies sharing a non-zero group never collide with each other (Box2D's
     /// negative group index): a fighter's own limbs overlap in a side view.
@@ -28,6 +36,8 @@ pub struct BodyDef {
 }
 
 impl BodyDef {
+    /// A body at rest at `position` (m) turned by `angle` (rad), with
+    /// friction 0.8, no collision group, not kinematic.
     pub fn new(shape: Shape, mass: f32, position: Vec2, angle: f32) -> BodyDef {
         BodyDef {
             shape,
@@ -43,6 +53,7 @@ impl BodyDef {
     }
 }
 
+/// A rigid body in a world: its pose, velocities and mass properties.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Body {
     pub(crate) p: Vec2,
@@ -84,28 +95,35 @@ impl Body {
         }
     }
 
+    /// The body's centre (its centre of mass), m.
     pub fn position(&self) -> Vec2 {
         self.p
     }
+    /// The body's rotation.
     pub fn rotation(&self) -> Rot {
         self.q
     }
+    /// The body's rotation as an angle, rad, in [-π, π].
     pub fn angle(&self) -> f32 {
         self.q.angle()
     }
+    /// The body's frame: body coordinates to world coordinates.
     pub fn transform(&self) -> Transform {
         Transform { p: self.p, q: self.q }
     }
+    /// The velocity of the body's centre, m/s.
     pub fn velocity(&self) -> Vec2 {
         self.v
     }
+    /// The body's angular velocity, rad/s (counter-clockwise positive).
     pub fn angular_velocity(&self) -> f32 {
         self.w
     }
+    /// The body's mass, kg (as defined, so also for kinematic bodies; 0 for static).
     pub fn mass(&self) -> f32 {
         self.mass
     }
-    /// Moment of inertia about the centre (0 for static and kinematic bodies).
+    /// Moment of inertia about the centre, kg·m² (0 for static and kinematic bodies).
     pub fn inertia(&self) -> f32 {
         if self.inv_inertia > 0.0 {
             1.0 / self.inv_inertia
@@ -113,16 +131,21 @@ impl Body {
             0.0
         }
     }
+    /// The body's collision shape.
     pub fn shape(&self) -> &Shape {
         &self.shape
     }
+    /// Whether the body never moves: massless and not kinematic.
     pub fn is_static(&self) -> bool {
         self.inv_mass == 0.0 && !self.kinematic
     }
 
+    /// Whether the body is kinematic: moved by the velocity `World::drive` sets.
     pub fn is_kinematic(&self) -> bool {
         self.kinematic
     }
+    /// Translational plus rotational kinetic energy, J (0 rotational for
+    /// kinematic bodies, whose inertia reads 0).
     pub fn kinetic_energy(&self) -> f32 {
         0.5 * self.mass * self.v.length_squared() + 0.5 * self.inertia() * self.w * self.w
     }

@@ -10,28 +10,34 @@ use crate::math::{cross, Transform, Vec2};
 use crate::physics::shape::Shape;
 use crate::physics::terrain::{Features, Terrain};
 
+/// The most contact points between one pair of shapes.
 pub const MAX_MANIFOLD_POINTS: usize = 4;
 
+/// One contact point between two shapes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ManifoldPoint {
-    /// World space, midway between the two surfaces.
+    /// World space, midway between the two surfaces, m.
     pub point: Vec2,
     /// Unit, world space, pointing from shape A to shape B.
     pub normal: Vec2,
-    /// Signed distance between the surfaces along `normal`; negative = overlap.
+    /// Signed distance between the surfaces along `normal`, m; negative = overlap.
     pub separation: f32,
     /// Names the touching features, so it stays the same from step to step
     /// while they keep touching (for warm starting); unique within a manifold.
     pub id: u32,
 }
 
+/// The contact points between two shapes: the first `count` of `points`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Manifold {
+    /// Storage for the points; those past `count` are unused.
     pub points: [ManifoldPoint; MAX_MANIFOLD_POINTS],
+    /// How many points there are.
     pub count: usize,
 }
 
 impl Manifold {
+    /// The points in use.
     pub fn points(&self) -> &[ManifoldPoint] {
         &self.points[..self.count]
     }
@@ -486,7 +492,8 @@ fn clip_polygons(
 }
 
 /// Contacts between two shapes, reporting every point whose separation is
-/// below `margin` (speculative contacts; margin ~ 0.02 m).
+/// below `margin` (speculative contacts; margin ~ 0.02 m). Normals point
+/// from A to B.
 pub fn collide_shapes(a: &Shape, xa: Transform, b: &Shape, xb: Transform, margin: f32) -> Manifold {
     // Work relative to A so precision follows shape size, not world position.
     let origin = xa.p;

@@ -5,18 +5,22 @@ use crate::math::{cross, cross_sv, wrap_angle, Vec2, PI};
 use crate::physics::body::{Body, BodyId};
 use crate::physics::solver::{Softness, StepContext};
 
+/// Index of a joint in its world, in the order joints were added.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub struct JointId(pub u32);
 
+/// What a revolute joint joins and where: `World::add_joint` builds it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointDef {
     /// The parent.
     pub body_a: BodyId,
     /// The child.
     pub body_b: BodyId,
+    /// The joint's point in the parent's frame, m.
     pub local_anchor_a: Vec2,
+    /// The joint's point in the child's frame, m.
     pub local_anchor_b: Vec2,
-    /// angle(B) − angle(A) at which the joint angle reads zero.
+    /// angle(B) − angle(A) at which the joint angle reads zero, rad.
     pub reference_angle: f32,
     /// Lower and upper joint angle, radians.
     pub limits: Option<(f32, f32)>,
@@ -53,13 +57,19 @@ pub enum MotorModel {
 /// stable at useful gains.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct JointMotor {
+    /// The joint angle the servo drives towards, rad.
     pub target_angle: f32,
+    /// Stiffness, N·m/rad.
     pub kp: f32,
+    /// Damping, N·m·s/rad.
     pub kd: f32,
+    /// The most torque it applies, N·m; 0 or less switches the servo off.
     pub max_torque: f32,
+    /// How the gains become torque.
     pub model: MotorModel,
 }
 
+/// A revolute joint in a world: its definition, servo and warm-start state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Joint {
     pub(crate) def: JointDef,
@@ -84,10 +94,12 @@ impl Joint {
         }
     }
 
+    /// What the joint was built from.
     pub fn def(&self) -> &JointDef {
         &self.def
     }
 
+    /// The joint's current servo.
     pub fn motor(&self) -> &JointMotor {
         &self.motor
     }
@@ -96,12 +108,13 @@ impl Joint {
         (self.def.body_a.0 as usize, self.def.body_b.0 as usize)
     }
 
-    /// The joint angle: relative rotation of the child less the reference.
+    /// The joint angle, rad in [-π, π): relative rotation of the child less the reference.
     pub fn angle(&self, bodies: &[Body]) -> f32 {
         let (a, b) = self.ids();
         wrap_angle(bodies[a].q.angle_to(bodies[b].q) - self.def.reference_angle)
     }
 
+    /// The child's angular velocity relative to the parent's, rad/s.
     pub fn angular_speed(&self, bodies: &[Body]) -> f32 {
         let (a, b) = self.ids();
         bodies[b].w - bodies[a].w
@@ -112,7 +125,7 @@ impl Joint {
         bodies[self.def.body_a.0 as usize].transform().apply(self.def.local_anchor_a)
     }
 
-    /// Distance between the two anchor points in the world (the drift).
+    /// Distance between the two anchor points in the world (the drift), m.
     pub fn separation(&self, bodies: &[Body]) -> f32 {
         let (a, b) = self.ids();
         let pa = bodies[a].transform().apply(self.def.local_anchor_a);
@@ -254,9 +267,9 @@ impl Joint {
 
 /// `angle` (in −π…π) taken within π of `mid`, the middle of a joint's
 /// range, so that the wrap lies opposite the range. A shoulder may rise to
-/// 180°, where the angle wraps: an arm swung 5° past it read as −175°, far
-/// below the lower limit, and the limit drove it 240° the wrong way round
-/// in a few substeps (a fighter getting up was thrown 4 m into the air).
+/// 180°, where the angle wraps: without this an arm swung 5° past it would
+/// read as −175°, far below the lower limit, and the limit would drive it
+/// the long way round.
 /// Unchanged, to the bit, for angles already within π of `mid`.
 fn unwrapped_about(angle: f32, mid: f32) -> f32 {
     if (angle - mid).abs() > PI {

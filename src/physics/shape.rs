@@ -6,15 +6,21 @@ use crate::math::{Transform, Vec2, PI};
 /// is also its centre of mass).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape {
+    /// A disc.
     Circle {
+        /// The radius, m.
         radius: f32,
     },
     /// The segment from (-half_length, 0) to (half_length, 0), swept by `radius`.
     Capsule {
+        /// Half the segment's length, m.
         half_length: f32,
+        /// The radius, m.
         radius: f32,
     },
+    /// A rectangle, axis-aligned in the body's frame.
     Box {
+        /// Half its width (x) and height (y), m.
         half_extents: Vec2,
     },
 }
@@ -22,22 +28,27 @@ pub enum Shape {
 /// An axis-aligned bounding box.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Aabb {
+    /// The lower-left corner, m.
     pub min: Vec2,
+    /// The upper-right corner, m.
     pub max: Vec2,
 }
 
 impl Aabb {
+    /// Whether the two boxes overlap or touch.
     #[inline]
     pub fn overlaps(&self, other: &Aabb) -> bool {
         self.min.x <= other.max.x && other.min.x <= self.max.x && self.min.y <= other.max.y && other.min.y <= self.max.y
     }
 
+    /// The box enlarged by `margin` (m) on every side.
     pub fn grow(self, margin: f32) -> Aabb {
         Aabb { min: self.min - Vec2::splat(margin), max: self.max + Vec2::splat(margin) }
     }
 }
 
 impl Shape {
+    /// The shape's area, m².
     pub fn area(&self) -> f32 {
         match *self {
             Shape::Circle { radius } => PI * radius * radius,
@@ -46,7 +57,7 @@ impl Shape {
         }
     }
 
-    /// Moment of inertia about the centre per kilogram, for uniform density.
+    /// Moment of inertia about the centre per kilogram, m², for uniform density.
     pub fn unit_inertia(&self) -> f32 {
         match *self {
             Shape::Circle { radius } => 0.5 * radius * radius,
@@ -69,7 +80,7 @@ impl Shape {
         }
     }
 
-    /// The farthest any point of the shape lies from its centre.
+    /// The farthest any point of the shape lies from its centre, m.
     pub fn extent(&self) -> f32 {
         match *self {
             Shape::Circle { radius } => radius,
@@ -78,6 +89,7 @@ impl Shape {
         }
     }
 
+    /// The tightest axis-aligned box around the shape placed by `xf`.
     pub fn aabb(&self, xf: Transform) -> Aabb {
         match *self {
             Shape::Circle { radius } => Aabb { min: xf.p - Vec2::splat(radius), max: xf.p + Vec2::splat(radius) },

@@ -12,11 +12,14 @@
 
 use crate::math::{Vec2, PI};
 
+/// A world's physical constants and solver settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WorldConfig {
+    /// Gravitational acceleration, m/s².
     pub gravity: Vec2,
     /// The fixed step, seconds (the seed's 0.01 s).
     pub dt: f32,
+    /// Solver substeps per step (at least one is taken).
     pub substeps: u32,
     /// Contact stiffness, Hz (capped at a quarter of the substep rate); soft
     /// joints get twice it. Box2D v3's default is 30 Hz; here 60.
@@ -29,11 +32,13 @@ pub struct WorldConfig {
     pub max_push_out_speed: f32,
     /// Contacts are made this far ahead of touching (speculative margin), m.
     pub contact_margin: f32,
-    /// Last-resort velocity clamps so nothing explodes (seed §10).
+    /// Last-resort clamp on each body's speed so nothing explodes (seed §10), m/s.
     pub max_linear_speed: f32,
+    /// The same clamp on angular speed, rad/s.
     pub max_angular_speed: f32,
-    /// Per-body clamps on the force and torque accumulated for one step (seed §9).
+    /// Per-body clamp on the force accumulated for one step (seed §9), N.
     pub max_force: f32,
+    /// The same clamp on torque, N·m.
     pub max_torque: f32,
 }
 
@@ -58,10 +63,15 @@ impl Default for WorldConfig {
 
 /// Everything a step derives from the config once (Box2D's `b2StepContext`).
 pub struct StepContext {
+    /// The substep's length, s.
     pub h: f32,
+    /// Its inverse, 1/s.
     pub inv_h: f32,
+    /// Contacts' softness at the (capped) contact stiffness.
     pub contact_soft: Softness,
+    /// Soft joint constraints' softness, at twice the contact stiffness.
     pub joint_soft: Softness,
+    /// Cap on the speed at which overlap is pushed out, m/s.
     pub max_push_out_speed: f32,
 }
 
@@ -81,14 +91,20 @@ impl StepContext {
     }
 }
 
+/// A soft constraint's three coefficients for one substep (see the module doc).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Softness {
+    /// Velocity bias per unit of position error C (bias = bias_rate·C), 1/s.
     pub bias_rate: f32,
+    /// Scales the effective mass (1 for a rigid constraint).
     pub mass_scale: f32,
+    /// Scales the accumulated impulse taken off each iteration (0 for rigid).
     pub impulse_scale: f32,
 }
 
 impl Softness {
+    /// The coefficients for stiffness `hertz` (Hz), damping ratio `zeta` and
+    /// substep `h` (s); `hertz` ≤ 0 gives the rigid setting.
     pub fn new(hertz: f32, zeta: f32, h: f32) -> Softness {
         if hertz <= 0.0 {
             return Softness { bias_rate: 0.0, mass_scale: 1.0, impulse_scale: 0.0 };

@@ -17,6 +17,8 @@ pub const GROUND_HALF_WIDTH: f32 = 40.0;
 /// treated as flat rather than as peaks.
 const PEAK_SIN: f32 = 1.0e-4;
 
+/// The ground's surface: a polyline of increasing x, continued flat beyond
+/// its ends; everything below it is solid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Terrain {
     /// Strictly increasing x.
@@ -72,7 +74,7 @@ impl Terrain {
         Terrain { points, normals }
     }
 
-    /// y = 0 from -half_width to +half_width.
+    /// y = 0 from -half_width to +half_width (m).
     pub fn flat(half_width: f32) -> Terrain {
         let hw = clamp_half_width(half_width);
         Terrain::from_valid(vec![Vec2::new(-hw, 0.0), Vec2::new(hw, 0.0)])
@@ -128,6 +130,7 @@ impl Terrain {
         Terrain::from_valid(points)
     }
 
+    /// The polyline's vertices, m, in increasing x.
     pub fn points(&self) -> &[Vec2] {
         &self.points
     }
@@ -158,7 +161,8 @@ impl Terrain {
         self.normals[i]
     }
 
-    /// Beyond the ends the end heights extend flat; NaN reads the left end.
+    /// The ground's height (m) at `x`. Beyond the ends the end heights extend
+    /// flat; NaN reads the left end.
     pub fn height_at(&self, x: f32) -> f32 {
         let i = self.segment_index(x);
         let (p0, p1) = (self.points[i], self.points[i + 1]);
@@ -191,12 +195,24 @@ impl Terrain {
 /// The grounds a scenario or a match is played on (`TerrainKind::build`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TerrainKind {
+    /// `Terrain::flat`.
     Flat,
-    Slope { degrees: f32 },
-    Bumps { height: f32, seed: u64 },
+    /// `Terrain::slope`: rising towards +x by `degrees`.
+    Slope {
+        /// The slope's angle, degrees.
+        degrees: f32,
+    },
+    /// `Terrain::bumps`.
+    Bumps {
+        /// Highest peak over lowest trough, m.
+        height: f32,
+        /// Seeds the bumps' random knots.
+        seed: u64,
+    },
 }
 
 impl TerrainKind {
+    /// The terrain, `GROUND_HALF_WIDTH` either side of the origin.
     pub fn build(&self) -> Terrain {
         match *self {
             TerrainKind::Flat => Terrain::flat(GROUND_HALF_WIDTH),

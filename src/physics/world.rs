@@ -17,6 +17,7 @@ use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 const JOINT_POSITION_ITERATIONS: usize = 6;
 const JOINT_POSITION_TOLERANCE: f32 = 5e-5;
 
+/// The bodies, joints and contacts on one terrain, and the step that moves them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct World {
     config: WorldConfig,
@@ -31,8 +32,10 @@ pub struct World {
 }
 
 impl World {
+    /// The static body that stands for the terrain in contacts.
     pub const GROUND: BodyId = BodyId(0);
 
+    /// An empty world (the ground body alone) on `terrain`.
     pub fn new(config: WorldConfig, terrain: Terrain) -> World {
         let ground = Body::from_def(&BodyDef::new(Shape::Circle { radius: 0.0 }, 0.0, Vec2::ZERO, 0.0));
         World {
@@ -46,36 +49,47 @@ impl World {
         }
     }
 
+    /// The world's settings.
     pub fn config(&self) -> &WorldConfig {
         &self.config
     }
+    /// The ground.
     pub fn terrain(&self) -> &Terrain {
         &self.terrain
     }
+    /// Steps taken since the world was built.
     pub fn steps(&self) -> u64 {
         self.steps
     }
+    /// Simulated time since the world was built, s.
     pub fn time(&self) -> f32 {
         self.steps as f32 * self.config.dt
     }
+    /// Every body, indexed by `BodyId` (the ground first).
     pub fn bodies(&self) -> &[Body] {
         &self.bodies
     }
+    /// The body `id`.
     pub fn body(&self, id: BodyId) -> &Body {
         &self.bodies[id.0 as usize]
     }
+    /// The joint `id`.
     pub fn joint(&self, id: JointId) -> &Joint {
         &self.joints[id.0 as usize]
     }
+    /// Every joint, indexed by `JointId`.
     pub fn joints(&self) -> &[Joint] {
         &self.joints
     }
 
+    /// Adds a body built from `def` and returns its id.
     pub fn add_body(&mut self, def: &BodyDef) -> BodyId {
         self.bodies.push(Body::from_def(def));
         BodyId(self.bodies.len() as u32 - 1)
     }
 
+    /// Adds a joint, its servo off, and returns its id; the two bodies it
+    /// joins stop colliding with each other.
     pub fn add_joint(&mut self, def: JointDef) -> JointId {
         let (a, b) = (def.body_a.0.min(def.body_b.0), def.body_a.0.max(def.body_b.0));
         if let Err(at) = self.jointed.binary_search(&(a, b)) {
@@ -95,14 +109,14 @@ impl World {
         joint.motor = motor;
     }
 
-    /// Adds a force at a world point for the coming step.
+    /// Adds a force (N) at a world point (m) for the coming step.
     pub fn apply_force(&mut self, id: BodyId, force: Vec2, point: Vec2) {
         let body = &mut self.bodies[id.0 as usize];
         body.force += force;
         body.torque += cross(point - body.p, force);
     }
 
-    /// An instantaneous change of momentum at a world point.
+    /// An instantaneous change of momentum (N·s) at a world point (m).
     pub fn apply_impulse(&mut self, id: BodyId, impulse: Vec2, point: Vec2) {
         let body = &mut self.bodies[id.0 as usize];
         body.v += body.inv_mass * impulse;
@@ -119,7 +133,7 @@ impl World {
         body.w = body.q.angle_to(target.q) / dt;
     }
 
-    /// Is any contact point between this body and the ground closer than `tolerance`?
+    /// Is any contact point between this body and the ground closer than `tolerance` (m)?
     pub fn touches_ground(&self, id: BodyId, tolerance: f32) -> bool {
         self.contacts
             .binary_search_by(|c| (c.a, c.b).cmp(&(World::GROUND, id)))
@@ -146,6 +160,7 @@ impl World {
             .map(move |c| (c.a, c.b, c.points().iter().map(|p| p.normal_impulse).sum::<f32>() / substep))
     }
 
+    /// Advances the world by one step of `config().dt`, in `config().substeps` substeps.
     pub fn step(&mut self) {
         let ctx = StepContext::new(&self.config);
         self.update_contacts();
@@ -314,6 +329,7 @@ impl World {
         w.into_bytes()
     }
 
+    /// The 64-bit FNV-1a hash of `snapshot()`, to compare worlds bit for bit.
     pub fn hash(&self) -> u64 {
         fnv1a64(&self.snapshot())
     }

@@ -16,10 +16,8 @@ const STRIKE_RANGE: f32 = 1.1;
 const TOO_CLOSE: f32 = 0.8;
 const GUARD_RANGE: f32 = 1.4;
 /// While the other fighter is down and getting up, the CPU backs off to
-/// this gap and waits in guard. Pressing in, it struck at the fighter on
-/// the ground and fell over it. (Over 40 CPU-against-CPU minutes: 133
-/// get-ups completed instead of 124; 21 instead of 22 still took over
-/// 10 s, most with both fighters down and tangled.)
+/// this gap (m) and waits in guard: pressing in, it would strike at the
+/// fighter on the ground and fall over it.
 const ROOM: f32 = 1.6;
 /// How long (ticks of 0.01 s) each choice is held: a strike button for the
 /// whole move, so it is not asked again.
@@ -35,6 +33,7 @@ const REACT_CHANCE: f32 = 0.7;
 const BACK_OFF_CHANCE: f32 = 0.15;
 const WAIT_CHANCE: f32 = 0.15;
 
+/// The CPU opponent's state: its random stream and the choice it holds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cpu {
     rng: Rng,
@@ -47,6 +46,7 @@ pub struct Cpu {
 }
 
 impl Cpu {
+    /// A CPU opponent whose choices follow the random stream `seed`.
     pub fn new(seed: u64) -> Cpu {
         Cpu { rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
     }
@@ -78,7 +78,8 @@ impl Cpu {
         let gap = me.facing() * (foe.center_of_mass(world).x - me.center_of_mass(world).x);
         let roll = self.rng.next_f32();
         // Fallen counts from the tick it happens; getting up from the next
-        // controller tick (a jab chosen in between began at a fighter down).
+        // controller tick (so both are checked: a jab chosen in between would
+        // begin at a fighter down).
         if foe.fallen() || foe.controller().getting_up() {
             self.answer = false;
             return if gap < ROOM { (back, STEP_TICKS) } else { (0, WAIT_TICKS) };
@@ -186,7 +187,7 @@ mod tests {
     #[test]
     fn the_cpu_strikes_no_fighter_that_is_down() {
         // CPU against CPU for a minute: falls happen, and no strike begins
-        // at a fighter getting up (27 did in 10 such minutes before).
+        // at a fighter getting up.
         let mut play = Play::new(Mode::Cpu);
         let mut cpu = Cpu::new(1001);
         let (mut last, mut downed, mut at_downed) = ([Action::Stand; 2], 0, 0);

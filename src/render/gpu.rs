@@ -9,6 +9,7 @@ use bytemuck::{Pod, Zeroable};
 use std::ops::Range;
 use wgpu::util::DeviceExt;
 
+/// The WGSL source of both pipelines (`capsule.wgsl`).
 pub const SHADER: &str = include_str!("capsule.wgsl");
 
 #[repr(C)]
@@ -209,7 +210,9 @@ fn shader_modules(device: &wgpu::Device) -> [wgpu::ShaderModule; 4] {
 
 /// Pipelines for one target format, and buffers that grow as scenes need.
 pub struct Gpu {
+    /// The device the pipelines and buffers live on.
     pub device: wgpu::Device,
+    /// The queue draws are submitted to.
     pub queue: wgpu::Queue,
     srgb: bool,
     capsules: wgpu::RenderPipeline,
@@ -221,6 +224,8 @@ pub struct Gpu {
 }
 
 impl Gpu {
+    /// Pipelines on `device` for render targets of `format` (an sRGB format
+    /// gets its colours converted to linear).
     pub fn new(device: wgpu::Device, queue: wgpu::Queue, format: wgpu::TextureFormat) -> Gpu {
         let [capsule_vs, capsule_fs, fill_vs, fill_fs] = shader_modules(&device);
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {

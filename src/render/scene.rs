@@ -75,11 +75,16 @@ const FAR_SHADE: f32 = 0.78;
 /// Outlines are the fill this much darker.
 const OUTLINE_SHADE: f32 = 0.55;
 
+/// An sRGB colour with straight (not premultiplied) alpha, 8 bits a channel.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Color {
+    /// Red.
     pub r: u8,
+    /// Green.
     pub g: u8,
+    /// Blue.
     pub b: u8,
+    /// Alpha: 0 transparent, 255 opaque.
     pub a: u8,
 }
 
@@ -101,7 +106,9 @@ impl Color {
 /// as far sideways as the output's aspect ratio makes room for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
+    /// The world point at the centre of the output, m.
     pub center: Vec2,
+    /// Half the height shown, m.
     pub half_height: f32,
 }
 
@@ -110,22 +117,32 @@ pub struct Camera {
 pub enum Primitive {
     /// The segment a–b swept by `radius`: round ends.
     Capsule {
+        /// One end of the segment.
         a: Vec2,
+        /// The other end.
         b: Vec2,
+        /// The radius, m.
         radius: f32,
     },
+    /// A disc.
     Circle {
+        /// Its centre.
         center: Vec2,
+        /// The radius, m.
         radius: f32,
     },
     /// A straight stroke `width` wide with square-cut ends.
     Line {
+        /// Where the stroke starts.
         a: Vec2,
+        /// Where it ends.
         b: Vec2,
+        /// The stroke's width, m.
         width: f32,
     },
     /// Closed and filled.
     Polygon {
+        /// The corners in order, either winding.
         points: Vec<Vec2>,
     },
 }
@@ -134,8 +151,11 @@ pub enum Primitive {
 /// `OUTLINE_WIDTH` thick outside its edge when `outline` is set.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Item {
+    /// What is drawn.
     pub primitive: Primitive,
+    /// Its fill (a line's stroke colour).
     pub fill: Color,
+    /// Its outline's colour, if it has one.
     pub outline: Option<Color>,
 }
 
@@ -143,8 +163,11 @@ pub struct Item {
 /// fractions of the output's width (x) and height (y, down from the top).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HudRect {
+    /// The top-left corner, in fractions of the output.
     pub min: Vec2,
+    /// The bottom-right corner, in fractions of the output.
     pub max: Vec2,
+    /// Its colour.
     pub fill: Color,
 }
 
@@ -152,9 +175,13 @@ pub struct HudRect {
 /// HUD over them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
+    /// What shows where no item is drawn: the sky.
     pub background: Color,
+    /// What part of the world the output shows.
     pub camera: Camera,
+    /// The world's items, back to front.
     pub items: Vec<Item>,
+    /// The HUD, drawn over the items in order.
     pub hud: Vec<HudRect>,
 }
 
