@@ -1,8 +1,9 @@
-//! The fighter's controller, run once per 100 Hz tick: it eases between key
-//! poses, keeps the centre of mass over the feet, steps when the capture
-//! point leaves the support region, and turns all of that into joint-servo
-//! targets. Everything is in the facing frame (the fighter faces +x).
-//! Where the hips should go is in `hips`, which step to take in `steps`.
+//! The fighter's controller, run once a tick: it turns the action under way
+//! into joint-servo targets, easing between key poses, keeping the centre of
+//! mass over the feet and stepping when the capture point leaves the support.
+//!
+//! Everything is in the facing frame (the fighter faces +x). Where the hips
+//! should go is in `hips`, which step to take in `steps`.
 
 use crate::character::action::Action;
 use crate::character::getup::{GetUp, Order};
@@ -21,69 +22,61 @@ mod steps;
 
 /// The most the lean learnt on a slope may move the hips, m (`hips`).
 const SLOPE_LEAN_MAX: f32 = 0.15;
-/// Transition time into a held pose.
+/// Transition time into a held pose, s.
 const EASE_IN: f32 = 0.15;
-/// Steeper than this (rad, 6°) under the staying foot, a tidy-up steps at
-/// once too: the weight carried onto a foot on a slope slides it downhill
-/// (8 cm on −8°, where a step back then came to nothing).
+/// Ground steeper than this (rad, 6°) is a slope. Under the staying foot, a
+/// tidy-up then steps at once too: the weight carried onto a foot on a
+/// slope slides it downhill.
 const LEVEL: f32 = 0.105;
 /// On a slope steeper than `LEVEL`, a loaded leg's hip also rights a torso
-/// pitched back more than `TORSO_BAND` (rad, 12°) past its target, at this
-/// gain (1/1) on the excess. Under the stable PD a loaded hip keeps a third
-/// of its stiffness, and stepping down 8° the stance knee sagged and the
-/// torso pitched up to 34° back: the front foot landed, slid 0.3–0.4 m down
-/// the slope, and 36 of 41 forward steps there went 0.36–2.6 m instead of
-/// one foot length (now 1). Only backward pitch: righted forward too, 6 of 30
-/// kicks on +15° fell. Only on slopes: on level ground too, a 4 s walk
-/// went 0.14 m instead of 0.71 and the eval's 300 N forward push was never
-/// back in guard (level ground has a narrower case of its own,
-/// `SWING_TORSO_GAIN`). (From a band of 11° or a gain of 0.45 the eval's
-/// step down and back up 15° fell.)
+/// pitched back more than `TORSO_BAND` past its target, at this gain (1/1)
+/// on the excess: under the stable PD a loaded hip keeps a third of its
+/// stiffness, so stepping down a slope the stance knee sags, the torso
+/// pitches back and the front foot lands and slides down the slope. Only
+/// backward pitch, and only on slopes (level ground has a narrower case of
+/// its own, `SWING_TORSO_GAIN`).
 const TORSO_GAIN: f32 = 0.35;
+/// The backward pitch past its target (rad, 12°) that a loaded hip leaves
+/// alone on a slope (`TORSO_GAIN`).
 const TORSO_BAND: f32 = 0.2094;
 /// On any ground, while the other foot is on an unhurried swing and the
 /// body moves back, a loaded hip rights a torso pitched back more than
-/// `SWING_TORSO_BAND` (rad, 17°) past its target, at this gain (1/1). The
-/// swinging hip's push pitches the torso back; with the body moving back
-/// too (stepping back, or walking in just after a blow) it went on to 35°
-/// and the steps ran back into a fall. Held back walks of 4 s from 20 start
-/// times went a median 0.27 m, now 0.35; steps back down 4°, 27 of 41
-/// right, now 41; CPU against CPU over 400 minutes, falls 1403 → 1390.
-/// (Righting whichever way the body moved, the 4 s forward walk went
-/// 0.23–0.69 m instead of 0.71 by gain and band; at the slopes' gain and
-/// band the back walk gained nothing and 2 of 37 kicks into an opponent
-/// fell.)
+/// `SWING_TORSO_BAND` past its target, at this gain (1/1): the swinging
+/// hip's push pitches the torso back, and with the body moving back too
+/// (stepping back, or walking in just after a blow) the steps run back into
+/// a fall.
 const SWING_TORSO_GAIN: f32 = 1.0;
+/// The backward pitch past its target (rad, 17°) that a loaded hip leaves
+/// alone under an unhurried swing (`SWING_TORSO_GAIN`).
 const SWING_TORSO_BAND: f32 = 0.3;
+/// How high a swing lifts its foot, m: its Bezier's control points sit
+/// this far above both ends (`ik::swing_path`).
 const STEP_LIFT: f32 = 0.09;
-/// A recovery step backward lifts its foot higher, m. In a 0.25 s swing the
-/// foot lags its path (the hip servo's lag is about 0.08 s), and the body
-/// sinks onto the stance knee as it falls back: at `STEP_LIFT` each foot
-/// came down 0.15–0.3 m short of where it was aimed, and a body knocked
-/// back ran on with every step. Of 90 blows of 38–66 N·s backward to the
-/// head 25 fell, now 9, and the median run back went from 1.7 m to 0.7;
-/// the largest backward push survived went from 359 N to 531. (0.15–0.19
-/// do about as well; from 0.2, as many fall as before. Forward recovery
-/// steps keep `STEP_LIFT`: lifted as high, 6 of 86 forward pushes fell and
-/// 15 of 30 kicks up 15°.)
+/// A recovery step backward lifts its foot higher, m: in a 0.25 s swing the
+/// foot lags its path (the hip servo's lag is about 0.08 s) and the body
+/// sinks onto the stance knee as it falls back, so at `STEP_LIFT` the foot
+/// comes down short of where it was aimed. Forward recovery steps keep
+/// `STEP_LIFT`.
 const RECOVERY_BACK_LIFT: f32 = 0.16;
+/// The swing of a recovery step, s: quick, to catch a fall.
 const RECOVERY_STEP_TIME: f32 = 0.25;
+/// The swing of a tidy-up taken at once, without unloading its foot
+/// first, s; only swings this long or longer turn into recovery steps
+/// (`catch_with_swing`).
 const DELIBERATE_STEP_TIME: f32 = 0.3;
 /// Before a deliberate step the hips carry the weight onto the other foot
 /// over this long (s); the foot lifts once the capture point is over that
-/// foot, or after `UNLOAD_MAX` (s) in any case. Lifted after 0.6 s, a foot
-/// whose weight had not yet gone let the body fall towards it (walking in
-/// just after a stumble, the feet crossed): over three sets of 400
-/// CPU-against-CPU minutes, falls went 3591 → 3433 and the first fall of a
-/// match came at a median 10.1–10.5 s, was 9.4–9.6 (0.9 s did about half
-/// as well).
+/// foot, or after `UNLOAD_MAX` in any case.
 const UNLOAD_TIME: f32 = 0.2;
+/// The longest a foot unloads before it lifts anyway, s: lifted sooner, a
+/// foot whose weight has not yet gone lets the body fall towards it.
 const UNLOAD_MAX: f32 = 1.2;
 /// The swing of a foot so unloaded, s: unhurried, or the swinging hip's
 /// push pitches the torso instead of moving the leg; slower still backward,
 /// where the leg reaches from hips still over the other foot with its
 /// ankle at the limit, so that the body has time to come back over it.
 const UNLOADED_STEP_TIME: f32 = 0.4;
+/// The same swing backward, s (`UNLOADED_STEP_TIME`).
 const UNLOADED_STEP_BACK_TIME: f32 = 0.5;
 /// The kick's lead foot leaves the ground this long (s) after the action,
 /// having pushed the hips back towards the rear foot. There is no time to
@@ -94,11 +87,9 @@ const KICK_LIFT: f32 = 0.05;
 const JUMP_LIFT: f32 = 0.3;
 /// A kick or a jump stands on the feet it has: asked for in mid-step, it
 /// waits at its start (for up to this long, s, into it) while a foot is in
-/// the air, and `begin` drops a step whose foot is still unloading. Begun
-/// at once, the kicking foot left the ground with the other still in the
-/// air: of 82 kicks asked for 0.05–0.85 s into a step, 32 fell, now 13
-/// (over 400 CPU-against-CPU minutes, 1345 falls, now 1185); of 82 such
-/// jumps 45 fell, now 2 (with `plan_step` taking no step of a jump's own).
+/// the air, and `begin` drops a step whose foot is still unloading; begun
+/// at once, the kicking foot leaves the ground with the other still in the
+/// air.
 const TAKE_OFF_WAIT: f32 = 0.05;
 /// The kicking leg follows the kick's track this far (s) ahead: its servos
 /// lag their target by about that much on the way up.
@@ -108,46 +99,48 @@ const KICK_LEAD: f32 = 0.07;
 const KICK_TORSO_GAIN: f32 = 0.6;
 /// The stance hip rights the torso only for this long (s) into a kick,
 /// until the pose is reached; then the stance leg carries the hips over its
-/// foot again. Kept on to the landing, the hips are left behind and the
-/// fighter fell after about half the kicks, on flat ground and on −5°.
+/// foot again (kept on to the landing, the hips are left behind).
 const KICK_RIGHTING: f32 = 0.3;
 /// Facing up a slope steeper than this (rad, 1.4°), the kick first carries
 /// the weight onto the rear foot, as an unhurried step does, and begins
 /// once the capture point is back over that foot (after `UNLOAD_MAX` in any
-/// case). Begun at once, the front leg pushed the hips back and up the
-/// slope, the rear foot hung in the air, the body flew back for 0.2 s and
-/// the kick rose 0.33 m on +5° (1.01 on level ground), 0.15 on +15°; 25 of
-/// 450 kicks on +1° to +15° fell. (On +1° the kick as it is did better.)
+/// case): begun at once, the front leg pushes the hips back and up the
+/// slope and the rear foot hangs in the air.
 const KICK_UPHILL: f32 = 0.025;
 /// A kick on a slope steeper than `KICK_UPHILL` either way leans the torso
-/// back this much of the pose's lean: the lean is for a body falling
-/// forward into the kick on level ground. Facing up, at the full lean the
-/// torso was 28-33° back at the landing and the body ran on up the slope;
-/// facing down, where the guard leans back already, 90 of 450 kicks on −1°
-/// to −15° fell, 35 now (a narrow optimum: 93 at 0.4, 40 at 0.6).
+/// back this much of the pose's lean (1/1): the full lean is for a body
+/// falling forward into the kick on level ground; on a slope it sends the
+/// body on up the slope facing up, and facing down (where the guard leans
+/// back already) into a fall.
 const KICK_SLOPE_LEAN: f32 = 0.5;
-/// A deliberate step moves the fighter about one foot length.
+/// A deliberate step moves its foot this far, m: about one foot length.
 const STEP_LENGTH: f32 = 0.175;
 
 /// Body measurements the controller needs, from the body plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Geometry {
+    /// Thigh length, hip to knee, m.
     pub thigh: f32,
+    /// Shank length, knee to ankle, m.
     pub shank: f32,
-    /// Ankle above the ground for a flat foot.
+    /// Ankle above the ground for a flat foot, m (the sole's radius included).
     pub ankle_height: f32,
+    /// How far the sole reaches behind the ankle, m.
     pub heel: f32,
+    /// How far the sole reaches ahead of the ankle, m.
     pub toe: f32,
-    /// Each ankle's x relative to the centre of mass in the guard.
+    /// Each ankle's x relative to the centre of mass in the guard, m.
     pub guard_ankles: [f32; 2],
 }
 
 impl Geometry {
-    /// How far the middle of the sole lies ahead of the ankle.
+    /// How far the middle of the sole lies ahead of the ankle, m.
     pub fn sole_offset(&self) -> f32 {
         0.5 * (self.toe - self.heel)
     }
 
+    /// Measures a body: lengths from `p`, the guard's ankles by forward
+    /// kinematics of `plan` with the feet flat.
     pub fn of(p: &crate::character::Proportions, plan: &crate::character::BodyPlan) -> Geometry {
         let guard = poses::guard().with_flat_feet(plan, 0.0);
         let frames = crate::character::forward_kinematics(plan, &guard, Vec2::ZERO);
@@ -169,6 +162,8 @@ impl Geometry {
     }
 }
 
+/// What one leg is doing: planted, unloading for a step, swinging, or
+/// following the pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Leg {
     /// On the ground where it was put; the hips move over it.
@@ -176,10 +171,26 @@ pub enum Leg {
     /// Planted, with a deliberate step to `to` to come: the weight goes onto
     /// the other foot first, since a foot still bearing it barely lifts and
     /// the body falls onto it.
-    Unloading { to: Vec2, since: u64 },
+    Unloading {
+        /// Where the ankle is to land (facing frame), m.
+        to: Vec2,
+        /// The tick the unloading began.
+        since: u64,
+    },
     /// Travelling along a Bezier from one ankle position to another; a
     /// recovery step is one taken to catch a fall.
-    Swing { from: Vec2, to: Vec2, start: u64, steps: u64, recovery: bool },
+    Swing {
+        /// The ankle's position at lift-off (facing frame), m.
+        from: Vec2,
+        /// Where the ankle is aimed to land (facing frame), m.
+        to: Vec2,
+        /// The tick the swing began.
+        start: u64,
+        /// How many ticks the swing takes.
+        steps: u64,
+        /// A recovery step, taken to catch a fall.
+        recovery: bool,
+    },
     /// Following the pose's own joint angles (a kick, the tuck of a jump).
     Posed,
 }
@@ -187,18 +198,23 @@ pub enum Leg {
 /// The controller's whole state (it goes into snapshots).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Controller {
+    /// The action under way.
     pub action: Action,
     /// Step at which the action began, and the target pose at that moment.
     started: u64,
     from: [f32; 12],
+    /// The key pose of the moment, or the get-up's while down (degrees,
+    /// laid out as in `poses`), before feedback and idle noise.
     pub target: [f32; 12],
     legs: [Leg; 2],
     /// A deliberate step still to take (step actions): the foot, and how far.
     /// The other foot then follows on its own, back to the guard.
     pending: Option<(usize, f32)>,
+    /// Swings that have landed so far: recovery and deliberate steps alike.
     pub steps_taken: u32,
     /// Where each planted foot was put, and the largest slide seen since.
     planted_at: [Vec2; 2],
+    /// The furthest (in x) a planted foot has slid from where it was put, m.
     pub max_foot_slip: f32,
     /// The foot that landed last; the other follows it back to the guard.
     last_landed: usize,
@@ -218,6 +234,8 @@ pub struct Controller {
 }
 
 impl Controller {
+    /// A controller standing in the guard with its ankles planted at
+    /// `ankles` (facing frame), with idle noise if given.
     pub fn new(ankles: [Vec2; 2], idle: Option<IdleNoise>) -> Controller {
         Controller {
             action: Action::Stand,
@@ -259,8 +277,8 @@ impl Controller {
     /// ankles balance the body. (The get-up's hand-over and the steps' and
     /// kick's timings are tuned with the ankles compliant.)
     pub fn balancing(&self) -> bool {
-        // A kick's weight shift too (`KICK_UPHILL`): without the ankles'
-        // balancing, 46 of 450 kicks on +1° to +15° fell, 3 with it.
+        // A kick's weight shift too (`KICK_UPHILL`): kicks up a slope need
+        // the ankles' balancing.
         let shifting = self.action == Action::Kick && matches!(self.legs, [Leg::Unloading { .. }, Leg::Planted]);
         (self.legs == [Leg::Planted; 2] || shifting) && self.get_up.is_none()
     }
@@ -294,13 +312,11 @@ impl Controller {
 
     /// Must `action` wait for the current one? A `stand` (a button let go)
     /// waits for a step action's own steps, and for a strike's whole move:
-    /// standing up out of a step halfway through made the body walk on,
-    /// 0.7–5.7 m in 5 s, and sometimes fall; and a strike cut short at its
-    /// button's release never reached out (a 0.03 s tap of jab stopped it
-    /// in its wind-up). A step waits while a leg follows its pose (a kick's
-    /// leg up, a jump's tuck): brought down at once from the kick's height,
-    /// the leg landed the body into a fall (6 of 12 steps forward asked
-    /// 0.05–0.6 s into a kick fell).
+    /// stood up out of a step halfway through, the body walks on; a strike
+    /// cut short at its button's release never reaches out. A step waits
+    /// while a leg follows its pose (a kick's leg up, a jump's tuck):
+    /// brought down at once from the kick's height, the leg lands the body
+    /// into a fall.
     fn must_wait(&self, action: Action, now: u64) -> bool {
         match action {
             Action::Stand => self.stepping() || (self.action.is_strike() && !self.key_pose(now).1),
@@ -508,6 +524,7 @@ impl Controller {
         None
     }
 
+    /// Writes the controller's state for a snapshot (`read` reads it back).
     pub fn write(&self, w: &mut Writer) {
         w.u8(self.action.index());
         w.u64(self.started);
@@ -548,8 +565,7 @@ impl Controller {
         if let Some(g) = &self.get_up {
             g.write(w);
         }
-        // 0 for none, else the action's index + 1 (a waiting `stand` reads
-        // as the flag this byte once was).
+        // 0 for none, else the action's index + 1.
         w.u8(self.waiting.map_or(0, |a| a.index() + 1));
         w.f32(self.slope_lean);
     }
@@ -625,10 +641,8 @@ fn unhurried_swing(leg: Leg) -> bool {
 
 /// The get-up's poses are for flat ground. On a slope the shanks lie along
 /// it, so each knee opens or closes by the slope under its foot and the
-/// thighs and torso keep their angle to the vertical: without this, a
-/// kneel facing up a 5° slope fell over backwards (knockdowns of seeds
-/// 1–60 back on their feet within 12 s: 0, with it 60), and facing down it
-/// forwards (1, 18).
+/// thighs and torso keep their angle to the vertical: otherwise a kneel
+/// facing up a slope falls over backwards, and facing down forwards.
 fn level_knees(mut pose: Pose, s: &Senses, ground: Ground) -> Pose {
     for (leg, knee) in [(FRONT, joint::KNEE_L), (REAR, joint::KNEE_R)] {
         pose.joints[knee] += ground(s.ankles[leg].x).1;

@@ -68,12 +68,10 @@ const SWING_ANKLE_SCALE: f32 = 0.2;
 /// strategy): the seed's explicit PD, whatever the fighter's torque law.
 /// The stable PD divides its torque by 1 + h·k·(kd + h·kp), k the joint's
 /// inverse inertia as if both links were free; for the light foot that is
-/// about 13, so a planted ankle gave some 10 N·m against a 20° error (the
-/// explicit law: 130) and a pushed body toppled over its front foot. The
-/// ground holds a planted foot, so the explicit law is stable there. Each
-/// ankle's torque is capped at what its sole holds before tipping over its
-/// toe: the foot's share of the weight times the toe's length
-/// (`ankle_caps`); a fixed cap tipped the lighter foot, which then stepped.
+/// about 13, too soft to hold a pushed body over its feet. The ground holds
+/// a planted foot, so the explicit law is stable there. Each ankle's torque
+/// is capped at what its sole holds before tipping over its toe: the foot's
+/// share of the weight times the toe's length (`ankle_caps`).
 const BALANCING_ANKLE: JointMotor =
     JointMotor { target_angle: 0.0, kp: 150.0, kd: 7.5, max_torque: 0.0, model: MotorModel::ExplicitPd };
 
@@ -88,6 +86,8 @@ pub enum Drive {
     Kinematic,
 }
 
+/// One fighter in the world: the bodies and joints built from its body
+/// plan, the controller that drives them, and whether it is down.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fighter {
     plan: BodyPlan,
@@ -180,26 +180,33 @@ impl Fighter {
         fighter
     }
 
+    /// +1 when the fighter faces +x, −1 when it faces −x.
     pub fn facing(&self) -> f32 {
         self.facing
     }
 
+    /// The physics body of link `link` (`skeleton::link`).
     pub fn body(&self, link: usize) -> BodyId {
         self.bodies[link]
     }
 
+    /// Every link's body, in link order (`LINK_NAMES`).
     pub fn bodies(&self) -> &[BodyId; LINK_COUNT] {
         &self.bodies
     }
 
+    /// Every joint, in joint order (`JOINT_NAMES`).
     pub fn joints(&self) -> &[JointId; JOINT_COUNT] {
         &self.joints
     }
 
+    /// The body plan it was built from.
     pub fn plan(&self) -> &BodyPlan {
         &self.plan
     }
 
+    /// The servo targets of the last tick (radians, facing frame): the
+    /// pose the debug ghost draws.
     pub fn target(&self) -> &Pose {
         &self.target
     }
@@ -213,6 +220,7 @@ impl Fighter {
         self.controller.act(action, now);
     }
 
+    /// The controller: what it is doing, and each leg's state.
     pub fn controller(&self) -> &Controller {
         &self.controller
     }
@@ -241,10 +249,12 @@ impl Fighter {
         (sum / (JOINT_COUNT + 1) as f32).sqrt().to_degrees()
     }
 
+    /// Down as of the last `observe`.
     pub fn fallen(&self) -> bool {
         self.fallen
     }
 
+    /// Falls so far: each time it went down while not already getting up.
     pub fn falls(&self) -> u32 {
         self.falls
     }
@@ -285,10 +295,8 @@ impl Fighter {
         }
         let model = match self.drive {
             // Down, the joint spring's body follows the get-up's open-loop
-            // keys exactly, and none of the eval's 20 knockdowns was up
-            // within 4 s: it rises on stable PD, whose give under
-            // load lets the body settle into its contacts (19 of 20, and
-            // 191 of seeds 1–200, the other 9 come to rest upside down).
+            // keys too exactly to get up: it rises on stable PD, whose give
+            // under load lets the body settle into its contacts.
             Drive::Servos(MotorModel::JointSpring) if self.controller.getting_up() => MotorModel::StablePd,
             Drive::Servos(model) => model,
             Drive::Kinematic => unreachable!("handled above"),
@@ -364,6 +372,7 @@ impl Fighter {
         sum / mass
     }
 
+    /// The whole-body centre of mass's velocity, m/s.
     pub fn center_of_mass_velocity(&self, world: &World) -> Vec2 {
         let (sum, mass) = self.bodies.iter().fold((Vec2::ZERO, 0.0), |(s, m), &id| {
             let b = world.body(id);
@@ -379,6 +388,7 @@ impl Fighter {
         Vec2::new(x, world.terrain().height_at(x))
     }
 
+    /// The mass of its bodies in the world, kg.
     pub fn total_mass(&self, world: &World) -> f32 {
         self.bodies.iter().map(|&id| world.body(id).mass()).sum()
     }

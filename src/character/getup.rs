@@ -1,11 +1,14 @@
-//! Getting up. A fighter that is down (head, torso or a thigh on the
-//! ground, or lying across the other fighter) braces until it comes to
-//! rest (back on its feet, it hands over to the balance controller at
-//! once), sees whether it lies on its back or its front (come to rest
-//! upside down, it first stretches out and topples over), and works
-//! through a sequence of poses to a squat over its feet, where the balance
-//! controller takes over. Nothing but its own joint torques and the ground
-//! lifts it (the seed's stated limitation, fixed).
+//! Getting up: how a fighter that is down works its way back onto its
+//! feet, from a brace through a sequence of key poses to a squat where the
+//! balance controller takes over.
+//!
+//! A fighter that is down (head, torso or a thigh on the ground, or lying
+//! across the other fighter) braces until it comes to rest (back on its
+//! feet, it hands over to the balance controller at once), sees whether it
+//! lies on its back or its front (come to rest upside down, it first
+//! stretches out and topples over), and works through the poses of that
+//! side's rise. Nothing but its own joint torques and the ground lifts it
+//! (the seed's stated limitation, fixed).
 
 use crate::character::poses::{self, sample};
 use crate::character::senses::{Senses, FRONT};
@@ -18,13 +21,13 @@ const BRACING: &[(f32, &[f32; 12])] = &[(0.15, &poses::BRACE)];
 /// them), stretching out over 0.3 s: straight, the body topples over.
 const UNFOLDING: &[(f32, &[f32; 12])] = &[(0.3, &poses::FLAT)];
 /// Upside down: the torso points more than 30° below the horizontal. No
-/// rise starts from there; 15 of 160 seeded knockdowns came to rest so
-/// (torso 75–107° below it), and not one of them got up.
+/// rise starts from there (`UNFOLDING` first).
 pub fn upside_down(torso_angle: f32) -> bool {
     crate::math::sin(torso_angle) < -0.5
 }
 /// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
 const REST_SPEED: f32 = 0.25;
+/// See `REST_SPEED`: ticks in a row (0.3 s).
 const REST_TICKS: u32 = 30;
 
 /// The rest test, one tick of it: how many ticks in a row the centre of mass
@@ -41,42 +44,42 @@ pub fn still_ticks(still: u32, com_speed: f32) -> u32 {
 pub fn at_rest(still: u32) -> bool {
     still >= REST_TICKS
 }
-/// A rise that has not handed over this long after its last key starts again.
+/// A rise that has not handed over this long (s) after its last key starts again.
 const RETRY_AFTER: f32 = 1.0;
-/// Crouched on its feet at least this long (s) before the guard returns
-/// (and still: the speed, not this, decides it from 0.2 to 0.35 s).
+/// Crouched on its feet at least this long (s) before the guard returns,
+/// and still (`REST_SPEED`).
 const SETTLE: f32 = 0.3;
 /// The balance controller takes over with both feet down and the centre of
 /// mass within this distance (m) of them: it moves the hips over the feet.
 const REACH: f32 = 0.3;
 /// The lunge holds while its front foot is on its way to this far (m)
 /// ahead of the centre of mass (gaining at least `LUNGE_GAIN` m a tick), at
-/// most `LUNGE_WAIT` (s). Eased on into the squat short of that, the bending
-/// knee drew the foot back under the body, which pitched forward over it
-/// and ran off on recovery steps. Knockdowns of seeds 1–200 up within 4 s,
-/// without the wait → with it: the joint spring 154 → 191, stable PD
-/// law 184 → 185; facing up a 5° slope, seeds 1–60 in guard 31 → 47. Face
-/// up the foot reaches only some 0.06 m there: at 0.07 m the wait runs
-/// out, and 9 of the 20 rises in tests/balance.rs get back on their feet.
-/// A foot that has stopped short (on the other fighter) is not waited for:
-/// waiting, 2 of 7 lying across the other stayed down.
+/// most `LUNGE_WAIT`: eased on into the squat short of that, the bending
+/// knee draws the foot back under the body, which pitches forward over it
+/// and runs off on recovery steps. Face up the foot reaches only some
+/// 0.06 m, so the reach is set below that. A foot that has stopped
+/// short (on the other fighter) is not waited for.
 const LUNGE_REACH: f32 = 0.05;
+/// The least a tick (m) the lunge's front foot must gain to be waited for
+/// (`LUNGE_REACH`).
 const LUNGE_GAIN: f32 = 0.001;
+/// The longest the lunge waits for its front foot, s (`LUNGE_REACH`).
 const LUNGE_WAIT: f32 = 0.3;
 /// A fall that ends on the feet (a knee or a thigh touched, and the body
 /// came up again) is over once the centre of mass stands this fraction of
 /// the leg (thigh and shank) above the ankles, over them, both feet down
 /// and nothing else touching: the balance controller takes over at once.
-/// Braced and waiting to come to rest, such a body never did: it crawled
-/// on in the brace for up to 2.5 s and shoved a standing opponent over
-/// backward. Over 400 CPU-against-CPU minutes, fighter-seconds down 5599 →
-/// 5088; at 0.7 of the leg a stance too wide for the guard's tidy-up
-/// step sank to the knee again and again (1022 falls on 200 seeds, 700).
+/// Braced and waiting to come to rest, such a body crawls on in the brace
+/// and shoves a standing opponent over; lower, a stance too wide for the
+/// guard's tidy-up step sinks to the knee again and again.
 const ON_FEET: f32 = 0.75;
 
+/// Which way up a fighter lies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Lying {
+    /// Face up.
     Back,
+    /// Face down.
     Front,
 }
 
@@ -97,9 +100,9 @@ impl Lying {
     /// its shoulders instead, comes down onto its hands and knees, and rises
     /// from there as from the front. It comes out of the roll still moving
     /// back over its knees, so it needs no sitting back and kneels upright
-    /// sooner. The face-up times are a narrow working point, found by search
-    /// over seeds 1–100: 0.05 s either way on any key from the plough to
-    /// hands and knees and no face-up rise is up within 4 s (README, get-up).
+    /// sooner. The face-up times are a narrow working point, found by
+    /// search: move a key from the plough to hands and knees 0.05 s either
+    /// way and the face-up rise fails.
     fn track(self) -> &'static [(f32, &'static [f32; 12])] {
         use poses::*;
         match self {
@@ -119,17 +122,15 @@ impl Lying {
     }
 }
 
+/// Where a get-up is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Phase {
     /// Down and still moving, braced; `still` counts ticks at rest so far.
-    Falling {
-        still: u32,
-    },
+    Falling { still: u32 },
     /// At rest upside down, stretching out until it has toppled over and
     /// come to rest the right way up.
-    Unfolding {
-        still: u32,
-    },
+    Unfolding { still: u32 },
+    /// Working through the rise's key poses, from lying so.
     Rising(Lying),
     /// Feet planted, the balance controller raising the body in a crouch.
     Standing,
@@ -163,6 +164,7 @@ pub enum Order {
 /// targets it eases from.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GetUp {
+    /// The phase it is in.
     pub phase: Phase,
     start: u64,
     from: [f32; 12],
@@ -173,6 +175,8 @@ pub struct GetUp {
 }
 
 impl GetUp {
+    /// Just down at tick `now`, bracing from the targets `from` (degrees,
+    /// as in `poses`).
     pub fn new(from: [f32; 12], now: u64) -> GetUp {
         GetUp { phase: Phase::Falling { still: 0 }, start: now, from, waited: 0, lead: 0.0 }
     }
@@ -270,6 +274,7 @@ impl GetUp {
         self.lead = 0.0;
     }
 
+    /// Writes the state for a snapshot (`read` reads it back).
     pub fn write(&self, w: &mut Writer) {
         match self.phase {
             Phase::Falling { still } => {
@@ -294,6 +299,7 @@ impl GetUp {
         w.f32(self.lead);
     }
 
+    /// Reads the state written by `write`.
     pub fn read(r: &mut Reader) -> Result<GetUp, SnapshotError> {
         let phase = match r.u8()? {
             0 => Phase::Falling { still: r.u32()? },

@@ -8,6 +8,7 @@ use crate::rng::Rng;
 /// Peak offsets, degrees, for neck, shoulder_l, elbow_l, shoulder_r, elbow_r.
 const AMPLITUDE_DEG: [f32; 5] = [1.5, 2.0, 2.5, 2.0, 2.5];
 
+/// One fighter's idle noise: two sine waves on each of the five joints.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IdleNoise {
     /// Per joint: two (frequency Hz, phase) pairs.
@@ -15,6 +16,8 @@ pub struct IdleNoise {
 }
 
 impl IdleNoise {
+    /// Waves drawn from `seed`: per joint a slow one (0.15–0.4 Hz) and a
+    /// faster one (0.5–1.1 Hz), each at a random phase.
     pub fn new(seed: u64) -> IdleNoise {
         let mut rng = Rng::new(seed);
         let mut waves = [[(0.0, 0.0); 2]; 5];

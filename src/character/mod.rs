@@ -1,5 +1,6 @@
-//! The fighter: skeleton as data, poses and forward kinematics, and the
-//! joint servos that hold a pose.
+//! The fighter: its body as data, poses and forward kinematics, the
+//! controller that balances, steps and gets it up, and the joint servos
+//! that carry out its targets.
 
 mod action;
 mod control;

@@ -9,7 +9,9 @@ use crate::math::{wrap_angle, Rot, Transform, Vec2, PI};
 /// angles, each measured from the rest pose. Radians.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
+    /// The torso's tilt from upright, rad (positive leans back).
     pub root: f32,
+    /// Each joint's angle from its rest angle, rad, in joint order (`JOINT_NAMES`).
     pub joints: [f32; JOINT_COUNT],
 }
 

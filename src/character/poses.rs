@@ -1,9 +1,12 @@
-//! The key poses (seed §5, Fig. 14-1/14-2) as data: joint-angle vectors in
-//! degrees, in the order root, neck, shoulder_l, elbow_l, shoulder_r,
-//! elbow_r, hip_l, knee_l, ankle_l, hip_r, knee_r, ankle_r (the `_l` side is
-//! the near side: the lead arm and the front leg). Angles are in the
-//! facing-forward frame, positive counter-clockwise: a positive root leans
-//! back, a positive shoulder raises the arm forward, a negative knee bends.
+//! The key poses (seed §5, Fig. 14-1/14-2) as data, and the easing between
+//! them.
+//!
+//! Each pose is a joint-angle vector in degrees, in the order root, neck,
+//! shoulder_l, elbow_l, shoulder_r, elbow_r, hip_l, knee_l, ankle_l, hip_r,
+//! knee_r, ankle_r (the `_l` side is the near side: the lead arm and the
+//! front leg). Angles are in the facing-forward frame, positive
+//! counter-clockwise: a positive root leans back, a positive shoulder
+//! raises the arm forward, a negative knee bends.
 //!
 //! Legs on the ground are placed by IK (the pose's legs set the hip height);
 //! ankles are always aimed to keep the foot flat on the ground (seed §6).
@@ -27,14 +30,15 @@ pub const DUCK: [f32; 12] = [-35.0, 30.0, 40.0, 130.0, 30.0, 135.0, 85.0, -70.0,
 pub const JUMP_PUSH: [f32; 12] = [0.0, 0.0, 80.0, 60.0, 70.0, 70.0, 5.0, 0.0, 0.0, -5.0, 0.0, 0.0];
 /// Tucked in the air.
 pub const JUMP: [f32; 12] = [0.0, 0.0, 40.0, 110.0, 30.0, 120.0, 70.0, -90.0, 0.0, 40.0, -90.0, 0.0];
+/// Stepping forward: the guard with the torso 5° forward.
 pub const STEP_FORWARD: [f32; 12] = [-5.0, 8.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0];
-/// The torso leans 6° forward, so that the rear hip has the range to reach
-/// back: leant 5° back, it met its 40° extension limit, the foot came down
-/// about 10 cm short, and steps back ended 0.6-1.3 m *forward* facing up
-/// 8° (41 of 41) and short facing down 8° (39). Any lean 3-7° forward does
-/// as well; from 4° back the step on flat ground falls short every time.
+/// Stepping back: the guard with the torso 6° forward, so that the rear hip
+/// has the range to reach back (leant back, it meets its 40° extension
+/// limit and the foot comes down short).
 pub const STEP_BACK: [f32; 12] = [-6.0, 3.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0];
+/// The torso leant 22° forward, the head tipped back against it.
 pub const LEAN_FORWARD: [f32; 12] = [-22.0, 18.0, 10.0, 135.0, 5.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0];
+/// The torso leant 16° back, the head tipped forward against it.
 pub const LEAN_BACK: [f32; 12] = [16.0, -10.0, 5.0, 135.0, 0.0, 140.0, 25.0, -25.0, 0.0, -14.3, -10.0, 0.0];
 /// Knees deep, torso upright.
 pub const CROUCH: [f32; 12] = [0.0, 5.0, 5.0, 135.0, 0.0, 140.0, 45.0, -55.0, 0.0, -20.0, -40.0, 0.0];
@@ -45,9 +49,7 @@ pub const BRACE: [f32; 12] = [0.0, 20.0, 70.0, 90.0, 70.0, 90.0, 40.0, -50.0, 0.
 pub const HANDS_AND_KNEES: [f32; 12] = [0.0, 20.0, 90.0, 20.0, 90.0, 20.0, 100.0, -100.0, -30.0, 100.0, -100.0, -30.0];
 /// From hands and knees, the hips sat back towards the heels, the hands
 /// still down: the centre of mass goes behind the knees, so that the body
-/// rises onto them upright instead of tipping forward (face down, without
-/// it the kneel came up 18° short, fell onto the hands as the front leg
-/// lifted, and the rear leg flew up behind).
+/// rises onto them upright instead of tipping forward.
 pub const SIT_BACK: [f32; 12] = [0.0, 20.0, 130.0, 0.0, 130.0, 0.0, 100.0, -140.0, -30.0, 100.0, -140.0, -30.0];
 /// Pushed back upright onto the knees.
 pub const KNEEL: [f32; 12] = [0.0, 0.0, 160.0, 0.0, 160.0, 0.0, 10.0, -100.0, -40.0, 10.0, -100.0, -40.0];
@@ -94,6 +96,7 @@ pub fn guard() -> Pose {
     pose(&STAND)
 }
 
+/// A vector laid out as this module's (degrees) as a `Pose` (radians).
 pub fn pose(v: &[f32; 12]) -> Pose {
     let mut joints = [0.0; 11];
     joints.copy_from_slice(&v[1..]);

@@ -22,7 +22,9 @@
 use crate::math::{Vec2, PI};
 use crate::physics::Shape;
 
+/// Links in a body.
 pub const LINK_COUNT: usize = 12;
+/// Joints in a body.
 pub const JOINT_COUNT: usize = 11;
 
 /// Links in body order; joint `j` connects link `JOINT_PARENT[j]` to link `j + 1`.
@@ -41,6 +43,7 @@ pub const LINK_NAMES: [&str; LINK_COUNT] = [
     "foot_r",
 ];
 
+/// Joints in order; joint `j` joins link `j + 1` to its parent (`JOINT_PARENT`).
 pub const JOINT_NAMES: [&str; JOINT_COUNT] = [
     "neck",
     "shoulder_l",
@@ -55,35 +58,60 @@ pub const JOINT_NAMES: [&str; JOINT_COUNT] = [
     "ankle_r",
 ];
 
+/// Each joint's parent link; the child of joint `j` is link `j + 1`.
 pub const JOINT_PARENT: [usize; JOINT_COUNT] = [0, 0, 2, 0, 4, 0, 6, 7, 0, 9, 10];
 
+/// Link indices by name, into `LINK_NAMES` and per-link arrays (the links
+/// the code names; `_l` is the near side: the lead arm and the front leg).
 pub mod link {
+    /// The torso, the root of the chain.
     pub const TORSO: usize = 0;
+    /// The head.
     pub const HEAD: usize = 1;
+    /// The front leg's thigh.
     pub const THIGH_L: usize = 6;
+    /// The front leg's shank.
     pub const SHANK_L: usize = 7;
+    /// The front foot.
     pub const FOOT_L: usize = 8;
+    /// The rear leg's thigh.
     pub const THIGH_R: usize = 9;
+    /// The rear leg's shank.
     pub const SHANK_R: usize = 10;
+    /// The rear foot.
     pub const FOOT_R: usize = 11;
 }
 
+/// Joint indices by name, into `JOINT_NAMES`, per-joint arrays and
+/// `Pose::joints` (`_l` is the near side: the lead arm and the front leg).
 pub mod joint {
+    /// Torso to head.
     pub const NECK: usize = 0;
+    /// Torso to the lead upper arm.
     pub const SHOULDER_L: usize = 1;
+    /// Lead upper arm to forearm.
     pub const ELBOW_L: usize = 2;
+    /// Torso to the rear upper arm.
     pub const SHOULDER_R: usize = 3;
+    /// Rear upper arm to forearm.
     pub const ELBOW_R: usize = 4;
+    /// Torso to the front thigh.
     pub const HIP_L: usize = 5;
+    /// Front thigh to shank.
     pub const KNEE_L: usize = 6;
+    /// Front shank to foot.
     pub const ANKLE_L: usize = 7;
+    /// Torso to the rear thigh.
     pub const HIP_R: usize = 8;
+    /// Rear thigh to shank.
     pub const KNEE_R: usize = 9;
+    /// Rear shank to foot.
     pub const ANKLE_R: usize = 10;
     /// Each leg's hip, knee and ankle: the front (`_l`) leg, then the rear.
     pub const LEGS: [[usize; 3]; 2] = [[HIP_L, KNEE_L, ANKLE_L], [HIP_R, KNEE_R, ANKLE_R]];
 }
 
+/// The index of the link called `name` in `LINK_NAMES`, if any.
 pub fn link_index(name: &str) -> Option<usize> {
     LINK_NAMES.iter().position(|&n| n == name)
 }
@@ -91,21 +119,29 @@ pub fn link_index(name: &str) -> Option<usize> {
 /// The constants that make a body. Lengths in metres, masses in kilograms.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Proportions {
+    /// The torso's (length, mass): neck to hip, m; kg.
     pub torso: (f32, f32),
+    /// The head's (diameter, mass): m; kg.
     pub head: (f32, f32),
+    /// Each upper arm's (length, mass), shoulder to elbow: m; kg.
     pub upper_arm: (f32, f32),
+    /// Each forearm's (length, mass), hand included, from the elbow: m; kg.
     pub forearm: (f32, f32),
+    /// Each thigh's (length, mass), hip to knee: m; kg.
     pub thigh: (f32, f32),
+    /// Each shank's (length, mass), knee to ankle: m; kg.
     pub shank: (f32, f32),
-    /// Ankle to toe.
+    /// Each foot's (length, mass): ankle to toe, m; kg.
     pub foot: (f32, f32),
+    /// How far the sole reaches behind the ankle, m.
     pub heel: f32,
-    /// Height of the ankle joint above the sole's axis.
+    /// Height of the ankle joint above the sole's axis, m.
     pub ankle_height: f32,
-    /// Capsule radii: torso, upper arm, forearm, thigh, shank, sole.
+    /// Capsule radii, m: torso, upper arm, forearm, thigh, shank, sole.
     pub radii: [f32; 6],
-    /// The shoulders sit this far below the neck.
+    /// The shoulders sit this far below the neck, m.
     pub shoulder_drop: f32,
+    /// Each joint's limits, gains and strength, in joint order (`JOINT_NAMES`).
     pub joints: [JointTuning; JOINT_COUNT],
 }
 
@@ -114,6 +150,7 @@ pub struct Proportions {
 /// strength.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointTuning {
+    /// The joint's range (lowest, highest), degrees from its rest angle.
     pub limits_deg: (f32, f32),
     /// N·m per radian.
     pub kp: f32,
@@ -161,25 +198,36 @@ impl Default for Proportions {
     }
 }
 
+/// One link as built: its name, mass, collision shape and where its joint
+/// to the parent sits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinkSpec {
+    /// As in `LINK_NAMES`.
     pub name: &'static str,
+    /// kg.
     pub mass: f32,
+    /// The collision shape, centred on the link's frame (m).
     pub shape: Shape,
-    /// Where the joint to the parent sits, in this link's frame.
+    /// Where the joint to the parent sits, in this link's frame, m.
     pub joint_anchor: Vec2,
 }
 
+/// One joint as built: the links it joins, where it sits on the parent,
+/// its rest angle and its tuning.
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointSpec {
+    /// As in `JOINT_NAMES`.
     pub name: &'static str,
+    /// The parent link's index (`JOINT_PARENT`).
     pub parent: usize,
+    /// The child link's index: `j + 1` for joint `j`.
     pub child: usize,
-    /// In the parent's frame.
+    /// Where the joint sits in the parent's frame, m.
     pub parent_anchor: Vec2,
-    /// Child angle − parent angle with every joint at zero: standing
+    /// Child angle − parent angle with every joint at zero, rad: standing
     /// straight, arms hanging, feet flat.
     pub rest_angle: f32,
+    /// Limits, gains and strength (from `Proportions::joints`).
     pub tuning: JointTuning,
 }
 
@@ -187,11 +235,15 @@ pub struct JointSpec {
 /// of mass and its x axis along the limb, from the parent joint outwards.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodyPlan {
+    /// Every link, in body order (`LINK_NAMES`).
     pub links: Vec<LinkSpec>,
+    /// Every joint, in joint order (`JOINT_NAMES`).
     pub joints: Vec<JointSpec>,
 }
 
 impl BodyPlan {
+    /// The body `p` describes: capsules for the torso, limbs and soles, a
+    /// circle for the head, and the joints between them.
     pub fn new(p: &Proportions) -> BodyPlan {
         let [r_torso, r_upper, r_fore, r_thigh, r_shank, r_sole] = p.radii;
         let capsule = |len: f32, radius: f32| Shape::Capsule { half_length: 0.5 * len, radius };
@@ -268,6 +320,7 @@ impl BodyPlan {
         BodyPlan { links, joints }
     }
 
+    /// The links' masses summed, kg.
     pub fn total_mass(&self) -> f32 {
         self.links.iter().map(|l| l.mass).sum()
     }

@@ -6,6 +6,7 @@ use super::*;
 
 /// Gain on the centre-of-mass error (1/1) and its velocity (s) when placing the hips.
 const COM_GAIN: f32 = 1.0;
+/// See `COM_GAIN`: the gain on the centre of mass's velocity, s.
 const COM_DAMPING: f32 = 0.25;
 /// Steepest a weight-bearing leg may lean from the ground's normal, rad:
 /// the feet's friction cone (μ 0.8, 38.7°) less 5°.
@@ -15,36 +16,29 @@ const KNEE_SLACK: f32 = 0.998;
 /// Standing still in the guard on a slope steeper than `LEVEL` under both
 /// feet, the hips' placement learns a lean: it integrates, at this rate
 /// (1/s), how far the centre of mass sits from the middle of the support
-/// beyond `SLOPE_LEAN_BAND` (m), up to `SLOPE_LEAN_MAX` (m). The stable PD
-/// gives under load (`MotorModel::StablePd`), and facing down 15° the bent
-/// uphill knee sagged until the centre of mass sat 0.12–0.15 m behind the
-/// middle: the straight downhill leg then slid its foot down the slope and
-/// the fighter re-stepped it every 1.4 s (19 steps in 30 s standing, now 0).
-/// The lean is kept while balancing and fades while a foot steps
-/// (`SLOPE_LEAN_FADE` a tick; dropped at once as a step began, the eval's
-/// step down and back up 15° fell). Without the band it leant the body
-/// facing up 15° too, where little was off: 5 of 30 kicks fell there, and
-/// 19 of 41 back steps fell short.
+/// beyond `SLOPE_LEAN_BAND`, up to `SLOPE_LEAN_MAX` (m). The stable PD gives
+/// under load (`MotorModel::StablePd`): facing down a slope the bent uphill
+/// knee sags until the centre of mass sits behind the middle, and the
+/// straight downhill leg slides its foot down the slope.
 const SLOPE_LEAN_RATE: f32 = 1.0;
+/// How far (m) the centre of mass may sit from the middle of the support
+/// before a lean is learnt: without it the body leans facing up a slope
+/// too, where little is off, and kicks and back steps there suffer.
 const SLOPE_LEAN_BAND: f32 = 0.08;
+/// The learnt lean is kept while balancing and fades by this factor a tick
+/// while a foot steps (dropped at once, a step down a steep slope falls).
 const SLOPE_LEAN_FADE: f32 = 0.97;
-/// Below this speed (m/s) the body is still enough to learn the lean from.
-/// At 0.05 the drift back after the spawn (0.07–0.15 m/s for 1.5 s) went
-/// unlearnt until the front foot had slid and been stepped back once, and
-/// steps begun in that time fell: 11 of 41 each way down 15°, now none
-/// (0.1–0.2 do as well).
+/// Below this speed (m/s) the body is still enough to learn the lean from:
+/// high enough that the slow drift back after the spawn counts as still.
 const SLOPE_LEAN_STILL: f32 = 0.1;
 /// On a recovery step backward the torso is aimed forward of the pose by
 /// this much (rad) per m/s of the centre of mass's backward speed beyond
-/// `STUMBLE_SPEED` (m/s). Aimed as the pose has it, a body knocked back kept
-/// its torso 20–30° back, each foot came down near the centre of mass
-/// instead of behind it, and it ran back faster with every step until it
-/// fell 2–4 m on: of 90 blows of 38–66 N·s backward to the head 66 fell so,
-/// now 25; to the torso 28, now 8. In CPU-against-CPU matches it was a
-/// third of all falls. (From no speed at 0.5 rad per m/s as many were
-/// caught, but a few more kicks down 15° fell; capped at 0.2–0.5 rad, half
-/// as many were.)
+/// `STUMBLE_SPEED`: aimed as the pose has it, a body knocked back keeps its
+/// torso back, each foot comes down near the centre of mass instead of
+/// behind it, and it runs back faster with every step until it falls.
 const STUMBLE_LEAN: f32 = 0.7;
+/// The backward speed of the centre of mass (m/s) beyond which the torso
+/// leans into a stumble (`STUMBLE_LEAN`).
 const STUMBLE_SPEED: f32 = 0.4;
 
 impl Controller {
@@ -98,10 +92,9 @@ impl Controller {
                     // A kick's raised foot comes back down where it left, so
                     // the hips stand no higher over the ground than over both
                     // feet. Facing down a slope, the stance foot is the uphill
-                    // one: risen to its height, the stance leg launched the
-                    // body down the slope (every one of 30 kicks on −15° fell;
-                    // 15 with this alone). Facing up, the stance foot's lower
-                    // height is kept: at the mean, 16 of 30 kicks on +15° fell.
+                    // one: risen to its height, the stance leg launches the
+                    // body down the slope. Facing up, the stance foot's lower
+                    // height is kept (at the mean, kicks up a slope fall).
                     ground_y = ground_y.min(0.5 * (spot(FRONT).y + spot(REAR).y));
                 }
                 // The height the pose gives the legs, not counting a kick's
@@ -148,10 +141,8 @@ impl Controller {
                     // asked to go uphill of it). Only while the other foot is
                     // unloading or on an unhurried swing: the quick steps (the
                     // get-up's guard steps) need the body carried into them.
-                    // After a kick, too: its follow-up step slid the front
-                    // foot back on −5° and 25 of 30 kicks fell (with the
-                    // ankles compliant in the guard, this limit had made
-                    // every one of them fall).
+                    // After a kick, too: otherwise its follow-up step slides
+                    // the front foot back facing down a slope.
                     for leg in [FRONT, REAR] {
                         let other = self.legs[1 - leg];
                         let unhurried = matches!(other, Leg::Unloading { .. }) || unhurried_swing(other);
@@ -171,8 +162,7 @@ impl Controller {
                 // stepping down the slope can reach where it is to land.
                 // (Not for a swing quicker than a recovery step: the kick's
                 // landing catches a body already falling onto it, and hips
-                // pulled down 20 cm for it in 0.12 s folded the stance knee:
-                // of 30 kicks facing down 15°, 15 fell, 6 without it.)
+                // pulled down for it in 0.12 s fold the stance knee.)
                 let reach = KNEE_SLACK * (geo.thigh + geo.shank);
                 let downhill = self.legs.iter().filter_map(|l| match *l {
                     Leg::Swing { to, recovery: false, steps, .. }

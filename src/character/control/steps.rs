@@ -5,8 +5,8 @@
 
 use super::*;
 
-/// The capture point may stray this far past the support region before a
-/// step (negative: the step starts while it is still over the sole's end).
+/// The capture point may stray this far (m) past the support region before
+/// a step (negative: the step starts while it is still over the sole's end).
 const STEP_MARGIN: f32 = -0.03;
 /// Furthest a foot is put from under the hips, m.
 const MAX_STEP: f32 = 0.55;
@@ -17,36 +17,26 @@ const GUARD_TOLERANCE: f32 = 0.08;
 /// A guard correction of less than this (m) tidies a stance that is nearly
 /// the guard: nothing is urgent, so the foot unloads first unless the body
 /// is already over the other one (lifted at once, a foot bearing half the
-/// weight let the body fall into recovery steps: 13 of 36 walks begun at
-/// the spawn walked on when let go). A foot further out is part of a
-/// recovery and steps at once (unloaded first, −4° forward steps ran on and
-/// kicks on +5° were still moving 3 s after).
+/// weight lets the body fall into recovery steps). A foot further out is
+/// part of a recovery and steps at once (unloaded first, the recovery runs
+/// on).
 const TIDY_UP: f32 = 0.12;
 /// A tidy-up of `TIDY_UP` or more steps at once only while the capture
 /// point is within this (m) of the middle of the staying foot's sole;
-/// further off, the foot unloads first. Lifted at once from the wide lunge
-/// a kick down a 5° slope ends in (feet 0.8 m apart, the body midway), it
-/// left the body 0.4 m from its one foot to fall forward into recovery
-/// steps that ran on down the slope: every one of 30 such kicks fell 3–4 s
-/// after, now 1 within 6 s (at 0.25 m, 21 of 41 forward steps down 4° went
-/// astray; from 0.35 m, 8 or more of the kicks fell).
+/// further off, the foot unloads first: lifted at once from a wide stance
+/// (the lunge a kick down a slope ends in), it leaves the body to fall
+/// forward into recovery steps that run on down the slope.
 const TIDY_REACH: f32 = 0.3;
 /// A tidy-up moves a foot at most this far (m); one further from its place
 /// gets there in more steps. A stumble back can end with the front foot
-/// behind the other: swung 0.6 m forward past it in one quick step, it
-/// pitched the torso back 30°, hung short of the ground from hips risen to
-/// the guard's height, and the body fell back into more recovery steps (9
-/// of 90 backward head blows fell so, now none; over 400 CPU-against-CPU
-/// minutes the first fall of a match came at a median 8.1 s, now 8.5).
-/// 0.5 does as well, 0.4 less (4 of the 90 fall).
+/// behind the other: swung far forward past it in one quick step, it
+/// pitches the torso back and hangs short of the ground, and the body falls
+/// back into more recovery steps.
 const MAX_TIDY_UP: f32 = 0.45;
 /// While the centre of mass moves faster than this (m/s), a tidy-up that
 /// would move a foot against the motion waits for it to slow (a step
-/// action's own follow-up does not). Taken at once, it left the body
-/// running on over one foot into more recovery steps: of forward pushes of
-/// 150–320 N, 12 of 86 were not back in guard within 3 s, now 9, and of 41
-/// steps back down an 8° slope 20 fell, now none (0.2–0.3 m/s do as well;
-/// at 0.18, 9 of 41 steps back down 15° fall short of a foot length).
+/// action's own follow-up does not): taken at once, it leaves the body
+/// running on over one foot into more recovery steps.
 const STILL_ENOUGH: f32 = 0.25;
 /// A foot this much nearer (m) the centre of mass than the other carries it.
 const LOADED_MARGIN: f32 = 0.1;
@@ -55,6 +45,9 @@ const LOADED_MARGIN: f32 = 0.1;
 const KICK_LANDING_TIME: f32 = 0.12;
 
 impl Controller {
+    /// One tick of the legs: swings that are done land, unloaded feet lift,
+    /// the kick's and the jump's legs leave and meet the ground, and with
+    /// both feet down the next step is planned.
     pub(super) fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
         // Swings end when their time is up and the foot has landed.
         for leg in [FRONT, REAR] {
@@ -137,8 +130,8 @@ impl Controller {
                     };
                     // It lands as a deliberate step does: the other foot
                     // follows it, the weight first carried off that foot (swung
-                    // in loaded from the lunge a kick ends in, it pitched the
-                    // torso back and fell).
+                    // in loaded from the lunge a kick ends in, it pitches the
+                    // torso back and falls).
                     self.following = true;
                 }
                 _ => {}
@@ -159,17 +152,12 @@ impl Controller {
     /// left the stance foot's sole and passed the far end of the swing's
     /// target. `plan_step`, which would step, waits for both feet down, and
     /// a front foot swung forward while the body ran back (kicked back, it
-    /// was asked to step forward) left the body to fall off its rear heel.
-    /// Over three sets of 400 CPU-against-CPU minutes falls went 1073–1102
-    /// → 808–836 and the first fall of a match came at a median 14.7–16.4
-    /// s, was 10.6–11.6. Passing the target itself is not enough: a swing
-    /// whose target the capture point is on lands the body (retargeted
-    /// from the target on, falls on those seeds 817–836 → 853–920, and 11
-    /// of 82 kicks in mid-step fell, 6 now). Not a swing quicker than a
+    /// was asked to step forward) leaves the body to fall off its rear heel.
+    /// Passing the target itself is not enough: a swing whose target the
+    /// capture point is on lands the body. Not a swing quicker than a
     /// tidy-up's, which is the kick's landing, aimed at where the body falls
-    /// already (retargeted, 2 of 37 kicks into an opponent fell), nor
-    /// forward on a slope, where a step down falls into its swing by design
-    /// (39 of 41 forward steps down 15° fell).
+    /// already, nor forward on a slope, where a step down falls into its
+    /// swing by design.
     fn catch_with_swing(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
         for leg in [FRONT, REAR] {
             let Leg::Swing { to, recovery: false, steps, .. } = self.legs[leg] else { continue };
@@ -225,8 +213,7 @@ impl Controller {
         } else if self.get_up.is_some() {
             // Crouched at the end of a get-up, the feet stay where the rise
             // put them until the guard returns: a step towards the guard's
-            // spread from there slid the loaded foot and chained into more
-            // (face up, none of 107 rises was then up within 4 s).
+            // spread from there slides the loaded foot and chains into more.
             None
         } else if let Some((leg, by)) = self.pending.take_if(|_| !following) {
             self.following = true;
