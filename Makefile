@@ -17,7 +17,7 @@ PORT ?= 8000
 BENCH ?= 2:20 100:5 1000:1
 
 # The suites `make test` runs, in this order (each is also a target of its own).
-TEST_STEPS := test-native test-determinism test-js test-browser
+TEST_STEPS := lint test-native test-determinism test-js test-browser
 
 .PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) bless bench bench-web clean
 
@@ -46,6 +46,11 @@ play: build ## Build, then serve the repo root on http://127.0.0.1:PORT/
 
 test: build $(TEST_STEPS) ## Build, then run every test suite (TEST_STEPS)
 	@echo "make test: all passed ($(TEST_STEPS))"
+
+lint: tools ## rustfmt --check, and clippy with warnings as errors (missing docs included), natively and for wasm32
+	$(CARGO) fmt --check
+	$(CARGO) clippy --all-targets -- -D warnings
+	$(CARGO) clippy --target wasm32-unknown-unknown --lib -- -D warnings
 
 test-native: test-deps ## Native cargo tests (the wgpu one on lavapipe)
 	$(CARGO) test --release

@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! Knockabout: a physics-based fighting game. Two articulated capsule
 //! fighters move only through joint torques; everything else is physics.
 //!

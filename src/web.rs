@@ -46,11 +46,22 @@ pub fn button_names() -> Vec<String> {
     BUTTON_NAMES.iter().map(|s| s.to_string()).collect()
 }
 
+/// What draws the page: the canvas's 2D context, or wgpu on a surface.
 enum Renderer {
     Cpu(CanvasRenderingContext2d),
-    Gpu { gpu: Gpu, surface: wgpu::Surface<'static>, config: wgpu::SurfaceConfiguration, name: &'static str },
+    Gpu(Box<GpuTarget>),
 }
 
+/// The wgpu renderer and the surface it presents to; `name` is the backend
+/// ("webgpu" or "webgl2").
+struct GpuTarget {
+    gpu: Gpu,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    name: &'static str,
+}
+
+/// The page's game: a `Play` session and the renderer that draws it on a canvas.
 #[wasm_bindgen]
 pub struct Game {
     play: Play,
@@ -105,7 +116,7 @@ impl Game {
     pub fn renderer(&self) -> String {
         match &self.renderer {
             Renderer::Cpu(_) => "cpu",
-            Renderer::Gpu { name, .. } => name,
+            Renderer::Gpu(target) => target.name,
         }
         .into()
     }
@@ -140,7 +151,8 @@ impl Game {
         let scene = self.play.scene(alpha);
         match &mut self.renderer {
             Renderer::Cpu(ctx) => draw_2d(ctx, &scene, w, h),
-            Renderer::Gpu { gpu, surface, config, .. } => {
+            Renderer::Gpu(target) => {
+                let GpuTarget { gpu, surface, config, .. } = &mut **target;
                 if (config.width, config.height) != (w, h) {
                     config.width = w;
                     config.height = h;
@@ -222,5 +234,5 @@ async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
         wgpu::Backend::BrowserWebGpu => "webgpu",
         _ => "webgl2",
     };
-    Ok(Renderer::Gpu { gpu: Gpu::new(device, queue, config.format), surface, config, name })
+    Ok(Renderer::Gpu(Box::new(GpuTarget { gpu: Gpu::new(device, queue, config.format), surface, config, name })))
 }

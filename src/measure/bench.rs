@@ -22,9 +22,9 @@ pub struct BenchReport {
     pub us_per_step: f64,
     /// Mean over the same blocks, microseconds per step.
     pub us_per_step_mean: f64,
-    /// Median over blocks of ten, microseconds to snapshot the arena, and
-    /// to restore it from that snapshot.
+    /// Median over blocks of ten, microseconds to snapshot the arena.
     pub us_per_snapshot: f64,
+    /// Median over blocks of ten, microseconds to restore it from that snapshot.
     pub us_per_restore: f64,
 }
 
