@@ -47,7 +47,8 @@ play: build ## Build, then serve the repo root on http://127.0.0.1:PORT/
 test: build $(TEST_STEPS) ## Build, then run every test suite (TEST_STEPS)
 	@echo "make test: all passed ($(TEST_STEPS))"
 
-lint: tools ## rustfmt --check, and clippy with warnings as errors (missing docs included), natively and for wasm32
+lint: tools ## The layering (scripts/layers.py), rustfmt --check, and clippy with warnings as errors (missing docs included), natively and for wasm32
+	python3 scripts/layers.py
 	$(CARGO) fmt --check
 	$(CARGO) clippy --all-targets -- -D warnings
 	$(CARGO) clippy --target wasm32-unknown-unknown --lib -- -D warnings
