@@ -18,8 +18,8 @@ fn a_tapped_step_button_takes_one_whole_step() {
 
 #[test]
 fn a_walk_begun_at_the_spawn_stops_when_let_go() {
-    // Let go after 1.4-2.6 s, these walks used to go on 0.5-0.8 m: the
-    // guard's last correction lifted a foot bearing half the weight.
+    // Let go after 1.4-2.6 s, a walk stops within 0.4 m: the guard's last
+    // correction must not lift a foot that still bears weight.
     for (key, sign) in [(button::RIGHT, 1.0), (button::LEFT, -1.0)] {
         for hold in (140..=260).step_by(20) {
             let (_, after, still) = robustness::press(&Lab::default(), key, 0, hold);
