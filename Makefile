@@ -25,7 +25,7 @@ help: ## List the targets
 	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
 	@sed -n 's/^\([a-z-]*\):.*## \(.*\)/  \1\t\2/p' $(MAKEFILE_LIST) | expand -t 20
 
-tools: ## Install the wasm32 target and wasm-bindgen-cli (pinned in Cargo.toml) into .tools/; no-op when present
+tools: ## Install the wasm32 target, rustfmt, clippy and wasm-bindgen-cli (pinned in Cargo.toml) into .tools/; no-op when present
 	@bash scripts/tools.sh
 
 test-deps: ## Install what the tests need when missing: chromium, Mesa's lavapipe (apt), playwright-core (npm ci)
