@@ -8,15 +8,14 @@ const [native, wasm] = process.argv.slice(2, 4).map(read);
 if (native.length !== wasm.length) throw new Error(`${native.length} native runs but ${wasm.length} wasm runs`);
 
 const us = (x) => (x >= 100 ? x.toFixed(0) : x.toPrecision(3));
-const rows = [['fighters', 'steps', 'native us/step', 'wasm us/step', 'wasm/native', 'snapshot us (native/wasm)', 'restore us (native/wasm)']];
+const rows = [['fighters', 'steps', 'native us/step', 'wasm us/step', 'wasm/native']];
 native.forEach((n, i) => {
     const w = wasm[i];
     if (n.fighters !== w.fighters || n.steps !== w.steps) {
         throw new Error(`run ${i + 1}: native did ${n.fighters} fighters x ${n.steps} steps, wasm ${w.fighters} x ${w.steps}`);
     }
     const ratio = n.us_per_step > 0 ? (w.us_per_step / n.us_per_step).toFixed(2) + 'x' : 'n/a';
-    const pair = (k) => `${us(n[k])} / ${us(w[k])}`;
-    rows.push([n.fighters, n.steps, us(n.us_per_step), us(w.us_per_step), ratio, pair('us_per_snapshot'), pair('us_per_restore')].map(String));
+    rows.push([n.fighters, n.steps, us(n.us_per_step), us(w.us_per_step), ratio].map(String));
 });
 const widths = rows[0].map((_, c) => Math.max(...rows.map((r) => r[c].length)));
 for (const r of rows) console.log(r.map((cell, c) => cell.padStart(widths[c])).join('  '));

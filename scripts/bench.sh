@@ -16,3 +16,12 @@ done
 echo "bench: wasm in node $(node --version)" >&2
 node tests/wasm/bench.mjs "$@" > out/bench/wasm.jsonl
 node scripts/bench-table.mjs out/bench/native.jsonl out/bench/wasm.jsonl
+# Snapshot and restore of a two-fighter arena (the budget is 2 us each).
+target/release/knockabout bench-snapshot --fighters 2 > out/bench/snapshot-native.json
+node tests/wasm/bench.mjs snapshot:2 > out/bench/snapshot-wasm.json
+node -e '
+const fs = require("fs");
+const [n, w] = ["native", "wasm"].map((k) => JSON.parse(fs.readFileSync(`out/bench/snapshot-${k}.json`, "utf8")));
+for (const [name, r] of [["native", n], ["wasm", w]])
+    console.log(`snapshot, 2 fighters (${r.bytes} bytes), ${name}: ${r.us_per_snapshot.toFixed(2)} us to save, ${r.us_per_restore.toFixed(2)} us to restore`);
+'

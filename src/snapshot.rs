@@ -50,43 +50,51 @@ impl Writer {
     }
 
     /// A byte.
+    #[inline]
     pub fn u8(&mut self, v: u8) {
         self.buf.push(v);
     }
 
     /// A 32-bit unsigned integer.
+    #[inline]
     pub fn u32(&mut self, v: u32) {
         self.buf.extend_from_slice(&v.to_le_bytes());
     }
 
     /// A 64-bit unsigned integer.
+    #[inline]
     pub fn u64(&mut self, v: u64) {
         self.buf.extend_from_slice(&v.to_le_bytes());
     }
 
     /// A flag, as one byte 0 or 1.
+    #[inline]
     pub fn bool(&mut self, v: bool) {
         self.u8(v as u8);
     }
 
     /// NaN payloads differ between platforms: write one canonical NaN.
+    #[inline]
     pub fn f32(&mut self, v: f32) {
         self.u32(if v.is_nan() { 0x7fc0_0000 } else { v.to_bits() });
     }
 
     /// A vector, x then y.
+    #[inline]
     pub fn vec2(&mut self, v: Vec2) {
         self.f32(v.x);
         self.f32(v.y);
     }
 
     /// A rotation, cosine then sine.
+    #[inline]
     pub fn rot(&mut self, q: Rot) {
         self.f32(q.c);
         self.f32(q.s);
     }
 
     /// A count of the items that follow.
+    #[inline]
     pub fn len(&mut self, n: usize) {
         self.u32(n as u32);
     }
@@ -118,6 +126,7 @@ impl<'a> Reader<'a> {
         }
     }
 
+    #[inline]
     fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
         let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len());
         let end = end.ok_or_else(|| SnapshotError(format!("truncated at byte {}", self.pos)))?;
@@ -127,21 +136,25 @@ impl<'a> Reader<'a> {
     }
 
     /// A byte.
+    #[inline]
     pub fn u8(&mut self) -> Result<u8, SnapshotError> {
         Ok(self.take(1)?[0])
     }
 
     /// A 32-bit unsigned integer.
+    #[inline]
     pub fn u32(&mut self) -> Result<u32, SnapshotError> {
         Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
     }
 
     /// A 64-bit unsigned integer.
+    #[inline]
     pub fn u64(&mut self) -> Result<u64, SnapshotError> {
         Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
     }
 
     /// A flag; any byte but 0 or 1 is refused.
+    #[inline]
     pub fn bool(&mut self) -> Result<bool, SnapshotError> {
         match self.u8()? {
             0 => Ok(false),
@@ -151,6 +164,7 @@ impl<'a> Reader<'a> {
     }
 
     /// Reads a float and refuses anything non-finite: a snapshot never holds NaN.
+    #[inline]
     pub fn f32(&mut self) -> Result<f32, SnapshotError> {
         let v = f32::from_bits(self.u32()?);
         if v.is_finite() {
@@ -161,16 +175,19 @@ impl<'a> Reader<'a> {
     }
 
     /// A vector of finite numbers.
+    #[inline]
     pub fn vec2(&mut self) -> Result<Vec2, SnapshotError> {
         Ok(Vec2::new(self.f32()?, self.f32()?))
     }
 
     /// A rotation of finite numbers.
+    #[inline]
     pub fn rot(&mut self) -> Result<Rot, SnapshotError> {
         Ok(Rot { c: self.f32()?, s: self.f32()? })
     }
 
     /// A count, bounded by the bytes left so a hostile length cannot make us allocate.
+    #[inline]
     pub fn len(&mut self, min_item_bytes: usize) -> Result<usize, SnapshotError> {
         let n = self.u32()? as usize;
         if n.saturating_mul(min_item_bytes.max(1)) > self.buf.len() - self.pos {

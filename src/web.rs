@@ -34,6 +34,13 @@ pub fn bench(fighters: usize, seconds: f64) -> String {
     serde_json::to_string(&report).expect("a report always serialises")
 }
 
+/// The snapshot benchmark (`measure::bench::snapshots`), timed with `performance.now()`.
+#[wasm_bindgen]
+pub fn bench_snapshots(fighters: usize) -> String {
+    let report = crate::measure::bench::snapshots(fighters, &mut performance_now);
+    serde_json::to_string(&report).expect("a report always serialises")
+}
+
 /// Ticks per second: the page runs `Game::tick` this often (`tick::HZ`).
 #[wasm_bindgen]
 pub fn tick_hz() -> u32 {

@@ -22,6 +22,7 @@ const USAGE: &str = "usage:
                                          play it, writing DIR/frame_STEP.png every N steps
                                          (default 10; also the last) and DIR/contact_sheet.png
   knockabout bench --fighters N --seconds S   time N standing fighters
+  knockabout bench-snapshot [--fighters N]    time snapshot and restore of N standing fighters (default 2)
   knockabout eval [--controller LAW]     measure the default fighter (or one on servo law LAW:
                                          stable_pd, explicit_pd, joint_spring): balance, pushes, poses
   knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps
@@ -34,6 +35,7 @@ fn main() -> ExitCode {
         Some("run") => run(&args[1..]),
         Some("render") => render(&args[1..]),
         Some("bench") => bench(&args[1..]),
+        Some("bench-snapshot") => bench_snapshot(&args[1..]),
         Some("eval") => measure(&args[1..], Lab::report),
         Some("robustness") => measure(&args[1..], robustness::report),
         Some("matches") => matches(&args[1..]),
@@ -177,5 +179,18 @@ fn bench(args: &[String]) -> Result<String, String> {
     }
     let start = Instant::now();
     let report = knockabout::measure::bench::run(fighters, seconds, &mut || start.elapsed().as_secs_f64() * 1000.0);
+    Ok(serde_json::to_string(&report).expect("a report always serialises"))
+}
+
+fn bench_snapshot(args: &[String]) -> Result<String, String> {
+    let fighters = match args {
+        [] => 2,
+        [flag, value] if flag == "--fighters" => {
+            value.parse().ok().filter(|n| (1..=10_000).contains(n)).ok_or("--fighters: 1 to 10000")?
+        }
+        _ => return Err(USAGE.to_string()),
+    };
+    let start = Instant::now();
+    let report = knockabout::measure::bench::snapshots(fighters, &mut || start.elapsed().as_secs_f64() * 1000.0);
     Ok(serde_json::to_string(&report).expect("a report always serialises"))
 }

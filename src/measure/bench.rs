@@ -22,6 +22,15 @@ pub struct BenchReport {
     pub us_per_step: f64,
     /// Mean over the same blocks, microseconds per step.
     pub us_per_step_mean: f64,
+}
+
+/// The cost of saving and restoring a crowd's whole state (rollback's unit).
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct SnapshotReport {
+    /// Fighters in the arena.
+    pub fighters: usize,
+    /// The snapshot's size, bytes.
+    pub bytes: usize,
     /// Median over blocks of ten, microseconds to snapshot the arena.
     pub us_per_snapshot: f64,
     /// Median over blocks of ten, microseconds to restore it from that snapshot.
@@ -52,11 +61,20 @@ pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> Be
         done += n;
     }
     let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
-    let us_per_step = median(&mut blocks);
+    BenchReport { fighters, steps, us_per_step: median(&mut blocks), us_per_step_mean: mean }
+}
+
+/// Times snapshot and restore of the crowd after one second of standing
+/// (contacts made, servos warm); `now_ms` reads a clock.
+pub fn snapshots(fighters: usize, now_ms: &mut dyn FnMut() -> f64) -> SnapshotReport {
+    let mut arena = crowd(fighters);
+    for _ in 0..crate::tick::HZ {
+        arena.step();
+    }
     let snapshot = arena.snapshot();
     let us_per_snapshot = timed(now_ms, || drop(std::hint::black_box(arena.snapshot())));
     let us_per_restore = timed(now_ms, || arena.restore(std::hint::black_box(&snapshot)).expect("its own snapshot"));
-    BenchReport { fighters, steps, us_per_step, us_per_step_mean: mean, us_per_snapshot, us_per_restore }
+    SnapshotReport { fighters, bytes: snapshot.len(), us_per_snapshot, us_per_restore }
 }
 
 /// Snapshot and restore are timed over this many blocks of `BLOCK` calls.

@@ -465,6 +465,7 @@ impl World {
         let mut world = World::new(config, terrain);
         world.bodies.clear();
         let n = r.len(60)?;
+        world.bodies.reserve_exact(n);
         for _ in 0..n {
             let shape = read_shape(r)?;
             let body = Body {
@@ -495,6 +496,8 @@ impl World {
             }
         };
         let joints = r.len(60)?;
+        world.joints.reserve_exact(joints);
+        world.jointed.reserve_exact(joints);
         for _ in 0..joints {
             let body_a = body_id(r.u32()?)?;
             let body_b = body_id(r.u32()?)?;

@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { initSync, bench } from '../../pkg/knockabout.js';
+import { initSync, bench, bench_snapshots } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 initSync({ module: fs.readFileSync(path.join(root, 'pkg/knockabout_bg.wasm')) });
@@ -16,6 +16,10 @@ if (runs.length === 0) {
     process.exit(2);
 }
 for (const run of runs) {
+    if (run.startsWith('snapshot:')) {
+        console.log(bench_snapshots(Number(run.slice('snapshot:'.length))));
+        continue;
+    }
     const [fighters, seconds] = run.split(':').map(Number);
     if (!(Number.isInteger(fighters) && fighters > 0 && seconds > 0)) {
         console.error(`bench: bad run "${run}", want FIGHTERS:SECONDS like 100:5`);
