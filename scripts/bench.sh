@@ -25,3 +25,12 @@ const [n, w] = ["native", "wasm"].map((k) => JSON.parse(fs.readFileSync(`out/ben
 for (const [name, r] of [["native", n], ["wasm", w]])
     console.log(`snapshot, 2 fighters (${r.bytes} bytes), ${name}: ${r.us_per_snapshot.toFixed(2)} us to save, ${r.us_per_restore.toFixed(2)} us to restore`);
 '
+# The step's instruction count, stable where wall-clock times are not.
+if command -v valgrind >/dev/null; then
+    valgrind --tool=callgrind --callgrind-out-file=out/bench/callgrind.out \
+        target/release/knockabout bench --fighters 2 --seconds 5 > /dev/null 2> out/bench/callgrind.log
+    total=$(callgrind_annotate out/bench/callgrind.out | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }')
+    echo "callgrind, bench --fighters 2 --seconds 5 (500 steps): $total instructions, $((total / 500)) per step"
+else
+    echo "callgrind: valgrind not installed (apt-get install valgrind) - no instruction count"
+fi
