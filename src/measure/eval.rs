@@ -1,6 +1,7 @@
 //! `knockabout eval`: the default fighter's measured behaviour, each figure
-//! with its target. `make test` asserts the same figures (tests/balance.rs).
-//! A `Lab` names the fighters measured: the default one, or one on another servo law.
+//! with its target; `make test` asserts them (`tests/spec_controller.rs`,
+//! `tests/regression_balance.rs`). A `Lab` names the fighters measured: the
+//! default one, or one on another servo law.
 
 use crate::arena::Spawn;
 use crate::character::{at_rest, key_pose, link, still_ticks, upside_down, Action, Drive, Fighter, Lying};

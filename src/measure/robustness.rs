@@ -2,7 +2,7 @@
 //! of pushes, start times, slopes and gaps. The controller sits on narrow
 //! optima, so one trial can pass or fail by luck; a change to it should
 //! leave these counts no worse. Nothing here is asserted: the tests pin
-//! the parts that hold (tests/balance.rs, the play tests).
+//! the parts that hold (tests/regression_balance.rs, tests/play.rs).
 
 use crate::character::{link, Action};
 use crate::measure::eval::Lab;
