@@ -19,7 +19,7 @@ BENCH ?= 2:20 100:5 1000:1
 # The suites `make test` runs, in this order (each is also a target of its own).
 TEST_STEPS := test-native test-determinism test-js test-browser
 
-.PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) bless bench bench-web clean
+.PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) bless bench bench-web report clean
 
 help: ## List the targets
 	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
@@ -67,6 +67,9 @@ bench: build ## Native vs wasm (Node) step times for BENCH runs, with the ratio
 
 bench-web: build test-deps ## Browser figures: page weight, time to first frame, per-frame simulation and drawing cost
 	node tests/browser/run.mjs --figures
+
+report: build-native ## Rewrite docs/behaviour.md from knockabout eval, robustness and matches --seeds 400 (about 2 min)
+	bash scripts/report.sh
 
 clean: ## Remove build outputs (target/, pkg/, out/); keeps .tools/
 	$(CARGO) clean
