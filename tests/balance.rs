@@ -58,7 +58,7 @@ fn a_stumble_comes_to_rest_before_the_feet_are_tidied_against_it() {
     // Shoved forward this hard, the body is still moving on when a recovery
     // step lands. Stepping a foot back to the guard then left it over one
     // foot and it ran on into more steps: 24 of these 36 were back in guard
-    // within 3 s; waiting until it slows (`STILL_ENOUGH`), 27.
+    // within 3 s; waiting until it slows (`tuning.steps.still_enough`), 27.
     let good = (250..=320).step_by(2).filter(|&n| LAB.push(n as f32, TerrainKind::Flat).survived()).count();
     assert!(good >= 26, "only {good} of 36 forward shoves of 250-320 N back in guard within 3 s");
 }
@@ -68,7 +68,7 @@ fn knocked_back_hard_it_leans_into_its_steps_and_stays_up() {
     // Blows backward to the head and the torso that start the recovery steps
     // running: with the torso aimed as the pose has it, it stayed 20-30°
     // back, each foot came down near the centre of mass instead of behind
-    // it, and all 18 of these ran 2-4 m back and fell (`STUMBLE_LEAN`).
+    // it, and all 18 of these ran 2-4 m back and fell (`tuning.balance.stumble_lean`).
     let blows = [(link::HEAD, -50.0), (link::HEAD, -56.0), (link::TORSO, -64.0)];
     let fell: Vec<_> = blows
         .iter()
@@ -83,7 +83,7 @@ fn a_recovery_step_back_clears_the_ground_and_catches_a_blow_within_a_metre() {
     // Lifted as high as a deliberate step's, each foot of a stumble back came
     // down 0.15-0.3 m short of its aim: these blows ran 1.1-1.8 m back (one
     // fell), and the largest backward push survived was 359 N
-    // (`RECOVERY_BACK_LIFT`). Now they stop within 0.75 m and it is over 500 N.
+    // (`tuning.steps.recovery_back_lift`). Now they stop within 0.75 m and it is over 500 N.
     for n in (46..=52).step_by(2) {
         for k in 0..6 {
             let (fell, furthest) = LAB.blow(link::HEAD, -n as f32, 100 + 7 * k);
@@ -114,7 +114,7 @@ fn a_stumble_back_that_crosses_the_feet_is_tidied_in_short_steps() {
     // The report's 90 head blows backward. A stumble can end with the front
     // foot behind the other; swung back to its place in one quick step of
     // 0.6 m it pitched the torso back and the body fell back into more
-    // recovery steps: 9 of these fell (`MAX_TIDY_UP`), none now.
+    // recovery steps: 9 of these fell (`tuning.steps.max_tidy_up`), none now.
     let fell: Vec<_> = (38..=66)
         .step_by(2)
         .flat_map(|n| (0..6).map(move |k| (n, k)))
@@ -141,7 +141,7 @@ fn a_kick_raises_the_lead_foot_to_hip_height_on_one_leg_and_stays_up() {
 
 #[test]
 fn a_kick_or_a_jump_asked_for_in_mid_step_waits_for_both_feet_and_stays_up() {
-    // Kicks and jumps 0.05-0.85 s into a step forward or back (`TAKE_OFF_WAIT`).
+    // Kicks and jumps 0.05-0.85 s into a step forward or back (`tuning.kick.take_off_wait`).
     // Begun at once, the kicking foot left the ground while the other was
     // still in the air: 32 of these 82 kicks fell, and 34 rose under 0.6 m.
     // A jump also jumped off one foot, the step's follow-up lifting the
@@ -277,7 +277,7 @@ fn facing_down_13_to_15_degrees_it_stands_still() {
     // The stance's bent uphill knee gave under load until the centre of
     // mass sat behind the middle of the feet; the straight downhill leg
     // then slid its foot down the slope and it was stepped back, over and
-    // over: 11-19 steps in 30 s, now none (`SLOPE_LEAN_RATE`).
+    // over: 11-19 steps in 30 s, now none (`tuning.slope_lean.rate`).
     for degrees in [-13.0, -14.0, -15.0] {
         let s = LAB.stand(TerrainKind::Slope { degrees }, 30.0, &[]);
         assert!(!s.fell, "{degrees}°: fell standing");
@@ -290,7 +290,7 @@ fn steps_down_and_up_15_degrees_do_not_fall_whenever_they_begin() {
     // Before the slope lean 22 of 41 forward and 12 of 41 back steps fell
     // (start times 1-3 s, `knockabout robustness`); learnt only below
     // 0.05 m/s, it missed the stance's drift after the spawn and 11 and 11
-    // still fell; now none (`SLOPE_LEAN_STILL`).
+    // still fell; now none (`tuning.slope_lean.still`).
     let slope = TerrainKind::Slope { degrees: -15.0 };
     for k in 0..9 {
         let at = 1.0 + 0.25 * k as f32;
@@ -354,7 +354,7 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
 fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthens_back_walks() {
     // The swinging hip pitched the torso back while the body moved back,
     // and 12 of 41 steps back facing down 4° were still moving 4 s on;
-    // righted (`SWING_TORSO_GAIN`), all 41 go a foot length and stop.
+    // righted (`tuning.balance.swing_torso_gain`), all 41 go a foot length and stop.
     // Every fifth of them:
     for k in (0..41).step_by(5) {
         let at = 1.0 + 0.05 * k as f32;
@@ -375,9 +375,9 @@ fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthe
 #[test]
 fn steps_forward_down_4_and_8_degrees_move_one_foot_length() {
     // Down 4°, with the guard's far-off corrections unloaded first too
-    // (`TIDY_UP` unbounded), every one of these ended 0.31-0.33 m on. Down
+    // (`tuning.steps.tidy_up` unbounded), every one of these ended 0.31-0.33 m on. Down
     // 8°, before the hips righted a torso pitched back on a slope
-    // (`TORSO_GAIN`), the front foot slid downhill and 8 of them ended
+    // (`tuning.balance.torso_gain`), the front foot slid downhill and 8 of them ended
     // 0.36-2.6 m on (9 of 10 are right now).
     for degrees in [-4.0, -8.0] {
         let slope = TerrainKind::Slope { degrees };

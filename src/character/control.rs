@@ -13,6 +13,7 @@ use crate::character::pose::Pose;
 use crate::character::poses;
 use crate::character::senses::{Ground, Senses, FRONT, REAR};
 use crate::character::skeleton::{joint, link};
+use crate::character::tuning::Tuning;
 use crate::math::{Vec2, PI};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::tick::DT;
@@ -20,101 +21,12 @@ use crate::tick::DT;
 mod hips;
 mod steps;
 
-/// The most the lean learnt on a slope may move the hips, m (`hips`).
-const SLOPE_LEAN_MAX: f32 = 0.15;
-/// Transition time into a held pose, s.
+/// Transition time into a held pose, s: a key time of the action tracks
+/// (`track`), which stay in code for now, so not in `Tuning`.
 const EASE_IN: f32 = 0.15;
-/// Ground steeper than this (rad, 6°) is a slope. Under the staying foot, a
-/// tidy-up then steps at once too: the weight carried onto a foot on a
-/// slope slides it downhill.
-const LEVEL: f32 = 0.105;
-/// On a slope steeper than `LEVEL`, a loaded leg's hip also rights a torso
-/// pitched back more than `TORSO_BAND` past its target, at this gain (1/1)
-/// on the excess: under the stable PD a loaded hip keeps a third of its
-/// stiffness, so stepping down a slope the stance knee sags, the torso
-/// pitches back and the front foot lands and slides down the slope. Only
-/// backward pitch, and only on slopes (level ground has a narrower case of
-/// its own, `SWING_TORSO_GAIN`).
-const TORSO_GAIN: f32 = 0.35;
-/// The backward pitch past its target (rad, 12°) that a loaded hip leaves
-/// alone on a slope (`TORSO_GAIN`).
-const TORSO_BAND: f32 = 0.2094;
-/// On any ground, while the other foot is on an unhurried swing and the
-/// body moves back, a loaded hip rights a torso pitched back more than
-/// `SWING_TORSO_BAND` past its target, at this gain (1/1): the swinging
-/// hip's push pitches the torso back, and with the body moving back too
-/// (stepping back, or walking in just after a blow) the steps run back into
-/// a fall.
-const SWING_TORSO_GAIN: f32 = 1.0;
-/// The backward pitch past its target (rad, 17°) that a loaded hip leaves
-/// alone under an unhurried swing (`SWING_TORSO_GAIN`).
-const SWING_TORSO_BAND: f32 = 0.3;
-/// How high a swing lifts its foot, m: its Bezier's control points sit
-/// this far above both ends (`ik::swing_path`).
-const STEP_LIFT: f32 = 0.09;
-/// A recovery step backward lifts its foot higher, m: in a 0.25 s swing the
-/// foot lags its path (the hip servo's lag is about 0.08 s) and the body
-/// sinks onto the stance knee as it falls back, so at `STEP_LIFT` the foot
-/// comes down short of where it was aimed. Forward recovery steps keep
-/// `STEP_LIFT`.
-const RECOVERY_BACK_LIFT: f32 = 0.16;
-/// The swing of a recovery step, s: quick, to catch a fall.
-const RECOVERY_STEP_TIME: f32 = 0.25;
-/// The swing of a tidy-up taken at once, without unloading its foot
-/// first, s; only swings this long or longer turn into recovery steps
-/// (`catch_with_swing`).
-const DELIBERATE_STEP_TIME: f32 = 0.3;
-/// Before a deliberate step the hips carry the weight onto the other foot
-/// over this long (s); the foot lifts once the capture point is over that
-/// foot, or after `UNLOAD_MAX` in any case.
-const UNLOAD_TIME: f32 = 0.2;
-/// The longest a foot unloads before it lifts anyway, s: lifted sooner, a
-/// foot whose weight has not yet gone lets the body fall towards it.
-const UNLOAD_MAX: f32 = 1.2;
-/// The swing of a foot so unloaded, s: unhurried, or the swinging hip's
-/// push pitches the torso instead of moving the leg; slower still backward,
-/// where the leg reaches from hips still over the other foot with its
-/// ankle at the limit, so that the body has time to come back over it.
-const UNLOADED_STEP_TIME: f32 = 0.4;
-/// The same swing backward, s (`UNLOADED_STEP_TIME`).
-const UNLOADED_STEP_BACK_TIME: f32 = 0.5;
-/// The kick's lead foot leaves the ground this long (s) after the action,
-/// having pushed the hips back towards the rear foot. There is no time to
-/// carry the weight over it: the body falls forward during the kick and
-/// the kicking foot comes down where it catches it (`landing`).
-const KICK_LIFT: f32 = 0.05;
-/// The jump's push has the feet off the ground this long (s) into it.
+/// The jump's push has the feet off the ground this long (s) into it: a key
+/// time of the jump's track (`track`), so not in `Tuning`.
 const JUMP_LIFT: f32 = 0.3;
-/// A kick or a jump stands on the feet it has: asked for in mid-step, it
-/// waits at its start (for up to this long, s, into it) while a foot is in
-/// the air, and `begin` drops a step whose foot is still unloading; begun
-/// at once, the kicking foot leaves the ground with the other still in the
-/// air.
-const TAKE_OFF_WAIT: f32 = 0.05;
-/// The kicking leg follows the kick's track this far (s) ahead: its servos
-/// lag their target by about that much on the way up.
-const KICK_LEAD: f32 = 0.07;
-/// On one leg under a kick, the stance hip's extra gain on the torso's
-/// tilt error (1/1): the raised leg's swing pitches the torso forward.
-const KICK_TORSO_GAIN: f32 = 0.6;
-/// The stance hip rights the torso only for this long (s) into a kick,
-/// until the pose is reached; then the stance leg carries the hips over its
-/// foot again (kept on to the landing, the hips are left behind).
-const KICK_RIGHTING: f32 = 0.3;
-/// Facing up a slope steeper than this (rad, 1.4°), the kick first carries
-/// the weight onto the rear foot, as an unhurried step does, and begins
-/// once the capture point is back over that foot (after `UNLOAD_MAX` in any
-/// case): begun at once, the front leg pushes the hips back and up the
-/// slope and the rear foot hangs in the air.
-const KICK_UPHILL: f32 = 0.025;
-/// A kick on a slope steeper than `KICK_UPHILL` either way leans the torso
-/// back this much of the pose's lean (1/1): the full lean is for a body
-/// falling forward into the kick on level ground; on a slope it sends the
-/// body on up the slope facing up, and facing down (where the guard leans
-/// back already) into a fall.
-const KICK_SLOPE_LEAN: f32 = 0.5;
-/// A deliberate step moves its foot this far, m: about one foot length.
-const STEP_LENGTH: f32 = 0.175;
 
 /// Body measurements the controller needs, from the body plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -229,7 +141,7 @@ pub struct Controller {
     /// An action asked for while the current one must finish first
     /// (`must_wait`); it begins once that is done.
     waiting: Option<Action>,
-    /// The lean learnt standing on a slope (m, facing-wise; `SLOPE_LEAN_RATE`).
+    /// The lean learnt standing on a slope (m, facing-wise; `SlopeLean::rate`).
     slope_lean: f32,
 }
 
@@ -277,7 +189,7 @@ impl Controller {
     /// ankles balance the body. (The get-up's hand-over and the steps' and
     /// kick's timings are tuned with the ankles compliant.)
     pub fn balancing(&self) -> bool {
-        // A kick's weight shift too (`KICK_UPHILL`): kicks up a slope need
+        // A kick's weight shift too (`Kick::uphill`): kicks up a slope need
         // the ankles' balancing.
         let shifting = self.action == Action::Kick && matches!(self.legs, [Leg::Unloading { .. }, Leg::Planted]);
         (self.legs == [Leg::Planted; 2] || shifting) && self.get_up.is_none()
@@ -300,13 +212,13 @@ impl Controller {
 
     /// Starts an action, or has it wait (`must_wait`); ignored while down
     /// (getting up comes first).
-    pub fn act(&mut self, action: Action, now: u64) {
+    pub fn act(&mut self, action: Action, tuning: &Tuning, now: u64) {
         if self.get_up.is_some() {
             return;
         }
         self.waiting = self.must_wait(action, now).then_some(action);
         if self.waiting.is_none() {
-            self.begin(action, now);
+            self.begin(action, tuning, now);
         }
     }
 
@@ -325,11 +237,11 @@ impl Controller {
         }
     }
 
-    fn begin(&mut self, action: Action, now: u64) {
+    fn begin(&mut self, action: Action, tuning: &Tuning, now: u64) {
         if takes_off(action) {
             // A step still unloading its foot is dropped: that foot would
             // lift during the kick or the jump (a swing under way is waited
-            // for, `TAKE_OFF_WAIT`).
+            // for, `Kick::take_off_wait`).
             for leg in &mut self.legs {
                 if matches!(leg, Leg::Unloading { .. }) {
                     *leg = Leg::Planted;
@@ -341,8 +253,8 @@ impl Controller {
         self.from = self.target;
         self.airborne = false;
         self.pending = match action {
-            Action::StepForward => Some((FRONT, STEP_LENGTH)),
-            Action::StepBack => Some((REAR, -STEP_LENGTH)),
+            Action::StepForward => Some((FRONT, tuning.steps.length)),
+            Action::StepBack => Some((REAR, -tuning.steps.length)),
             _ => None,
         };
     }
@@ -356,9 +268,9 @@ impl Controller {
         (self.action == Action::Kick).then(|| ground(self.planted_at[REAR].x).1)
     }
 
-    /// A kick facing up a slope (`KICK_UPHILL`).
-    fn kick_uphill(&self, ground: Ground) -> bool {
-        self.kick_slope(ground).is_some_and(|a| a > KICK_UPHILL)
+    /// A kick facing up a slope (`Kick::uphill`).
+    fn kick_uphill(&self, ground: Ground, tuning: &Tuning) -> bool {
+        self.kick_slope(ground).is_some_and(|a| a > tuning.kick.uphill)
     }
 
     /// The key-pose track of the current action: (time, pose) keys after the
@@ -389,12 +301,12 @@ impl Controller {
 
     /// The eased key pose of the moment, with idle noise and no feedback at
     /// all (the kinematic drive), ending timed moves as `update` does.
-    pub fn key_pose_now(&mut self, now: u64) -> Pose {
+    pub fn key_pose_now(&mut self, tuning: &Tuning, now: u64) -> Pose {
         let (key, finished) = self.key_pose(now);
         self.target = key;
         if finished {
             // A timed move is over: back to guard, eased from where it ended.
-            self.begin(Action::Stand, now);
+            self.begin(Action::Stand, tuning, now);
         }
         self.noisy(poses::pose(&self.target), now)
     }
@@ -410,22 +322,33 @@ impl Controller {
 
     /// One tick: returns the target pose (radians, facing frame) and which
     /// legs bear weight (their ankles get full stiffness).
-    pub fn update(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> (Pose, [bool; 2]) {
-        if let Some(pose) = self.get_up(s, ground, geo, now) {
+    pub fn update(
+        &mut self,
+        s: &Senses,
+        ground: Ground,
+        geo: &Geometry,
+        tuning: &Tuning,
+        now: u64,
+    ) -> (Pose, [bool; 2]) {
+        if let Some(pose) = self.get_up(s, ground, geo, tuning, now) {
             return (pose, s.grounded);
         }
         if let Some(action) = self.waiting.filter(|&a| !self.must_wait(a, now)) {
             self.waiting = None;
-            self.begin(action, now);
+            self.begin(action, tuning, now);
         }
-        let pose = self.key_pose_now(now);
+        let pose = self.key_pose_now(tuning, now);
 
-        self.update_legs(s, ground, geo, now);
+        self.update_legs(s, ground, geo, tuning, now);
         let mut out = pose;
-        let lean = if self.kick_slope(ground).is_some_and(|a| a.abs() > KICK_UPHILL) { KICK_SLOPE_LEAN } else { 1.0 };
-        let torso = 0.5 * PI + lean * pose.root - self.stumble_lean(s);
-        self.learn_slope_lean(s, ground, geo);
-        let hip = self.hip_target(s, ground, geo, &pose, now) + Vec2::new(self.slope_lean, 0.0);
+        let lean = if self.kick_slope(ground).is_some_and(|a| a.abs() > tuning.kick.uphill) {
+            tuning.kick.slope_lean
+        } else {
+            1.0
+        };
+        let torso = 0.5 * PI + lean * pose.root - self.stumble_lean(s, tuning);
+        self.learn_slope_lean(s, ground, geo, tuning);
+        let hip = self.hip_target(s, ground, geo, &pose, tuning, now) + Vec2::new(self.slope_lean, 0.0);
         let mut support = [false; 2];
         for leg in [FRONT, REAR] {
             let [hip_j, knee_j, ankle_j] = joint::LEGS[leg];
@@ -435,12 +358,13 @@ impl Controller {
                 Leg::Planted | Leg::Unloading { .. } => Some(ground_ankle(ground, geo, self.planted_at[leg].x)),
                 Leg::Swing { from, to, start, steps, recovery } => {
                     let t = (now.saturating_sub(start)) as f32 / steps as f32;
-                    let lift = if recovery && to.x < from.x { RECOVERY_BACK_LIFT } else { STEP_LIFT };
+                    let lift =
+                        if recovery && to.x < from.x { tuning.steps.recovery_back_lift } else { tuning.steps.lift };
                     Some(swing_path(from, to, lift, t))
                 }
                 Leg::Posed => {
                     if self.action == Action::Kick {
-                        let ahead = poses::pose(&self.key_pose(now + (KICK_LEAD / DT).round() as u64).0);
+                        let ahead = poses::pose(&self.key_pose(now + (tuning.kick.lead / DT).round() as u64).0);
                         out.joints[hip_j] = ahead.joints[hip_j];
                         out.joints[knee_j] = ahead.joints[knee_j];
                     }
@@ -459,10 +383,10 @@ impl Controller {
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
                     leg_angles(root, ankle, reference, slope, geo);
                 if loaded {
-                    let righting = if slope.abs() > LEVEL {
-                        Some((TORSO_GAIN, TORSO_BAND))
-                    } else if unhurried_swing(self.legs[1 - leg]) && s.com_velocity.x < 0.0 {
-                        Some((SWING_TORSO_GAIN, SWING_TORSO_BAND))
+                    let righting = if slope.abs() > tuning.level {
+                        Some((tuning.balance.torso_gain, tuning.balance.torso_band))
+                    } else if unhurried_swing(self.legs[1 - leg], tuning) && s.com_velocity.x < 0.0 {
+                        Some((tuning.balance.swing_torso_gain, tuning.balance.swing_torso_band))
                     } else {
                         None
                     };
@@ -470,13 +394,13 @@ impl Controller {
                         out.joints[hip_j] += gain * (s.torso_angle - torso - band).max(0.0);
                     }
                 }
-                if loaded && self.legs[1 - leg] == Leg::Posed && self.elapsed(now) < KICK_RIGHTING {
+                if loaded && self.legs[1 - leg] == Leg::Posed && self.elapsed(now) < tuning.kick.righting {
                     // On one leg under a kick the hips cannot be carried over
                     // the foot in time, and trying to pitches the torso: the
                     // stance hip rights the torso only, measured from the leg
                     // as it stands.
                     let standing = leg_angles(s.hip, s.ankles[leg], torso, slope, geo)[0];
-                    out.joints[hip_j] = standing + KICK_TORSO_GAIN * (s.torso_angle - torso);
+                    out.joints[hip_j] = standing + tuning.kick.torso_gain * (s.torso_angle - torso);
                 }
             } else {
                 // Level for the leg about where it is: a kicking leg lags its
@@ -493,7 +417,7 @@ impl Controller {
     /// While down: the get-up's pose, every leg following it. Once the feet
     /// are under the body they are planted, the balance controller raises
     /// it in a crouch, and the guard eases back in.
-    fn get_up(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) -> Option<Pose> {
+    fn get_up(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning, now: u64) -> Option<Pose> {
         if self.get_up.is_none() {
             if !s.down {
                 return None;
@@ -504,7 +428,7 @@ impl Controller {
         }
         let [a, b] = s.ankles.map(|a| a.x);
         let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
-        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, now) {
+        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, tuning, now) {
             Order::Hold(target) => {
                 self.target = target;
                 self.legs = [Leg::Posed; 2];
@@ -513,12 +437,12 @@ impl Controller {
             Order::Plant => {
                 self.legs = [Leg::Planted; 2];
                 self.planted_at = s.ankles;
-                self.begin(Action::Crouch, now);
+                self.begin(Action::Crouch, tuning, now);
             }
             Order::Balance => {}
             Order::Done => {
                 self.get_up = None;
-                self.begin(Action::Stand, now);
+                self.begin(Action::Stand, tuning, now);
             }
         }
         None
@@ -571,8 +495,9 @@ impl Controller {
     }
 
     /// Reads the state written by `write`; the idle noise is configuration
-    /// (it comes from the scenario), so it is kept from `self`.
-    pub fn read(&self, r: &mut Reader) -> Result<Controller, SnapshotError> {
+    /// (it comes from the scenario), so it is kept from `self`; the learnt
+    /// slope lean is clamped to `tuning`'s `SlopeLean::max`.
+    pub fn read(&self, r: &mut Reader, tuning: &Tuning) -> Result<Controller, SnapshotError> {
         let action = Action::from_index(r.u8()?).ok_or_else(|| SnapshotError("unknown action".into()))?;
         let started = r.u64()?;
         let mut from = [0.0; 12];
@@ -620,7 +545,7 @@ impl Controller {
                     Action::from_index(action).ok_or_else(|| SnapshotError("unknown waiting action".into()))?;
                 waiting.then_some(action)
             },
-            slope_lean: r.f32()?.clamp(-SLOPE_LEAN_MAX, SLOPE_LEAN_MAX),
+            slope_lean: r.f32()?.clamp(-tuning.slope_lean.max, tuning.slope_lean.max),
         })
     }
 }
@@ -635,10 +560,10 @@ fn takes_off(action: Action) -> bool {
     matches!(action, Action::Kick | Action::Jump)
 }
 
-/// A swing as slow as a deliberate step's (`UNLOADED_STEP_TIME`): not a
+/// A swing as slow as a deliberate step's (`Steps::unloaded_time`): not a
 /// recovery step, a tidy-up, or a kick's landing.
-fn unhurried_swing(leg: Leg) -> bool {
-    matches!(leg, Leg::Swing { steps, .. } if steps >= (UNLOADED_STEP_TIME / DT) as u64)
+fn unhurried_swing(leg: Leg, tuning: &Tuning) -> bool {
+    matches!(leg, Leg::Swing { steps, .. } if steps >= (tuning.steps.unloaded_time / DT) as u64)
 }
 
 /// The get-up's poses are for flat ground. On a slope the shanks lie along

@@ -8,19 +8,22 @@ use crate::character::pose::{facing_to_world, forward_kinematics, Pose};
 use crate::character::poses;
 use crate::character::senses::Senses;
 use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
+use crate::character::tuning::Tuning;
 use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World};
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
-/// How close (m) a link must be to the ground to count as touching it.
-const TOUCH_TOLERANCE: f32 = 0.01;
-/// A head nearer the ground than this (m, centre above the ground under
-/// it) is down though it touches nothing there: lying across the other
-/// fighter. No move takes a standing head below 1.2 m on flat ground.
-const HEAD_DOWN_HEIGHT: f32 = 0.5;
 /// Each link's world frame for `pose` (facing frame) with the hips above
-/// `x`, lowered or raised until the lower sole rests on the ground.
-fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &Terrain) -> [Transform; LINK_COUNT] {
+/// `x`, lowered or raised until the lower sole rests `clearance` (m) above
+/// the ground.
+fn standing_frames(
+    plan: &BodyPlan,
+    pose: &Pose,
+    x: f32,
+    facing: f32,
+    terrain: &Terrain,
+    clearance: f32,
+) -> [Transform; LINK_COUNT] {
     let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
     let torso = Rot::from_angle(0.5 * crate::math::PI + pose.root);
     let local = forward_kinematics(plan, pose, -torso.rotate(hip_anchor));
@@ -35,7 +38,7 @@ fn standing_frames(plan: &BodyPlan, pose: &Pose, x: f32, facing: f32, terrain: &
             })
         })
         .fold(f32::MIN, f32::max)
-        + SPAWN_CLEARANCE;
+        + clearance;
     for frame in &mut frames {
         frame.p.y += lift;
     }
@@ -60,21 +63,6 @@ fn ankle_caps(s: &Senses, weight: f32, toe: f32) -> [f32; 2] {
     [share * weight * toe, (1.0 - share) * weight * toe]
 }
 
-/// Fighters are built this far above the ground, so nothing starts inside it.
-const SPAWN_CLEARANCE: f32 = 0.001;
-/// Ankle gains of a foot in the air, relative to a foot on the ground.
-const SWING_ANKLE_SCALE: f32 = 0.2;
-/// The ankles' servo while they balance the body on both feet (the ankle
-/// strategy): the seed's explicit PD, whatever the fighter's torque law.
-/// The stable PD divides its torque by 1 + h·k·(kd + h·kp), k the joint's
-/// inverse inertia as if both links were free; for the light foot that is
-/// about 13, too soft to hold a pushed body over its feet. The ground holds
-/// a planted foot, so the explicit law is stable there. Each ankle's torque
-/// is capped at what its sole holds before tipping over its toe: the foot's
-/// share of the weight times the toe's length (`ankle_caps`).
-const BALANCING_ANKLE: JointMotor =
-    JointMotor { target_angle: 0.0, kp: 150.0, kd: 7.5, max_torque: 0.0, model: MotorModel::ExplicitPd };
-
 /// How a fighter's body is moved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Drive {
@@ -92,6 +80,8 @@ pub enum Drive {
 pub struct Fighter {
     plan: BodyPlan,
     geometry: Geometry,
+    /// The controller's tuning (configuration, like the plan: not in snapshots).
+    tuning: Tuning,
     /// +1 faces +x, −1 faces −x; the body is built mirrored for −1.
     facing: f32,
     bodies: [BodyId; LINK_COUNT],
@@ -119,6 +109,7 @@ impl Fighter {
     ) -> Fighter {
         let plan = BodyPlan::new(proportions);
         let geometry = Geometry::of(proportions, &plan);
+        let tuning = Tuning::default();
         let facing = if facing < 0.0 { -1.0 } else { 1.0 };
         // The guard, with both feet put flat on the ground under them by IK
         // (on a slope or bumps they stand at different heights).
@@ -139,7 +130,7 @@ impl Fighter {
             }
             pose
         };
-        let frames = standing_frames(&plan, &pose, x, facing, world.terrain());
+        let frames = standing_frames(&plan, &pose, x, facing, world.terrain(), tuning.contact.spawn_clearance);
 
         let mirror = |v: Vec2| Vec2::new(v.x, facing * v.y);
         let mut bodies = [BodyId(0); LINK_COUNT];
@@ -166,6 +157,7 @@ impl Fighter {
         let mut fighter = Fighter {
             plan,
             geometry,
+            tuning,
             facing,
             bodies,
             joints,
@@ -205,6 +197,11 @@ impl Fighter {
         &self.plan
     }
 
+    /// The controller's tuning it runs with.
+    pub fn tuning(&self) -> &Tuning {
+        &self.tuning
+    }
+
     /// The servo targets of the last tick (radians, facing frame): the
     /// pose the debug ghost draws.
     pub fn target(&self) -> &Pose {
@@ -217,7 +214,7 @@ impl Fighter {
     }
 
     pub(crate) fn act(&mut self, action: Action, now: u64) {
-        self.controller.act(action, now);
+        self.controller.act(action, &self.tuning, now);
     }
 
     /// The controller: what it is doing, and each leg's state.
@@ -279,7 +276,8 @@ impl Fighter {
             torso_angle: self.torso_angle(world),
             com: f(self.center_of_mass(world)),
             com_velocity: f(self.center_of_mass_velocity(world)),
-            grounded: [link::FOOT_L, link::FOOT_R].map(|l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE)),
+            grounded: [link::FOOT_L, link::FOOT_R]
+                .map(|l| world.touches_ground(self.bodies[l], self.tuning.contact.touch_tolerance)),
             down: self.fallen,
             gravity: -world.config().gravity.y,
         }
@@ -287,7 +285,7 @@ impl Fighter {
 
     /// Runs the controller and points every joint servo at its targets
     /// (mirrored when facing −x). Feet on the ground get their full ankle
-    /// stiffness, both planted they balance (`BALANCING_ANKLE`); a foot in
+    /// stiffness, both planted they balance (`Ankles::balancing_kp`); a foot in
     /// the air is only kept level, softly (seed §6).
     pub fn control(&mut self, world: &mut World) {
         if self.drive == Drive::Kinematic {
@@ -304,7 +302,7 @@ impl Fighter {
         let senses = self.senses(world);
         let (pose, support) = {
             let ground = facing_ground(world.terrain(), self.facing, 0.0);
-            self.controller.update(&senses, &ground, &self.geometry, world.steps())
+            self.controller.update(&senses, &ground, &self.geometry, &self.tuning, world.steps())
         };
         self.target = pose;
         // Ankle caps while balancing, none otherwise.
@@ -316,11 +314,18 @@ impl Fighter {
             let target_angle = self.facing * pose.joints[j];
             let ankle = j == joint::ANKLE_L || j == joint::ANKLE_R;
             let airborne_foot = (j == joint::ANKLE_L && !support[0]) || (j == joint::ANKLE_R && !support[1]);
-            let soft = if airborne_foot { SWING_ANKLE_SCALE } else { 1.0 };
+            let soft = if airborne_foot { self.tuning.ankles.swing_scale } else { 1.0 };
             let t = spec.tuning;
             let motor = if let Some(caps) = caps.filter(|_| ankle) {
                 let max_torque = caps[if j == joint::ANKLE_L { 0 } else { 1 }];
-                JointMotor { target_angle, max_torque, ..BALANCING_ANKLE }
+                let a = &self.tuning.ankles;
+                JointMotor {
+                    target_angle,
+                    kp: a.balancing_kp,
+                    kd: a.balancing_kd,
+                    max_torque,
+                    model: a.balancing_model,
+                }
             } else {
                 JointMotor { target_angle, kp: soft * t.kp, kd: soft * t.kd, max_torque: t.max_torque, model }
             };
@@ -333,9 +338,10 @@ impl Fighter {
     fn pose_kinematically(&mut self, world: &mut World) {
         let x = world.joint(self.joints[joint::HIP_L]).anchor(world.bodies()).x;
         let slope = self.facing * world.terrain().angle_at(x);
-        let pose = self.controller.key_pose_now(world.steps()).with_flat_feet(&self.plan, slope);
+        let pose = self.controller.key_pose_now(&self.tuning, world.steps()).with_flat_feet(&self.plan, slope);
         self.target = pose;
-        let frames = standing_frames(&self.plan, &pose, x, self.facing, world.terrain());
+        let clearance = self.tuning.contact.spawn_clearance;
+        let frames = standing_frames(&self.plan, &pose, x, self.facing, world.terrain(), clearance);
         for (&id, frame) in self.bodies.iter().zip(frames) {
             world.drive(id, frame);
         }
@@ -349,13 +355,13 @@ impl Fighter {
 
     /// Updates what the fighter knows after a step: fallen means the head,
     /// torso or a thigh touches the ground, or the head is within
-    /// `HEAD_DOWN_HEIGHT` of it; `falls` counts each new fall.
+    /// `Contact::head_down_height` of it; `falls` counts each new fall.
     pub fn observe(&mut self, world: &World) {
         let head = world.body(self.bodies[link::HEAD]).position();
         let down = [link::HEAD, link::TORSO, link::THIGH_L, link::THIGH_R]
             .iter()
-            .any(|&l| world.touches_ground(self.bodies[l], TOUCH_TOLERANCE))
-            || head.y - world.terrain().height_at(head.x) < HEAD_DOWN_HEIGHT;
+            .any(|&l| world.touches_ground(self.bodies[l], self.tuning.contact.touch_tolerance))
+            || head.y - world.terrain().height_at(head.x) < self.tuning.contact.head_down_height;
         // Touches while already getting up are part of the same fall.
         if down && !self.fallen && !self.controller.getting_up() {
             self.falls += 1;
@@ -393,8 +399,9 @@ impl Fighter {
         self.bodies.iter().map(|&id| world.body(id).mass()).sum()
     }
 
-    /// The fighter's mutable state. Its body plan is rebuilt from the
-    /// scenario, and the world snapshot already holds the gains it set.
+    /// The fighter's mutable state. Its body plan and tuning are rebuilt
+    /// from the scenario, and the world snapshot already holds the gains it
+    /// set.
     pub(crate) fn write(&self, w: &mut Writer) {
         w.f32(self.facing);
         for &b in &self.bodies {
@@ -425,7 +432,7 @@ impl Fighter {
         if facing != self.facing || bodies != self.bodies || joints != self.joints {
             return Err(SnapshotError("the snapshot is of a different fighter layout".into()));
         }
-        self.controller = self.controller.read(r)?;
+        self.controller = self.controller.read(r, &self.tuning)?;
         self.target.root = r.f32()?;
         for q in &mut self.target.joints {
             *q = r.f32()?;

@@ -12,6 +12,7 @@
 
 use crate::character::poses::{self, sample};
 use crate::character::senses::{Senses, FRONT};
+use crate::character::tuning::Tuning;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::tick::DT;
 
@@ -25,55 +26,21 @@ const UNFOLDING: &[(f32, &[f32; 12])] = &[(0.3, &poses::FLAT)];
 pub fn upside_down(torso_angle: f32) -> bool {
     crate::math::sin(torso_angle) < -0.5
 }
-/// At rest: the centre of mass slower than this (m/s) for `REST_TICKS`.
-const REST_SPEED: f32 = 0.25;
-/// See `REST_SPEED`: ticks in a row (0.3 s).
-const REST_TICKS: u32 = 30;
 
 /// The rest test, one tick of it: how many ticks in a row the centre of mass
-/// has now moved slower than `REST_SPEED`, given the count so far.
-pub fn still_ticks(still: u32, com_speed: f32) -> u32 {
-    if com_speed < REST_SPEED {
+/// has now moved slower than `GettingUp::rest_speed`, given the count so far.
+pub fn still_ticks(still: u32, com_speed: f32, tuning: &Tuning) -> u32 {
+    if com_speed < tuning.get_up.rest_speed {
         still + 1
     } else {
         0
     }
 }
 
-/// At rest: still (`still_ticks`) for `REST_TICKS` ticks (0.3 s).
-pub fn at_rest(still: u32) -> bool {
-    still >= REST_TICKS
+/// At rest: still (`still_ticks`) for `GettingUp::rest_ticks` ticks (0.3 s).
+pub fn at_rest(still: u32, tuning: &Tuning) -> bool {
+    still >= tuning.get_up.rest_ticks
 }
-/// A rise that has not handed over this long (s) after its last key starts again.
-const RETRY_AFTER: f32 = 1.0;
-/// Crouched on its feet at least this long (s) before the guard returns,
-/// and still (`REST_SPEED`).
-const SETTLE: f32 = 0.3;
-/// The balance controller takes over with both feet down and the centre of
-/// mass within this distance (m) of them: it moves the hips over the feet.
-const REACH: f32 = 0.3;
-/// The lunge holds while its front foot is on its way to this far (m)
-/// ahead of the centre of mass (gaining at least `LUNGE_GAIN` m a tick), at
-/// most `LUNGE_WAIT`: eased on into the squat short of that, the bending
-/// knee draws the foot back under the body, which pitches forward over it
-/// and runs off on recovery steps. Face up the foot reaches only some
-/// 0.06 m, so the reach is set below that. A foot that has stopped
-/// short (on the other fighter) is not waited for.
-const LUNGE_REACH: f32 = 0.05;
-/// The least a tick (m) the lunge's front foot must gain to be waited for
-/// (`LUNGE_REACH`).
-const LUNGE_GAIN: f32 = 0.001;
-/// The longest the lunge waits for its front foot, s (`LUNGE_REACH`).
-const LUNGE_WAIT: f32 = 0.3;
-/// A fall that ends on the feet (a knee or a thigh touched, and the body
-/// came up again) is over once the centre of mass stands this fraction of
-/// the leg (thigh and shank) above the ankles, over them, both feet down
-/// and nothing else touching: the balance controller takes over at once.
-/// Braced and waiting to come to rest, such a body crawls on in the brace
-/// and shoves a standing opponent over; lower, a stance too wide for the
-/// guard's tidy-up step sinks to the knee again and again.
-const ON_FEET: f32 = 0.75;
-
 /// Which way up a fighter lies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Lying {
@@ -168,7 +135,7 @@ pub struct GetUp {
     pub phase: Phase,
     start: u64,
     from: [f32; 12],
-    /// Ticks the lunge has held for its front foot (`LUNGE_REACH`), and
+    /// Ticks the lunge has held for its front foot (`GettingUp::lunge_reach`), and
     /// that foot's lead over the centre of mass at the last of them.
     waited: u32,
     lead: f32,
@@ -182,22 +149,24 @@ impl GetUp {
     }
 
     /// One tick of getting up; `leg` is the thigh and shank's length.
-    pub fn update(&mut self, s: &Senses, support: (f32, f32), leg: f32, now: u64) -> Order {
+    pub fn update(&mut self, s: &Senses, support: (f32, f32), leg: f32, tuning: &Tuning, now: u64) -> Order {
+        let up = &tuning.get_up;
         let t = self.elapsed(now);
-        let over_feet = s.grounded.iter().all(|&g| g) && (support.0 - REACH..support.1 + REACH).contains(&s.com.x);
-        let standing = s.com.y - 0.5 * (s.ankles[0].y + s.ankles[1].y) > ON_FEET * leg;
+        let over_feet =
+            s.grounded.iter().all(|&g| g) && (support.0 - up.reach..support.1 + up.reach).contains(&s.com.x);
+        let standing = s.com.y - 0.5 * (s.ankles[0].y + s.ankles[1].y) > up.on_feet * leg;
         match self.phase {
             Phase::Falling { .. } if !s.down && over_feet && standing => {
                 self.stand(sample(&self.from, BRACING, t).0, now)
             }
             Phase::Falling { still } | Phase::Unfolding { still } => {
                 let track = if matches!(self.phase, Phase::Falling { .. }) { BRACING } else { UNFOLDING };
-                let still = still_ticks(still, s.com_velocity.length());
+                let still = still_ticks(still, s.com_velocity.length(), tuning);
                 match self.phase {
-                    _ if !at_rest(still) => self.phase = self.phase.with_still(still),
+                    _ if !at_rest(still, tuning) => self.phase = self.phase.with_still(still),
                     // Still upside down: stretched out it should topple; wait.
                     Phase::Unfolding { .. } if upside_down(s.torso_angle) => {
-                        self.phase = self.phase.with_still(REST_TICKS)
+                        self.phase = self.phase.with_still(up.rest_ticks)
                     }
                     Phase::Falling { .. } if upside_down(s.torso_angle) => {
                         self.restart(Phase::Unfolding { still: 0 }, now)
@@ -208,7 +177,7 @@ impl GetUp {
             }
             Phase::Rising(lying) => {
                 let keys = lying.track();
-                let t = self.hold_lunge(s, keys, t, now);
+                let t = self.hold_lunge(s, keys, t, tuning, now);
                 let (pose, done) = sample(&self.from, keys, t);
                 if done && over_feet {
                     return self.stand(pose, now);
@@ -217,18 +186,18 @@ impl GetUp {
                 if done && now_lying != lying {
                     // Ended on the other side (a roll that did not rise): rise from there at once.
                     self.restart(Phase::Rising(now_lying), now);
-                } else if done && t > keys[keys.len() - 1].0 + RETRY_AFTER {
+                } else if done && t > keys[keys.len() - 1].0 + up.retry_after {
                     self.restart(Phase::Falling { still: 0 }, now);
                 }
                 Order::Hold(pose)
             }
             // The head may still brush the ground as the balance controller takes over.
-            Phase::Standing if s.down && t > SETTLE => {
+            Phase::Standing if s.down && t > up.settle => {
                 self.phase = Phase::Falling { still: 0 };
                 self.start = now;
                 Order::Hold(self.from)
             }
-            Phase::Standing if t > SETTLE && s.com_velocity.length() < REST_SPEED => Order::Done,
+            Phase::Standing if t > up.settle && s.com_velocity.length() < up.rest_speed => Order::Done,
             Phase::Standing => Order::Balance,
         }
     }
@@ -242,12 +211,14 @@ impl GetUp {
     }
 
     /// The track's time `t`, held at the lunge key (the track's start
-    /// moved on a tick) while its front foot comes on short of `LUNGE_REACH`.
-    fn hold_lunge(&mut self, s: &Senses, keys: &[(f32, &[f32; 12])], t: f32, now: u64) -> f32 {
+    /// moved on a tick) while its front foot comes on short of
+    /// `GettingUp::lunge_reach`.
+    fn hold_lunge(&mut self, s: &Senses, keys: &[(f32, &[f32; 12])], t: f32, tuning: &Tuning, now: u64) -> f32 {
+        let up = &tuning.get_up;
         let at_lunge = keys.iter().any(|&(at, pose)| *pose == poses::LUNGE && (t - at).abs() < 0.5 * DT);
         let lead = s.ankles[FRONT].x - s.com.x;
-        let coming = self.waited == 0 || lead > self.lead + LUNGE_GAIN;
-        if at_lunge && lead < LUNGE_REACH && coming && (self.waited as f32 * DT) < LUNGE_WAIT {
+        let coming = self.waited == 0 || lead > self.lead + up.lunge_gain;
+        if at_lunge && lead < up.lunge_reach && coming && (self.waited as f32 * DT) < up.lunge_wait {
             self.waited += 1;
             self.lead = lead;
             self.start += 1;

@@ -12,6 +12,7 @@ mod pose;
 mod poses;
 mod senses;
 mod skeleton;
+mod tuning;
 
 pub use action::Action;
 pub use control::{key_pose, Controller, Leg};
@@ -22,3 +23,4 @@ pub use skeleton::{
     joint, link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES,
     LINK_COUNT, LINK_NAMES,
 };
+pub use tuning::{Ankles, Balance, Contact, GettingUp, Kick, SlopeLean, Steps, Tuning};

@@ -272,8 +272,8 @@ impl Lab {
             }
             match rested {
                 None => {
-                    still = still_ticks(still, f.center_of_mass_velocity(w).length());
-                    if at_rest(still) {
+                    still = still_ticks(still, f.center_of_mass_velocity(w).length(), f.tuning());
+                    if at_rest(still, f.tuning()) {
                         rested = Some(t);
                         lying = Some(Lying::of(f.torso_angle(w)));
                         inverted = upside_down(f.torso_angle(w));

@@ -4,50 +4,13 @@
 
 use super::*;
 
-/// Gain on the centre-of-mass error (1/1) and its velocity (s) when placing the hips.
-const COM_GAIN: f32 = 1.0;
-/// See `COM_GAIN`: the gain on the centre of mass's velocity, s.
-const COM_DAMPING: f32 = 0.25;
-/// Steepest a weight-bearing leg may lean from the ground's normal, rad:
-/// the feet's friction cone (μ 0.8, 38.7°) less 5°.
-const FRICTION_ANGLE: f32 = 0.59;
-/// Planted legs stretch to at most this fraction of their length.
-const KNEE_SLACK: f32 = 0.998;
-/// Standing still in the guard on a slope steeper than `LEVEL` under both
-/// feet, the hips' placement learns a lean: it integrates, at this rate
-/// (1/s), how far the centre of mass sits from the middle of the support
-/// beyond `SLOPE_LEAN_BAND`, up to `SLOPE_LEAN_MAX` (m). The stable PD gives
-/// under load (`MotorModel::StablePd`): facing down a slope the bent uphill
-/// knee sags until the centre of mass sits behind the middle, and the
-/// straight downhill leg slides its foot down the slope.
-const SLOPE_LEAN_RATE: f32 = 1.0;
-/// How far (m) the centre of mass may sit from the middle of the support
-/// before a lean is learnt: without it the body leans facing up a slope
-/// too, where little is off, and kicks and back steps there suffer.
-const SLOPE_LEAN_BAND: f32 = 0.08;
-/// The learnt lean is kept while balancing and fades by this factor a tick
-/// while a foot steps (dropped at once, a step down a steep slope falls).
-const SLOPE_LEAN_FADE: f32 = 0.97;
-/// Below this speed (m/s) the body is still enough to learn the lean from:
-/// high enough that the slow drift back after the spawn counts as still.
-const SLOPE_LEAN_STILL: f32 = 0.1;
-/// On a recovery step backward the torso is aimed forward of the pose by
-/// this much (rad) per m/s of the centre of mass's backward speed beyond
-/// `STUMBLE_SPEED`: aimed as the pose has it, a body knocked back keeps its
-/// torso back, each foot comes down near the centre of mass instead of
-/// behind it, and it runs back faster with every step until it falls.
-const STUMBLE_LEAN: f32 = 0.7;
-/// The backward speed of the centre of mass (m/s) beyond which the torso
-/// leans into a stumble (`STUMBLE_LEAN`).
-const STUMBLE_SPEED: f32 = 0.4;
-
 impl Controller {
-    /// How far forward of the pose the torso is aimed (`STUMBLE_LEAN`).
-    pub(super) fn stumble_lean(&self, s: &Senses) -> f32 {
+    /// How far forward of the pose the torso is aimed (`Balance::stumble_lean`).
+    pub(super) fn stumble_lean(&self, s: &Senses, tuning: &Tuning) -> f32 {
         let stumbling =
             self.get_up.is_none() && self.legs.iter().any(|l| matches!(l, Leg::Swing { recovery: true, .. }));
         if stumbling {
-            STUMBLE_LEAN * (-s.com_velocity.x - STUMBLE_SPEED).max(0.0)
+            tuning.balance.stumble_lean * (-s.com_velocity.x - tuning.balance.stumble_speed).max(0.0)
         } else {
             0.0
         }
@@ -56,26 +19,35 @@ impl Controller {
     /// Updates `slope_lean`: learnt standing still in the guard on a slope,
     /// kept while balancing, faded while stepping, gone on level ground or
     /// once down.
-    pub(super) fn learn_slope_lean(&mut self, s: &Senses, ground: Ground, geo: &Geometry) {
-        let sloped = self.planted_at.iter().all(|a| ground(a.x).1.abs() > LEVEL);
+    pub(super) fn learn_slope_lean(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning) {
+        let lean = &tuning.slope_lean;
+        let sloped = self.planted_at.iter().all(|a| ground(a.x).1.abs() > tuning.level);
         if self.get_up.is_some() || !sloped {
             self.slope_lean = 0.0;
         } else if self.balancing()
             && self.pending.is_none()
             && self.action == Action::Stand
-            && s.com_velocity.x.abs() < SLOPE_LEAN_STILL
+            && s.com_velocity.x.abs() < lean.still
         {
             let middle = 0.5 * (self.planted_at[FRONT].x + self.planted_at[REAR].x) + geo.sole_offset();
             let off = middle - s.com.x;
-            let beyond = off.signum() * (off.abs() - SLOPE_LEAN_BAND).max(0.0);
-            self.slope_lean = (self.slope_lean + SLOPE_LEAN_RATE * DT * beyond).clamp(-SLOPE_LEAN_MAX, SLOPE_LEAN_MAX);
+            let beyond = off.signum() * (off.abs() - lean.band).max(0.0);
+            self.slope_lean = (self.slope_lean + lean.rate * DT * beyond).clamp(-lean.max, lean.max);
         } else if !self.balancing() {
-            self.slope_lean *= SLOPE_LEAN_FADE;
+            self.slope_lean *= lean.fade;
         }
     }
 
     /// Where the hips should go: over the support, at the pose's height.
-    pub(super) fn hip_target(&self, s: &Senses, ground: Ground, geo: &Geometry, pose: &Pose, now: u64) -> Vec2 {
+    pub(super) fn hip_target(
+        &self,
+        s: &Senses,
+        ground: Ground,
+        geo: &Geometry,
+        pose: &Pose,
+        tuning: &Tuning,
+        now: u64,
+    ) -> Vec2 {
         let sole = |l: usize| self.planted_at[l].x + geo.sole_offset();
         let stance: &[usize] = match self.legs.map(on_ground) {
             [true, true] => &[FRONT, REAR],
@@ -105,7 +77,10 @@ impl Controller {
                     _ => pose_hip_height(pose, geo),
                 };
                 let mut center = stance.iter().map(|&l| sole(l)).sum::<f32>() / stance.len() as f32;
-                if self.action == Action::Kick && self.elapsed(now) < KICK_LIFT && !self.kick_uphill(ground) {
+                if self.action == Action::Kick
+                    && self.elapsed(now) < tuning.kick.lift
+                    && !self.kick_uphill(ground, tuning)
+                {
                     // The front foot pushes the hips back before it lifts
                     // (facing up a slope the weight has been carried back).
                     center = sole(REAR);
@@ -113,7 +88,9 @@ impl Controller {
                 let mut recovering = false;
                 for leg in [FRONT, REAR] {
                     if let Leg::Unloading { since, .. } = self.legs[leg] {
-                        let k = crate::character::poses::ease(now.saturating_sub(since) as f32 * DT / UNLOAD_TIME);
+                        let k = crate::character::poses::ease(
+                            now.saturating_sub(since) as f32 * DT / tuning.steps.unload_time,
+                        );
                         center += k * (sole(1 - leg) - center);
                         // And down (or up) to the pose's height over that foot:
                         // on a slope, hips left at the mean height over the
@@ -131,7 +108,8 @@ impl Controller {
                 let mut x = if recovering {
                     s.hip.x
                 } else {
-                    s.hip.x + COM_GAIN * (center - s.com.x) - COM_DAMPING * s.com_velocity.x
+                    s.hip.x + tuning.balance.com_gain * (center - s.com.x)
+                        - tuning.balance.com_damping * s.com_velocity.x
                 };
                 if !recovering {
                     // A foot carrying the body alone, or taking it over, pushes
@@ -145,15 +123,15 @@ impl Controller {
                     // the front foot back facing down a slope.
                     for leg in [FRONT, REAR] {
                         let other = self.legs[1 - leg];
-                        let unhurried = matches!(other, Leg::Unloading { .. }) || unhurried_swing(other);
+                        let unhurried = matches!(other, Leg::Unloading { .. }) || unhurried_swing(other, tuning);
                         if self.legs[leg] == Leg::Planted && unhurried {
                             let foot = spot(leg);
                             let (_, slope) = ground(foot.x);
                             let tan = |a: f32| crate::math::sin(a) / crate::math::cos(a);
                             let rise = (s.hip.y - foot.y).max(0.0);
                             x = x
-                                .max(foot.x + rise * tan(-slope - FRICTION_ANGLE))
-                                .min(foot.x + rise * tan(-slope + FRICTION_ANGLE));
+                                .max(foot.x + rise * tan(-slope - tuning.balance.friction_angle))
+                                .min(foot.x + rise * tan(-slope + tuning.balance.friction_angle));
                         }
                     }
                 }
@@ -163,10 +141,10 @@ impl Controller {
                 // (Not for a swing quicker than a recovery step: the kick's
                 // landing catches a body already falling onto it, and hips
                 // pulled down for it in 0.12 s fold the stance knee.)
-                let reach = KNEE_SLACK * (geo.thigh + geo.shank);
+                let reach = tuning.balance.knee_slack * (geo.thigh + geo.shank);
                 let downhill = self.legs.iter().filter_map(|l| match *l {
                     Leg::Swing { to, recovery: false, steps, .. }
-                        if to.y < ground_y && steps >= (RECOVERY_STEP_TIME / DT) as u64 =>
+                        if to.y < ground_y && steps >= (tuning.steps.recovery_time / DT) as u64 =>
                     {
                         Some(to)
                     }

@@ -5,50 +5,11 @@
 
 use super::*;
 
-/// The capture point may stray this far (m) past the support region before
-/// a step (negative: the step starts while it is still over the sole's end).
-const STEP_MARGIN: f32 = -0.03;
-/// Furthest a foot is put from under the hips, m.
-const MAX_STEP: f32 = 0.55;
-/// A recovery step lands this far past the capture point, m.
-const STEP_OVERSHOOT: f32 = 0.08;
-/// A foot further than this from its place in the guard steps back to it, m.
-const GUARD_TOLERANCE: f32 = 0.08;
-/// A guard correction of less than this (m) tidies a stance that is nearly
-/// the guard: nothing is urgent, so the foot unloads first unless the body
-/// is already over the other one (lifted at once, a foot bearing half the
-/// weight lets the body fall into recovery steps). A foot further out is
-/// part of a recovery and steps at once (unloaded first, the recovery runs
-/// on).
-const TIDY_UP: f32 = 0.12;
-/// A tidy-up of `TIDY_UP` or more steps at once only while the capture
-/// point is within this (m) of the middle of the staying foot's sole;
-/// further off, the foot unloads first: lifted at once from a wide stance
-/// (the lunge a kick down a slope ends in), it leaves the body to fall
-/// forward into recovery steps that run on down the slope.
-const TIDY_REACH: f32 = 0.3;
-/// A tidy-up moves a foot at most this far (m); one further from its place
-/// gets there in more steps. A stumble back can end with the front foot
-/// behind the other: swung far forward past it in one quick step, it
-/// pitches the torso back and hangs short of the ground, and the body falls
-/// back into more recovery steps.
-const MAX_TIDY_UP: f32 = 0.45;
-/// While the centre of mass moves faster than this (m/s), a tidy-up that
-/// would move a foot against the motion waits for it to slow (a step
-/// action's own follow-up does not): taken at once, it leaves the body
-/// running on over one foot into more recovery steps.
-const STILL_ENOUGH: f32 = 0.25;
-/// A foot this much nearer (m) the centre of mass than the other carries it.
-const LOADED_MARGIN: f32 = 0.1;
-/// The kicking foot comes down in this long (s): quickly, the body is
-/// falling onto it.
-const KICK_LANDING_TIME: f32 = 0.12;
-
 impl Controller {
     /// One tick of the legs: swings that are done land, unloaded feet lift,
     /// the kick's and the jump's legs leave and meet the ground, and with
     /// both feet down the next step is planned.
-    pub(super) fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+    pub(super) fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning, now: u64) {
         // Swings end when their time is up and the foot has landed.
         for leg in [FRONT, REAR] {
             if let Leg::Swing { start, steps, .. } = self.legs[leg] {
@@ -60,7 +21,7 @@ impl Controller {
                 }
             }
         }
-        self.catch_with_swing(s, ground, geo, now);
+        self.catch_with_swing(s, ground, geo, tuning, now);
         for leg in [FRONT, REAR] {
             if let Leg::Unloading { to, since } = self.legs[leg] {
                 if self.action == Action::Kick && leg == FRONT {
@@ -69,21 +30,25 @@ impl Controller {
                 }
                 // Lift once the body could come to rest over the other foot.
                 if on_sole(geo, s.ankles[1 - leg].x, s.capture_point(geo.ankle_height))
-                    || now >= since + (UNLOAD_MAX / DT) as u64
+                    || now >= since + (tuning.steps.unload_max / DT) as u64
                 {
-                    let time = if to.x < s.ankles[leg].x { UNLOADED_STEP_BACK_TIME } else { UNLOADED_STEP_TIME };
+                    let time = if to.x < s.ankles[leg].x {
+                        tuning.steps.unloaded_back_time
+                    } else {
+                        tuning.steps.unloaded_time
+                    };
                     let steps = (time / DT) as u64;
                     self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: false };
                 }
             }
         }
         if takes_off(self.action)
-            && self.elapsed(now) < TAKE_OFF_WAIT
+            && self.elapsed(now) < tuning.kick.take_off_wait
             && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. }))
         {
             self.started = now;
         }
-        if self.kick_uphill(ground) && self.elapsed(now) < KICK_LIFT {
+        if self.kick_uphill(ground, tuning) && self.elapsed(now) < tuning.kick.lift {
             // The kick's clock waits at its start while the weight is still
             // ahead of the rear foot.
             let ahead = s.capture_point(geo.ankle_height) > s.ankles[REAR].x + geo.toe;
@@ -92,13 +57,15 @@ impl Controller {
                     self.legs[FRONT] = Leg::Unloading { to: self.planted_at[FRONT], since: now };
                     self.started = now;
                 }
-                Leg::Unloading { since, .. } if ahead && now < since + (UNLOAD_MAX / DT) as u64 => self.started = now,
+                Leg::Unloading { since, .. } if ahead && now < since + (tuning.steps.unload_max / DT) as u64 => {
+                    self.started = now
+                }
                 _ => {}
             }
         }
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
-        let kicking = self.action == Action::Kick && (KICK_LIFT..0.39).contains(&t);
+        let kicking = self.action == Action::Kick && (tuning.kick.lift..0.39).contains(&t);
         let jumping =
             self.action == Action::Jump && t >= JUMP_LIFT && !(self.airborne && s.grounded.iter().any(|&g| g));
         if self.action == Action::Jump && t >= JUMP_LIFT && !s.grounded.iter().any(|&g| g) {
@@ -110,7 +77,7 @@ impl Controller {
                 self.legs[leg] = Leg::Planted;
                 self.planted_at[leg] = s.ankles[leg];
             }
-            self.begin(Action::Stand, now);
+            self.begin(Action::Stand, tuning, now);
         }
         for leg in [FRONT, REAR] {
             let posed = (kicking && leg == FRONT) || (jumping && self.airborne);
@@ -119,13 +86,13 @@ impl Controller {
                 (Leg::Posed, false) => {
                     // Back down where it left, or further on if the body has
                     // gone on ahead (a kick falls forward onto its foot).
-                    let x = self.planted_at[leg].x.max(recovery_landing(s, geo, true));
+                    let x = self.planted_at[leg].x.max(recovery_landing(s, geo, true, tuning));
                     let to = ground_ankle(ground, geo, x);
                     self.legs[leg] = Leg::Swing {
                         from: s.ankles[leg],
                         to,
                         start: now,
-                        steps: (KICK_LANDING_TIME / DT) as u64,
+                        steps: (tuning.kick.landing_time / DT) as u64,
                         recovery: false,
                     };
                     // It lands as a deliberate step does: the other foot
@@ -143,7 +110,7 @@ impl Controller {
             }
         }
         if self.legs.iter().all(|&l| on_ground(l)) {
-            self.plan_step(s, ground, geo, now);
+            self.plan_step(s, ground, geo, tuning, now);
         }
     }
 
@@ -158,21 +125,23 @@ impl Controller {
     /// tidy-up's, which is the kick's landing, aimed at where the body falls
     /// already, nor forward on a slope, where a step down falls into its
     /// swing by design.
-    fn catch_with_swing(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+    fn catch_with_swing(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning, now: u64) {
         for leg in [FRONT, REAR] {
             let Leg::Swing { to, recovery: false, steps, .. } = self.legs[leg] else { continue };
             let stance = 1 - leg;
-            if steps < (DELIBERATE_STEP_TIME / DT) as u64 || !(on_ground(self.legs[stance]) && s.grounded[stance]) {
+            if steps < (tuning.steps.deliberate_time / DT) as u64
+                || !(on_ground(self.legs[stance]) && s.grounded[stance])
+            {
                 continue;
             }
             let capture = s.capture_point(geo.ankle_height);
             let foot = s.ankles[stance].x;
-            let back = capture < foot - geo.heel - STEP_MARGIN && capture < to.x - geo.heel;
-            let level = ground(foot).1.abs() <= LEVEL;
-            let forward = level && capture > foot + geo.toe + STEP_MARGIN && capture > to.x + geo.toe;
+            let back = capture < foot - geo.heel - tuning.steps.margin && capture < to.x - geo.heel;
+            let level = ground(foot).1.abs() <= tuning.level;
+            let forward = level && capture > foot + geo.toe + tuning.steps.margin && capture > to.x + geo.toe;
             if back || forward {
-                let to = ground_ankle(ground, geo, recovery_landing(s, geo, forward));
-                let steps = (RECOVERY_STEP_TIME / DT) as u64;
+                let to = ground_ankle(ground, geo, recovery_landing(s, geo, forward, tuning));
+                let steps = (tuning.steps.recovery_time / DT) as u64;
                 self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: true };
                 self.following = false;
             }
@@ -183,12 +152,13 @@ impl Controller {
     /// has left the support region (it overrides a deliberate step still
     /// unloading), a deliberate one for a step action, or a follow-up that
     /// restores the guard's spread.
-    pub(super) fn plan_step(&mut self, s: &Senses, ground: Ground, geo: &Geometry, now: u64) {
+    pub(super) fn plan_step(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning, now: u64) {
+        let t = &tuning.steps;
         let ahead = if s.ankles[FRONT].x >= s.ankles[REAR].x { FRONT } else { REAR };
         let behind = 1 - ahead;
         let capture = s.capture_point(geo.ankle_height);
-        let lo = s.ankles[behind].x - geo.heel - STEP_MARGIN;
-        let hi = s.ankles[ahead].x + geo.toe + STEP_MARGIN;
+        let lo = s.ankles[behind].x - geo.heel - t.margin;
+        let hi = s.ankles[ahead].x + geo.toe + t.margin;
         // A step asked for while the last one's follow-up is due (a kick's
         // landing too) waits for it.
         let following = self.following;
@@ -198,17 +168,17 @@ impl Controller {
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
             self.following = false;
-            Some((behind, recovery_landing(s, geo, true), Some(RECOVERY_STEP_TIME)))
+            Some((behind, recovery_landing(s, geo, true, tuning), Some(t.recovery_time)))
         } else if capture < lo {
             self.following = false;
-            Some((ahead, recovery_landing(s, geo, false), Some(RECOVERY_STEP_TIME)))
+            Some((ahead, recovery_landing(s, geo, false, tuning), Some(t.recovery_time)))
         } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
             // Deliberate steps start from both feet down, one at a time.
             None
         } else if self.action == Action::Jump {
             // The feet stay where they are for a jump: a step's follow-up
             // lifting one during its crouch left it to jump off the other
-            // (`TAKE_OFF_WAIT`).
+            // (`Kick::take_off_wait`).
             None
         } else if self.get_up.is_some() {
             // Crouched at the end of a get-up, the feet stay where the rise
@@ -228,22 +198,22 @@ impl Controller {
             let from_com = |l: usize| (s.ankles[l].x + geo.sole_offset() - s.com.x).abs();
             let mut stay = self.last_landed;
             self.following = false;
-            if !following && from_com(1 - stay) + LOADED_MARGIN < from_com(stay) {
+            if !following && from_com(1 - stay) + t.loaded_margin < from_com(stay) {
                 stay = 1 - stay;
             }
             let other = 1 - stay;
             let spread = geo.guard_ankles[FRONT] - geo.guard_ankles[REAR];
             let place = s.ankles[stay].x + if other == FRONT { spread } else { -spread };
-            let place = place.clamp(s.ankles[other].x - MAX_TIDY_UP, s.ankles[other].x + MAX_TIDY_UP);
+            let place = place.clamp(s.ankles[other].x - t.max_tidy_up, s.ankles[other].x + t.max_tidy_up);
             let off = (s.ankles[other].x - place).abs();
             let against = (place - s.ankles[other].x) * s.com_velocity.x < 0.0;
-            let wait = !following && against && s.com_velocity.x.abs() > STILL_ENOUGH;
-            (off > GUARD_TOLERANCE && !wait).then(|| {
-                let sloped = ground(s.ankles[stay].x).1.abs() > LEVEL;
+            let wait = !following && against && s.com_velocity.x.abs() > t.still_enough;
+            (off > t.guard_tolerance && !wait).then(|| {
+                let sloped = ground(s.ankles[stay].x).1.abs() > tuning.level;
                 let over = on_sole(geo, s.ankles[stay].x, capture);
-                let near = (capture - s.ankles[stay].x - geo.sole_offset()).abs() < TIDY_REACH;
-                let quick = !following && ((off >= TIDY_UP && near) || over || sloped);
-                (other, place, quick.then_some(DELIBERATE_STEP_TIME))
+                let near = (capture - s.ankles[stay].x - geo.sole_offset()).abs() < t.tidy_reach;
+                let quick = !following && ((off >= t.tidy_up && near) || over || sloped);
+                (other, place, quick.then_some(t.deliberate_time))
             })
         };
         if let Some((leg, x, time)) = step {
@@ -252,7 +222,7 @@ impl Controller {
             self.legs[leg] = match time {
                 None => Leg::Unloading { to, since: now },
                 Some(time) => {
-                    let recovery = time == RECOVERY_STEP_TIME;
+                    let recovery = time == t.recovery_time;
                     Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery }
                 }
             };
@@ -267,18 +237,18 @@ fn on_sole(geo: &Geometry, ankle: f32, x: f32) -> bool {
 
 /// Where a recovery step is aimed, before its margin: the capture point as
 /// it will be when the foot comes down, the body having travelled on meanwhile.
-fn landing(s: &Senses, geo: &Geometry) -> f32 {
-    s.capture_point(geo.ankle_height) + s.com_velocity.x * RECOVERY_STEP_TIME
+fn landing(s: &Senses, geo: &Geometry, tuning: &Tuning) -> f32 {
+    s.capture_point(geo.ankle_height) + s.com_velocity.x * tuning.steps.recovery_time
 }
 
 /// Where a recovery step forward or back lands: past the capture point by
-/// `STEP_OVERSHOOT`, within the leg's reach.
-fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool) -> f32 {
-    let overshoot = if forward { STEP_OVERSHOOT } else { -STEP_OVERSHOOT };
-    within_reach(s, landing(s, geo) + overshoot)
+/// `Steps::overshoot`, within the leg's reach.
+fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool, tuning: &Tuning) -> f32 {
+    let overshoot = if forward { tuning.steps.overshoot } else { -tuning.steps.overshoot };
+    within_reach(s, landing(s, geo, tuning) + overshoot, tuning)
 }
 
-/// A foot's x kept within the leg's reach of the hips.
-fn within_reach(s: &Senses, x: f32) -> f32 {
-    x.clamp(s.hip.x - MAX_STEP, s.hip.x + MAX_STEP)
+/// A foot's x kept within the leg's reach of the hips (`Steps::max_step`).
+fn within_reach(s: &Senses, x: f32, tuning: &Tuning) -> f32 {
+    x.clamp(s.hip.x - tuning.steps.max_step, s.hip.x + tuning.steps.max_step)
 }
