@@ -1,9 +1,11 @@
 //! The fighters and the world they stand in, stepped together at 100 Hz:
 //! controllers set joint servos, then physics steps, then fighters observe.
 
-use crate::character::{Action, Drive, Fighter, Proportions};
+use std::sync::Arc;
+
+use crate::character::{Action, Drive, Fighter, FighterDef};
 use crate::math::Vec2;
-use crate::physics::{MotorModel, Terrain, World, WorldConfig};
+use crate::physics::{Terrain, World, WorldConfig};
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 
 /// A world and the fighters in it.
@@ -13,10 +15,12 @@ pub struct Arena {
     fighters: Vec<Fighter>,
 }
 
-/// Where a fighter starts: hips above `x`, facing +1 (towards +x) or −1,
-/// and how its body is moved.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Which fighter starts where: its def, hips above `x`, facing +1
+/// (towards +x) or −1, and how its body is moved.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Spawn {
+    /// The fighter: body, servos, tuning, moves.
+    pub def: Arc<FighterDef>,
     /// The x the hips stand above, m.
     pub x: f32,
     /// +1 faces +x, −1 faces −x.
@@ -28,16 +32,16 @@ pub struct Spawn {
 }
 
 impl Spawn {
-    /// A fighter with the defaults: stable PD servos, idle noise on.
-    pub const fn new(x: f32, facing: f32) -> Spawn {
-        Spawn { x, facing, drive: Drive::Servos(MotorModel::StablePd), idle: true }
+    /// The default fighter on its servos, idle noise on.
+    pub fn new(x: f32, facing: f32) -> Spawn {
+        Spawn { def: FighterDef::shared_default(), x, facing, drive: Drive::Servos, idle: true }
     }
 }
 
 impl Arena {
-    /// Default-configured physics on `terrain` with one fighter per spawn,
-    /// built to `proportions`; fighter `i`'s collision group is `i + 1`.
-    pub fn new(terrain: Terrain, spawns: &[Spawn], proportions: &Proportions) -> Arena {
+    /// Default-configured physics on `terrain` with one fighter per spawn;
+    /// fighter `i`'s collision group is `i + 1`.
+    pub fn new(terrain: Terrain, spawns: &[Spawn]) -> Arena {
         let mut world = World::new(WorldConfig::default(), terrain);
         let fighters = spawns
             .iter()
@@ -45,7 +49,7 @@ impl Arena {
             .map(|(i, s)| {
                 // Each fighter's idle noise has its own seed, fixed by its place.
                 let idle = s.idle.then_some(i as u64 + 1);
-                Fighter::spawn(&mut world, proportions, s.x, s.facing, i as u32 + 1, s.drive, idle)
+                Fighter::spawn(&mut world, s.def.clone(), s.x, s.facing, i as u32 + 1, s.drive, idle)
             })
             .collect();
         Arena { world, fighters }

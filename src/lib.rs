@@ -15,6 +15,7 @@ pub mod play;
 pub mod render;
 pub mod rng;
 pub mod scenario;
+pub mod script;
 pub mod snapshot;
 pub mod tick;
 #[cfg(target_arch = "wasm32")]

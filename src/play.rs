@@ -6,12 +6,13 @@ pub mod button;
 mod cpu;
 
 use crate::arena::{Arena, Spawn};
-use crate::character::{link, Action, Drive, Proportions};
+use crate::character::{link, Action, Drive, FighterDef};
 use crate::math::Vec2;
 use crate::physics::TerrainKind;
 use crate::render::Scene;
 pub use button::BUTTON_NAMES;
 pub use cpu::Cpu;
+use std::sync::Arc;
 
 /// The training shove (N·s on the torso): 1 m/s to a 60 kg fighter.
 const PUSH_IMPULSE: f32 = 60.0;
@@ -56,8 +57,6 @@ pub struct Play {
     /// The seed's comparison: every fighter set from its key poses by
     /// forward kinematics, with no physics feedback.
     kinematic: bool,
-    /// The fighters' drive when not kinematic.
-    physics: Drive,
     debug: bool,
     /// What each player's buttons last asked for, so that `Arena::act` is
     /// told only about changes.
@@ -68,15 +67,16 @@ pub struct Play {
 }
 
 impl Play {
-    /// A session in `mode`, both fighters on the default servos.
+    /// A session in `mode` between two default fighters.
     pub fn new(mode: Mode) -> Play {
-        Play::driven(mode, Spawn::new(0.0, 1.0).drive)
+        Play::with_defs(mode, [FighterDef::shared_default(), FighterDef::shared_default()])
     }
 
-    /// A session whose fighters are driven by `physics` (and by it again
-    /// after kinematic control).
-    pub fn driven(mode: Mode, physics: Drive) -> Play {
-        let arena = arena(START.map(|(x, facing)| Spawn { drive: physics, ..Spawn::new(x, facing) }));
+    /// A session in `mode` between fighters `defs` (player 1's, player 2's).
+    pub fn with_defs(mode: Mode, defs: [Arc<FighterDef>; 2]) -> Play {
+        let mut defs = defs.into_iter();
+        let arena =
+            arena(START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), ..Spawn::new(x, facing) }));
         let current = Scene::of(&arena);
         Play {
             arena,
@@ -84,7 +84,6 @@ impl Play {
             cpu: Cpu::new(CPU_SEED),
             ticks: 0,
             kinematic: false,
-            physics,
             debug: false,
             asked: [Action::Stand; 2],
             last_buttons: [0; 2],
@@ -123,13 +122,13 @@ impl Play {
             return;
         }
         self.kinematic = on;
-        let drive = if on { Drive::Kinematic } else { self.physics };
+        let drive = if on { Drive::Kinematic } else { Drive::Servos };
         let world = self.arena.world();
         let spawns: Vec<Spawn> = self
             .arena
             .fighters()
             .iter()
-            .map(|f| Spawn { drive, ..Spawn::new(f.center_of_mass(world).x, f.facing()) })
+            .map(|f| Spawn { def: f.def().clone(), drive, ..Spawn::new(f.center_of_mass(world).x, f.facing()) })
             .collect();
         self.arena = arena(spawns);
         for (i, &action) in self.asked.iter().enumerate() {
@@ -213,7 +212,7 @@ fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
 
 /// Two fighters on the session's flat ground.
 fn arena<S: AsRef<[Spawn]>>(spawns: S) -> Arena {
-    Arena::new(TerrainKind::Flat.build(), spawns.as_ref(), &Proportions::default())
+    Arena::new(TerrainKind::Flat.build(), spawns.as_ref())
 }
 
 /// Held buttons to an action, for a fighter facing `facing`: an attack wins,

@@ -3,7 +3,7 @@
 //! fields, wrong types and out-of-range numbers are errors naming the field.
 
 use crate::arena::{Arena, Spawn};
-use crate::character::{link, link_index, Action, Drive, Proportions, LINK_NAMES};
+use crate::character::{link, link_index, Action, Drive, FighterDef, LINK_NAMES};
 use crate::math::Vec2;
 use crate::physics::{MotorModel, TerrainKind, GROUND_HALF_WIDTH};
 use crate::tick::DT_F64;
@@ -22,14 +22,12 @@ pub const ARENA_HALF_WIDTH: f64 = 0.5 * GROUND_HALF_WIDTH as f64;
 /// The scenario's `controller` names, as listed in errors.
 pub const CONTROLLERS: &str = "stable_pd, explicit_pd, joint_spring, kinematic";
 
-/// A fighter's drive by its `controller` name (`CONTROLLERS`).
-pub fn controller(name: &str) -> Option<Drive> {
+/// A fighter's drive by its `controller` name (`CONTROLLERS`): servos on
+/// a servo law, or kinematic (on the default law).
+pub fn controller(name: &str) -> Option<(Drive, MotorModel)> {
     match name {
-        "stable_pd" => Some(Drive::Servos(MotorModel::StablePd)),
-        "explicit_pd" => Some(Drive::Servos(MotorModel::ExplicitPd)),
-        "joint_spring" => Some(Drive::Servos(MotorModel::JointSpring)),
-        "kinematic" => Some(Drive::Kinematic),
-        _ => None,
+        "kinematic" => Some((Drive::Kinematic, MotorModel::default())),
+        _ => MotorModel::from_name(name).map(|law| (Drive::Servos, law)),
     }
 }
 
@@ -207,8 +205,8 @@ impl Scenario {
             if f.facing != 1 && f.facing != -1 {
                 return err(format!("fighters[{i}].facing"), format!("must be 1 or -1, got {}", f.facing));
             }
-            let drive = match f.controller.as_deref() {
-                None => Drive::Servos(MotorModel::StablePd),
+            let (drive, law) = match f.controller.as_deref() {
+                None => (Drive::Servos, MotorModel::default()),
                 Some(name) => match controller(name) {
                     Some(drive) => drive,
                     None => {
@@ -219,7 +217,11 @@ impl Scenario {
                     }
                 },
             };
-            spawns.push(Spawn { x, facing: f.facing as f32, drive, idle: f.idle });
+            let mut def = FighterDef::shared_default();
+            if law != def.servo {
+                def = std::sync::Arc::new(def.with_servo(law));
+            }
+            spawns.push(Spawn { def, x, facing: f.facing as f32, drive, idle: f.idle });
         }
         if json.events.len() > MAX_EVENTS {
             return err("events", format!("at most {MAX_EVENTS}, got {}", json.events.len()));
@@ -261,9 +263,9 @@ impl Scenario {
         Ok(Scenario { steps: step_at(seconds as f64), terrain, spawns, events })
     }
 
-    /// The arena at the scenario's start, default proportions.
+    /// The arena at the scenario's start.
     pub fn arena(&self) -> Arena {
-        Arena::new(self.terrain.build(), &self.spawns, &Proportions::default())
+        Arena::new(self.terrain.build(), &self.spawns)
     }
 }
 

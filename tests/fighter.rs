@@ -6,14 +6,14 @@ use knockabout::physics::Terrain;
 
 #[test]
 fn default_fighter_weighs_sixty_kilograms_in_the_world() {
-    let arena = Arena::new(Terrain::flat(5.0), &[Spawn::new(0.0, 1.0)], &Proportions::default());
+    let arena = Arena::new(Terrain::flat(5.0), &[Spawn::new(0.0, 1.0)]);
     let mass = arena.fighters()[0].total_mass(arena.world());
     assert!((mass - 60.0).abs() <= 1.0, "{mass} kg");
     assert_eq!(BodyPlan::new(&Proportions::default()).links.len(), 12);
 }
 
 fn stands_for(seconds: u32, facing: f32) {
-    let mut arena = Arena::new(Terrain::flat(5.0), &[Spawn::new(0.3, facing)], &Proportions::default());
+    let mut arena = Arena::new(Terrain::flat(5.0), &[Spawn::new(0.3, facing)]);
     let start = arena.fighters()[0].center_of_mass(arena.world());
     let head_start = arena.world().body(arena.fighters()[0].body(link::HEAD)).position();
     let mut lowest_head = f32::MAX;
@@ -45,7 +45,7 @@ fn mirrored_fighter_stands_too() {
 fn idle_noise_moves_the_arms_unless_switched_off() {
     let shoulder_travel = |idle: bool| {
         let spawn = Spawn { idle, ..Spawn::new(0.0, 1.0) };
-        let mut arena = Arena::new(Terrain::flat(5.0), &[spawn], &Proportions::default());
+        let mut arena = Arena::new(Terrain::flat(5.0), &[spawn]);
         let joint = arena.fighters()[0].joints()[1];
         let (mut lo, mut hi) = (f32::MAX, f32::MIN);
         for _ in 0..500 {
@@ -117,7 +117,7 @@ fn fighters_push_on_each_other_only_where_they_meet() {
     // with several N·s. From 3 m the jab meets nothing.
     let blows = |gap: f32| {
         let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
-        let mut arena = Arena::new(Terrain::flat(10.0), &spawns, &Proportions::default());
+        let mut arena = Arena::new(Terrain::flat(10.0), &spawns);
         let mut impulse = [0.0; 2];
         for step in 0..200 {
             if step == 100 {

@@ -1,7 +1,7 @@
 //! Physical behaviour of the engine alone: resting contact, energy,
 //! joint drift, collision filtering.
 
-use knockabout::character::{BodyPlan, Drive, Fighter, Proportions};
+use knockabout::character::{BodyPlan, Drive, Fighter, FighterDef, Proportions};
 use knockabout::math::Vec2;
 use knockabout::physics::{
     BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World, WorldConfig,
@@ -146,7 +146,8 @@ fn thrown_about(model: MotorModel) {
     // target at full strength and a random limb takes a kick of up to
     // 40 N·s (a forearm leaves at 20 m/s); it tumbles onto the ground.
     let mut world = flat_world();
-    let fighter = Fighter::spawn(&mut world, &Proportions::default(), 0.0, 1.0, 1, Drive::Servos(model), None);
+    let def = std::sync::Arc::new(FighterDef::default().with_servo(model));
+    let fighter = Fighter::spawn(&mut world, def, 0.0, 1.0, 1, Drive::Servos, None);
     let plan = BodyPlan::new(&Proportions::default());
     let mut rng = Rng::new(11);
     let (mut worst, mut fastest): (f32, f32) = (0.0, 0.0);

@@ -20,10 +20,9 @@
 use knockabout::character::{link, Action, Lying};
 use knockabout::measure::eval::{self, Lab};
 use knockabout::physics::TerrainKind;
-use knockabout::Spawn;
 
 /// The default fighter, as `knockabout eval` measures it.
-const LAB: Lab = Lab { drive: Spawn::new(0.0, 1.0).drive };
+static LAB: std::sync::LazyLock<Lab> = std::sync::LazyLock::new(Lab::default);
 
 // ---------------------------------------------------------------- standing
 
@@ -360,7 +359,7 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
     // steps up behind; it used to slide downhill and fall every time, then
     // fell short (0.06-0.08 m). Facing up 8° every step ended 0.6-1.3 m
     // *forward*. Both went a foot length once the step's torso leant 6°
-    // forward instead of 5° back (`poses::STEP_BACK`): the rear hip no
+    // forward instead of 5° back (`KeyPoses::step_back`): the rear hip no
     // longer meets its 40° extension limit reaching back.
     // Measured, all still and standing: +8° -0.18 to -0.20 m, -8° -0.14 to
     // -0.23 m (band -0.3 to -0.1); +15° -0.085 to -0.095 m (band -0.3 to
@@ -444,7 +443,7 @@ fn a_stand_is_not_the_guard_until_its_pose_has_eased_in() {
     let events = vec![act(0.5, Action::Crouch), act(2.0, Action::Stand)];
     let (mut easing, mut held) = (0, 0);
     eval::play(LAB.solo(TerrainKind::Flat, 3.0, events), |_, f, t| {
-        let guard = f.controller().guard_held();
+        let guard = f.controller().guard_held(&f.def().moves.poses);
         if (0.6..2.0).contains(&t) || (2.0..2.14).contains(&t) {
             easing += guard as u32;
         } else if t > 2.2 {
@@ -502,10 +501,9 @@ fn on_the_joint_spring_too_the_evals_knockdowns_are_up_within_4_s() {
     // Measured 19 of 20. The threshold is the 95 % (19 of 20)
     // carried over to the spring, so there is no tolerance: one more
     // failure fails this test.
-    use knockabout::character::Drive;
     use knockabout::physics::MotorModel;
     let lab = Lab::on(MotorModel::JointSpring);
-    assert_eq!(lab.solo(TerrainKind::Flat, 1.0, vec![]).spawns[0].drive, Drive::Servos(MotorModel::JointSpring));
+    assert_eq!(lab.solo(TerrainKind::Flat, 1.0, vec![]).spawns[0].def.servo, MotorModel::JointSpring);
     let up = (1..=eval::KNOCKDOWNS).map(|seed| lab.knockdown(seed)).filter(|k| k.got_up()).count() as u64;
     assert!(
         up * 20 >= eval::KNOCKDOWNS * 19,
@@ -572,14 +570,14 @@ fn pushed_over_onto_a_fighter_lying_down_it_is_down_and_gets_up() {
     // get up (at least half: 2 of room), and at most 0 ticks of any gap
     // across the other while not getting up (threshold 2 ticks).
     use knockabout::arena::{Arena, Spawn};
-    use knockabout::character::{link, Proportions};
+    use knockabout::character::link;
     use knockabout::math::Vec2;
     use knockabout::physics::Terrain;
     let (mut draped, mut ups) = (0, 0);
     for k in 0..65 {
         let gap = 0.6 + 0.00625 * k as f32;
         let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
-        let mut arena = Arena::new(Terrain::flat(8.0), &spawns, &Proportions::default());
+        let mut arena = Arena::new(Terrain::flat(8.0), &spawns);
         let (mut across, mut standing_so, mut got_up) = (0, 0, false);
         for now in 0..1500 {
             if (100..120).contains(&now) {
@@ -623,7 +621,7 @@ fn a_fall_that_ends_on_the_feet_hands_over_to_the_balance_at_once() {
     use knockabout::play::{Cpu, Mode, Play};
     let mut longest = (0, 0);
     for seed in 0..10 {
-        let mut play = Play::driven(Mode::Cpu, LAB.drive);
+        let mut play = Play::new(Mode::Cpu);
         play.set_cpu_seed(seed);
         let mut cpu = Cpu::new(seed + 1000);
         let mut spell = [0; 2];

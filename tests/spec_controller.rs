@@ -13,10 +13,9 @@
 use knockabout::character::Action;
 use knockabout::measure::eval::{self, Lab};
 use knockabout::physics::TerrainKind;
-use knockabout::Spawn;
 
 /// The default fighter, as `knockabout eval` measures it.
-const LAB: Lab = Lab { drive: Spawn::new(0.0, 1.0).drive };
+static LAB: std::sync::LazyLock<Lab> = std::sync::LazyLock::new(Lab::default);
 
 /// "stands 60 s on flat ground; the stance foot slides less than 1 cm".
 #[test]

@@ -2,14 +2,14 @@
 //! `knockabout render FILE.json --out DIR` and
 //! `knockabout bench --fighters N --seconds S`, `knockabout eval` and
 //! `knockabout robustness` (each optionally `--controller LAW`), and
-//! `knockabout matches --seeds N --from S`.
+//! `knockabout matches --seeds N --from S`, and `knockabout script
+//! check|write|url`.
 
 use std::io::Read;
 use std::path::Path;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use knockabout::character::Drive;
 use knockabout::measure::eval::Lab;
 use knockabout::measure::robustness;
 use knockabout::render::{contact_sheet, rasterize, Scene};
@@ -27,7 +27,10 @@ const USAGE: &str = "usage:
                                          stable_pd, explicit_pd, joint_spring): balance, pushes, poses
   knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps
   knockabout matches [--seeds N] [--from S]  CPU against CPU, one minute for each of seeds S..S+N
-                                         (default 400 from 0): falls, time down, the first fall";
+                                         (default 400 from 0): falls, time down, the first fall
+  knockabout script check FILE|-         check a fighter script (exit 2 with FILE:line:col: message)
+  knockabout script write                the default fighter's full script
+  knockabout script url FILE|-           the share-link fragment (#s=...) for a script";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -39,6 +42,7 @@ fn main() -> ExitCode {
         Some("eval") => measure(&args[1..], Lab::report),
         Some("robustness") => measure(&args[1..], robustness::report),
         Some("matches") => matches(&args[1..]),
+        Some("script") => script(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -58,9 +62,9 @@ fn main() -> ExitCode {
 fn measure(args: &[String], report: fn(&Lab) -> String) -> Result<String, String> {
     let out = match args {
         [] => report(&Lab::default()),
-        [flag, name] if flag == "--controller" => match knockabout::scenario::controller(name) {
-            Some(Drive::Servos(model)) => report(&Lab::on(model)),
-            _ => {
+        [flag, name] if flag == "--controller" => match knockabout::physics::MotorModel::from_name(name) {
+            Some(model) => report(&Lab::on(model)),
+            None => {
                 return Err(format!(
                     "--controller: {name:?} is not a servo law; they are stable_pd, explicit_pd, joint_spring"
                 ))
@@ -85,6 +89,20 @@ fn matches(args: &[String]) -> Result<String, String> {
         }
     }
     Ok(robustness::matches(&Lab::default(), from..from + seeds).trim_end().to_string())
+}
+
+/// `script check|write|url`.
+fn script(args: &[String]) -> Result<String, String> {
+    use knockabout::script;
+    match args {
+        [verb] if verb == "write" => Ok(script::write(&Default::default()).trim_end().to_string()),
+        [verb, path] if verb == "check" || verb == "url" => {
+            let text = read_input(path)?;
+            let def = script::parse(&text).map_err(|e| format!("{path}:{e}"))?;
+            Ok(if verb == "check" { format!("{path}: ok, {:?}", def.name) } else { script::url::fragment(&text, None) })
+        }
+        _ => Err(USAGE.to_string()),
+    }
 }
 
 fn read_input(path: &str) -> Result<String, String> {

@@ -9,6 +9,7 @@ use crate::character::action::Action;
 use crate::character::getup::{GetUp, Order};
 use crate::character::idle::IdleNoise;
 use crate::character::ik::{swing_path, two_bone};
+use crate::character::moves::{KeyPoses, Moves, Track};
 use crate::character::pose::Pose;
 use crate::character::poses;
 use crate::character::senses::{Ground, Senses, FRONT, REAR};
@@ -20,13 +21,6 @@ use crate::tick::DT;
 
 mod hips;
 mod steps;
-
-/// Transition time into a held pose, s: a key time of the action tracks
-/// (`track`), which stay in code for now, so not in `Tuning`.
-const EASE_IN: f32 = 0.15;
-/// The jump's push has the feet off the ground this long (s) into it: a key
-/// time of the jump's track (`track`), so not in `Tuning`.
-const JUMP_LIFT: f32 = 0.3;
 
 /// Body measurements the controller needs, from the body plan.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,10 +45,10 @@ impl Geometry {
         0.5 * (self.toe - self.heel)
     }
 
-    /// Measures a body: lengths from `p`, the guard's ankles by forward
-    /// kinematics of `plan` with the feet flat.
-    pub fn of(p: &crate::character::Proportions, plan: &crate::character::BodyPlan) -> Geometry {
-        let guard = poses::guard().with_flat_feet(plan, 0.0);
+    /// Measures a body: lengths from `p`, the guard (`poses`') ankles by
+    /// forward kinematics of `plan` with the feet flat.
+    pub fn of(p: &crate::character::Proportions, plan: &crate::character::BodyPlan, poses: &KeyPoses) -> Geometry {
+        let guard = poses::guard(poses).with_flat_feet(plan, 0.0);
         let frames = crate::character::forward_kinematics(plan, &guard, Vec2::ZERO);
         let ankle = |foot: usize| frames[foot].apply(plan.links[foot].joint_anchor);
         let mass = plan.total_mass();
@@ -146,14 +140,14 @@ pub struct Controller {
 }
 
 impl Controller {
-    /// A controller standing in the guard with its ankles planted at
-    /// `ankles` (facing frame), with idle noise if given.
-    pub fn new(ankles: [Vec2; 2], idle: Option<IdleNoise>) -> Controller {
+    /// A controller standing in the guard (`poses`') with its ankles
+    /// planted at `ankles` (facing frame), with idle noise if given.
+    pub fn new(ankles: [Vec2; 2], idle: Option<IdleNoise>, poses: &KeyPoses) -> Controller {
         Controller {
             action: Action::Stand,
             started: 0,
-            from: poses::STAND,
-            target: poses::STAND,
+            from: poses.stand,
+            target: poses.stand,
             legs: [Leg::Planted; 2],
             pending: None,
             steps_taken: 0,
@@ -175,9 +169,10 @@ impl Controller {
     }
 
     /// In the guard with its pose fully eased in: not on the way into it
-    /// (the first ticks of a `stand` still hold nearly the last pose).
-    pub fn guard_held(&self) -> bool {
-        self.action == Action::Stand && self.target == poses::STAND
+    /// (the first ticks of a `stand` still hold nearly the last pose), the
+    /// guard being `poses`'.
+    pub fn guard_held(&self, poses: &KeyPoses) -> bool {
+        self.action == Action::Stand && self.target == poses.stand
     }
 
     /// What each leg is doing (the debug overlay draws step targets from it).
@@ -212,11 +207,11 @@ impl Controller {
 
     /// Starts an action, or has it wait (`must_wait`); ignored while down
     /// (getting up comes first).
-    pub fn act(&mut self, action: Action, tuning: &Tuning, now: u64) {
+    pub fn act(&mut self, action: Action, moves: &Moves, tuning: &Tuning, now: u64) {
         if self.get_up.is_some() {
             return;
         }
-        self.waiting = self.must_wait(action, now).then_some(action);
+        self.waiting = self.must_wait(action, moves, now).then_some(action);
         if self.waiting.is_none() {
             self.begin(action, tuning, now);
         }
@@ -229,9 +224,9 @@ impl Controller {
     /// while a leg follows its pose (a kick's leg up, a jump's tuck):
     /// brought down at once from the kick's height, the leg lands the body
     /// into a fall.
-    fn must_wait(&self, action: Action, now: u64) -> bool {
+    fn must_wait(&self, action: Action, moves: &Moves, now: u64) -> bool {
         match action {
-            Action::Stand => self.stepping() || (self.action.is_strike() && !self.key_pose(now).1),
+            Action::Stand => self.stepping() || (self.action.is_strike() && !self.key_pose(moves, now).1),
             Action::StepForward | Action::StepBack => self.legs.contains(&Leg::Posed),
             _ => false,
         }
@@ -273,36 +268,23 @@ impl Controller {
         self.kick_slope(ground).is_some_and(|a| a > tuning.kick.uphill)
     }
 
-    /// The key-pose track of the current action: (time, pose) keys after the
-    /// implicit start at `from`, and whether the last key is held.
-    fn track(&self) -> (&'static [(f32, &'static [f32; 12])], bool) {
-        use poses::*;
-        match self.action {
-            Action::Stand => (&[(EASE_IN, &STAND)], true),
-            Action::Jab => (&[(0.12, &JAB), (0.22, &JAB), (0.38, &STAND)], false),
-            Action::Upper => (&[(0.08, &CROUCH), (0.2, &UPPER), (0.28, &UPPER), (0.46, &STAND)], false),
-            Action::Kick => (&[(0.13, &KICK), (0.27, &KICK), (0.49, &STAND)], false),
-            Action::Protect => (&[(EASE_IN, &PROTECT)], true),
-            Action::Duck => (&[(EASE_IN, &DUCK)], true),
-            Action::Crouch => (&[(EASE_IN, &CROUCH)], true),
-            Action::LeanForward => (&[(EASE_IN, &LEAN_FORWARD)], true),
-            Action::LeanBack => (&[(EASE_IN, &LEAN_BACK)], true),
-            Action::StepForward => (&[(EASE_IN, &STEP_FORWARD)], true),
-            Action::StepBack => (&[(EASE_IN, &STEP_BACK)], true),
-            Action::Jump => (&[(0.2, &CROUCH), (JUMP_LIFT, &JUMP_PUSH), (0.45, &JUMP)], true),
-        }
+    /// The key-pose track of the current action (`moves`'): (time, pose)
+    /// keys after the implicit start at `from`, and whether the last key is
+    /// held.
+    fn track<'m>(&self, moves: &'m Moves) -> &'m Track {
+        moves.of(self.action)
     }
 
-    fn key_pose(&self, now: u64) -> ([f32; 12], bool) {
-        let (keys, hold) = self.track();
-        let (pose, done) = poses::sample(&self.from, keys, self.elapsed(now));
-        (pose, done && !hold)
+    fn key_pose(&self, moves: &Moves, now: u64) -> ([f32; 12], bool) {
+        let track = self.track(moves);
+        let (pose, done) = poses::sample(&moves.poses, &self.from, &track.keys, self.elapsed(now));
+        (pose, done && !track.hold)
     }
 
     /// The eased key pose of the moment, with idle noise and no feedback at
     /// all (the kinematic drive), ending timed moves as `update` does.
-    pub fn key_pose_now(&mut self, tuning: &Tuning, now: u64) -> Pose {
-        let (key, finished) = self.key_pose(now);
+    pub fn key_pose_now(&mut self, moves: &Moves, tuning: &Tuning, now: u64) -> Pose {
+        let (key, finished) = self.key_pose(moves, now);
         self.target = key;
         if finished {
             // A timed move is over: back to guard, eased from where it ended.
@@ -327,19 +309,20 @@ impl Controller {
         s: &Senses,
         ground: Ground,
         geo: &Geometry,
+        moves: &Moves,
         tuning: &Tuning,
         now: u64,
     ) -> (Pose, [bool; 2]) {
-        if let Some(pose) = self.get_up(s, ground, geo, tuning, now) {
+        if let Some(pose) = self.get_up(s, ground, geo, moves, tuning, now) {
             return (pose, s.grounded);
         }
-        if let Some(action) = self.waiting.filter(|&a| !self.must_wait(a, now)) {
+        if let Some(action) = self.waiting.filter(|&a| !self.must_wait(a, moves, now)) {
             self.waiting = None;
             self.begin(action, tuning, now);
         }
-        let pose = self.key_pose_now(tuning, now);
+        let pose = self.key_pose_now(moves, tuning, now);
 
-        self.update_legs(s, ground, geo, tuning, now);
+        self.update_legs(s, ground, geo, moves, tuning, now);
         let mut out = pose;
         let lean = if self.kick_slope(ground).is_some_and(|a| a.abs() > tuning.kick.uphill) {
             tuning.kick.slope_lean
@@ -364,7 +347,7 @@ impl Controller {
                 }
                 Leg::Posed => {
                     if self.action == Action::Kick {
-                        let ahead = poses::pose(&self.key_pose(now + (tuning.kick.lead / DT).round() as u64).0);
+                        let ahead = poses::pose(&self.key_pose(moves, now + (tuning.kick.lead / DT).round() as u64).0);
                         out.joints[hip_j] = ahead.joints[hip_j];
                         out.joints[knee_j] = ahead.joints[knee_j];
                     }
@@ -417,7 +400,15 @@ impl Controller {
     /// While down: the get-up's pose, every leg following it. Once the feet
     /// are under the body they are planted, the balance controller raises
     /// it in a crouch, and the guard eases back in.
-    fn get_up(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning, now: u64) -> Option<Pose> {
+    fn get_up(
+        &mut self,
+        s: &Senses,
+        ground: Ground,
+        geo: &Geometry,
+        moves: &Moves,
+        tuning: &Tuning,
+        now: u64,
+    ) -> Option<Pose> {
         if self.get_up.is_none() {
             if !s.down {
                 return None;
@@ -428,7 +419,7 @@ impl Controller {
         }
         let [a, b] = s.ankles.map(|a| a.x);
         let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
-        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, tuning, now) {
+        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, moves, tuning, now) {
             Order::Hold(target) => {
                 self.target = target;
                 self.legs = [Leg::Posed; 2];
@@ -577,23 +568,9 @@ fn level_knees(mut pose: Pose, s: &Senses, ground: Ground) -> Pose {
     pose
 }
 
-/// The pose an action is about: a strike's peak, a hold's pose.
-pub fn key_pose(action: Action) -> &'static [f32; 12] {
-    use poses::*;
-    match action {
-        Action::Stand => &STAND,
-        Action::Jab => &JAB,
-        Action::Upper => &UPPER,
-        Action::Kick => &KICK,
-        Action::Protect => &PROTECT,
-        Action::Duck => &DUCK,
-        Action::Jump => &JUMP,
-        Action::StepForward => &STEP_FORWARD,
-        Action::StepBack => &STEP_BACK,
-        Action::LeanForward => &LEAN_FORWARD,
-        Action::LeanBack => &LEAN_BACK,
-        Action::Crouch => &CROUCH,
-    }
+/// The pose an action is about in `moves`: a strike's peak, a hold's pose.
+pub fn key_pose(moves: &Moves, action: Action) -> &[f32; 12] {
+    moves.key_pose(action)
 }
 
 /// Hip, knee and ankle angles (relative, facing frame) that put the ankle

@@ -3,15 +3,16 @@
 
 use crate::character::action::Action;
 use crate::character::control::{ground_ankle, leg_angles, pose_hip_height, Controller, Geometry};
+use crate::character::def::FighterDef;
 use crate::character::idle::IdleNoise;
 use crate::character::pose::{facing_to_world, forward_kinematics, Pose};
 use crate::character::poses;
 use crate::character::senses::Senses;
-use crate::character::skeleton::{joint, link, BodyPlan, Proportions, JOINT_COUNT, LINK_COUNT};
-use crate::character::tuning::Tuning;
+use crate::character::skeleton::{joint, link, BodyPlan, JOINT_COUNT, LINK_COUNT};
 use crate::math::{Rot, Transform, Vec2};
 use crate::physics::{BodyDef, BodyId, JointDef, JointId, JointMotor, MotorModel, Shape, Terrain, World};
 use crate::snapshot::{Reader, SnapshotError, Writer};
+use std::sync::Arc;
 
 /// Each link's world frame for `pose` (facing frame) with the hips above
 /// `x`, lowered or raised until the lower sole rests `clearance` (m) above
@@ -64,10 +65,12 @@ fn ankle_caps(s: &Senses, weight: f32, toe: f32) -> [f32; 2] {
 }
 
 /// How a fighter's body is moved.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Drive {
-    /// Joint servos with this torque law; physics does the rest.
-    Servos(MotorModel),
+    /// Joint servos with the def's torque law (`FighterDef::servo`);
+    /// physics does the rest.
+    #[default]
+    Servos,
     /// The seed's comparison: the links are set each tick from the key
     /// poses by forward kinematics, with no physics feedback. Such a body
     /// pushes others and is never pushed.
@@ -80,8 +83,9 @@ pub enum Drive {
 pub struct Fighter {
     plan: BodyPlan,
     geometry: Geometry,
-    /// The controller's tuning (configuration, like the plan: not in snapshots).
-    tuning: Tuning,
+    /// What makes it this fighter (configuration, like the plan: not in
+    /// snapshots, which record its hash).
+    def: Arc<FighterDef>,
     /// +1 faces +x, −1 faces −x; the body is built mirrored for −1.
     facing: f32,
     bodies: [BodyId; LINK_COUNT],
@@ -100,22 +104,21 @@ impl Fighter {
     /// colliding with each other.
     pub fn spawn(
         world: &mut World,
-        proportions: &Proportions,
+        def: Arc<FighterDef>,
         x: f32,
         facing: f32,
         group: u32,
         drive: Drive,
         idle_seed: Option<u64>,
     ) -> Fighter {
-        let plan = BodyPlan::new(proportions);
-        let geometry = Geometry::of(proportions, &plan);
-        let tuning = Tuning::default();
+        let plan = BodyPlan::new(&def.body);
+        let geometry = Geometry::of(&def.body, &plan, &def.moves.poses);
         let facing = if facing < 0.0 { -1.0 } else { 1.0 };
         // The guard, with both feet put flat on the ground under them by IK
         // (on a slope or bumps they stand at different heights).
         let pose = {
             let ground = facing_ground(world.terrain(), facing, x);
-            let mut pose = poses::guard();
+            let mut pose = poses::guard(&def.moves.poses);
             let flat = forward_kinematics(&plan, &pose.with_flat_feet(&plan, 0.0), Vec2::ZERO);
             let hip_anchor = plan.joints[joint::HIP_L].parent_anchor;
             let hip_flat = flat[link::TORSO].apply(hip_anchor);
@@ -130,16 +133,16 @@ impl Fighter {
             }
             pose
         };
-        let frames = standing_frames(&plan, &pose, x, facing, world.terrain(), tuning.contact.spawn_clearance);
+        let frames = standing_frames(&plan, &pose, x, facing, world.terrain(), def.tuning.contact.spawn_clearance);
 
         let mirror = |v: Vec2| Vec2::new(v.x, facing * v.y);
         let mut bodies = [BodyId(0); LINK_COUNT];
         for (i, spec) in plan.links.iter().enumerate() {
             let frame = frames[i];
-            let mut def = BodyDef::new(spec.shape, spec.mass, frame.p, frame.q.angle());
-            def.group = group;
-            def.kinematic = drive == Drive::Kinematic;
-            bodies[i] = world.add_body(&def);
+            let mut body = BodyDef::new(spec.shape, spec.mass, frame.p, frame.q.angle());
+            body.group = group;
+            body.kinematic = drive == Drive::Kinematic;
+            bodies[i] = world.add_body(&body);
         }
         let mut joints = [JointId(0); JOINT_COUNT];
         for (j, spec) in plan.joints.iter().enumerate() {
@@ -157,17 +160,18 @@ impl Fighter {
         let mut fighter = Fighter {
             plan,
             geometry,
-            tuning,
             facing,
             bodies,
             joints,
             drive,
-            controller: Controller::new([Vec2::ZERO; 2], None),
+            controller: Controller::new([Vec2::ZERO; 2], None, &def.moves.poses),
+            def,
             target: pose,
             fallen: false,
             falls: 0,
         };
-        fighter.controller = Controller::new(fighter.senses(world).ankles, idle_seed.map(IdleNoise::new));
+        fighter.controller =
+            Controller::new(fighter.senses(world).ankles, idle_seed.map(IdleNoise::new), &fighter.def.moves.poses);
         fighter.control(world);
         fighter
     }
@@ -197,9 +201,9 @@ impl Fighter {
         &self.plan
     }
 
-    /// The controller's tuning it runs with.
-    pub fn tuning(&self) -> &Tuning {
-        &self.tuning
+    /// What makes it this fighter: body, servos, tuning, moves.
+    pub fn def(&self) -> &Arc<FighterDef> {
+        &self.def
     }
 
     /// The servo targets of the last tick (radians, facing frame): the
@@ -214,7 +218,7 @@ impl Fighter {
     }
 
     pub(crate) fn act(&mut self, action: Action, now: u64) {
-        self.controller.act(action, &self.tuning, now);
+        self.controller.act(action, &self.def.moves, &self.def.tuning, now);
     }
 
     /// The controller: what it is doing, and each leg's state.
@@ -277,7 +281,7 @@ impl Fighter {
             com: f(self.center_of_mass(world)),
             com_velocity: f(self.center_of_mass_velocity(world)),
             grounded: [link::FOOT_L, link::FOOT_R]
-                .map(|l| world.touches_ground(self.bodies[l], self.tuning.contact.touch_tolerance)),
+                .map(|l| world.touches_ground(self.bodies[l], self.def.tuning.contact.touch_tolerance)),
             down: self.fallen,
             gravity: -world.config().gravity.y,
         }
@@ -291,18 +295,17 @@ impl Fighter {
         if self.drive == Drive::Kinematic {
             return self.pose_kinematically(world);
         }
-        let model = match self.drive {
+        let model = match self.def.servo {
             // Down, the joint spring's body follows the get-up's open-loop
             // keys too exactly to get up: it rises on stable PD, whose give
             // under load lets the body settle into its contacts.
-            Drive::Servos(MotorModel::JointSpring) if self.controller.getting_up() => MotorModel::StablePd,
-            Drive::Servos(model) => model,
-            Drive::Kinematic => unreachable!("handled above"),
+            MotorModel::JointSpring if self.controller.getting_up() => MotorModel::StablePd,
+            model => model,
         };
         let senses = self.senses(world);
         let (pose, support) = {
             let ground = facing_ground(world.terrain(), self.facing, 0.0);
-            self.controller.update(&senses, &ground, &self.geometry, &self.tuning, world.steps())
+            self.controller.update(&senses, &ground, &self.geometry, &self.def.moves, &self.def.tuning, world.steps())
         };
         self.target = pose;
         // Ankle caps while balancing, none otherwise.
@@ -314,11 +317,11 @@ impl Fighter {
             let target_angle = self.facing * pose.joints[j];
             let ankle = j == joint::ANKLE_L || j == joint::ANKLE_R;
             let airborne_foot = (j == joint::ANKLE_L && !support[0]) || (j == joint::ANKLE_R && !support[1]);
-            let soft = if airborne_foot { self.tuning.ankles.swing_scale } else { 1.0 };
+            let soft = if airborne_foot { self.def.tuning.ankles.swing_scale } else { 1.0 };
             let t = spec.tuning;
             let motor = if let Some(caps) = caps.filter(|_| ankle) {
                 let max_torque = caps[if j == joint::ANKLE_L { 0 } else { 1 }];
-                let a = &self.tuning.ankles;
+                let a = &self.def.tuning.ankles;
                 JointMotor {
                     target_angle,
                     kp: a.balancing_kp,
@@ -338,9 +341,12 @@ impl Fighter {
     fn pose_kinematically(&mut self, world: &mut World) {
         let x = world.joint(self.joints[joint::HIP_L]).anchor(world.bodies()).x;
         let slope = self.facing * world.terrain().angle_at(x);
-        let pose = self.controller.key_pose_now(&self.tuning, world.steps()).with_flat_feet(&self.plan, slope);
+        let pose = self
+            .controller
+            .key_pose_now(&self.def.moves, &self.def.tuning, world.steps())
+            .with_flat_feet(&self.plan, slope);
         self.target = pose;
-        let clearance = self.tuning.contact.spawn_clearance;
+        let clearance = self.def.tuning.contact.spawn_clearance;
         let frames = standing_frames(&self.plan, &pose, x, self.facing, world.terrain(), clearance);
         for (&id, frame) in self.bodies.iter().zip(frames) {
             world.drive(id, frame);
@@ -360,8 +366,8 @@ impl Fighter {
         let head = world.body(self.bodies[link::HEAD]).position();
         let down = [link::HEAD, link::TORSO, link::THIGH_L, link::THIGH_R]
             .iter()
-            .any(|&l| world.touches_ground(self.bodies[l], self.tuning.contact.touch_tolerance))
-            || head.y - world.terrain().height_at(head.x) < self.tuning.contact.head_down_height;
+            .any(|&l| world.touches_ground(self.bodies[l], self.def.tuning.contact.touch_tolerance))
+            || head.y - world.terrain().height_at(head.x) < self.def.tuning.contact.head_down_height;
         // Touches while already getting up are part of the same fall.
         if down && !self.fallen && !self.controller.getting_up() {
             self.falls += 1;
@@ -432,7 +438,7 @@ impl Fighter {
         if facing != self.facing || bodies != self.bodies || joints != self.joints {
             return Err(SnapshotError("the snapshot is of a different fighter layout".into()));
         }
-        self.controller = self.controller.read(r, &self.tuning)?;
+        self.controller = self.controller.read(r, &self.def.tuning)?;
         self.target.root = r.f32()?;
         for q in &mut self.target.joints {
             *q = r.f32()?;

@@ -10,19 +10,15 @@
 //! side's rise. Nothing but its own joint torques and the ground lifts it
 //! (the seed's stated limitation, fixed).
 
-use crate::character::poses::{self, sample};
+use crate::character::moves::{Moves, PoseName};
+use crate::character::poses::sample;
 use crate::character::senses::{Senses, FRONT};
 use crate::character::tuning::Tuning;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::tick::DT;
 
-/// Bracing while falling: into `BRACE` over 0.15 s.
-const BRACING: &[(f32, &[f32; 12])] = &[(0.15, &poses::BRACE)];
-/// Come to rest upside down (on the head and shoulders, the hips above
-/// them), stretching out over 0.3 s: straight, the body topples over.
-const UNFOLDING: &[(f32, &[f32; 12])] = &[(0.3, &poses::FLAT)];
 /// Upside down: the torso points more than 30° below the horizontal. No
-/// rise starts from there (`UNFOLDING` first).
+/// rise starts from there (`Moves::unfold` first).
 pub fn upside_down(torso_angle: f32) -> bool {
     crate::math::sin(torso_angle) < -0.5
 }
@@ -61,30 +57,12 @@ impl Lying {
         }
     }
 
-    /// The key poses of the rise. Face up there is no way to the feet in a
-    /// plane with these hips (flexion stops at 120°, so sitting up never
-    /// brings the centre of mass over the feet): the body rolls back over
-    /// its shoulders instead, comes down onto its hands and knees, and rises
-    /// from there as from the front. It comes out of the roll still moving
-    /// back over its knees, so it needs no sitting back and kneels upright
-    /// sooner. The face-up times are a narrow working point, found by
-    /// search: move a key from the plough to hands and knees 0.05 s either
-    /// way and the face-up rise fails.
-    fn track(self) -> &'static [(f32, &'static [f32; 12])] {
-        use poses::*;
+    /// The key poses of the rise (`moves`'): `Moves::rise_front` or
+    /// `Moves::rise_back`.
+    fn track(self, moves: &Moves) -> &[(f32, PoseName)] {
         match self {
-            Lying::Front => &[(0.35, &HANDS_AND_KNEES), (0.6, &SIT_BACK), (1.0, &KNEEL), (1.5, &LUNGE), (2.1, &SQUAT)],
-            Lying::Back => &[
-                (0.3, &PRESS),
-                (0.65, &PLOW),
-                (0.95, &OVER),
-                (1.15, &OVER),
-                (1.45, &FLAT),
-                (1.7, &HANDS_AND_KNEES),
-                (2.1, &KNEEL),
-                (2.45, &LUNGE),
-                (2.9, &SQUAT),
-            ],
+            Lying::Front => &moves.rise_front,
+            Lying::Back => &moves.rise_back,
         }
     }
 }
@@ -149,7 +127,16 @@ impl GetUp {
     }
 
     /// One tick of getting up; `leg` is the thigh and shank's length.
-    pub fn update(&mut self, s: &Senses, support: (f32, f32), leg: f32, tuning: &Tuning, now: u64) -> Order {
+    /// The tracks are `moves`'.
+    pub fn update(
+        &mut self,
+        s: &Senses,
+        support: (f32, f32),
+        leg: f32,
+        moves: &Moves,
+        tuning: &Tuning,
+        now: u64,
+    ) -> Order {
         let up = &tuning.get_up;
         let t = self.elapsed(now);
         let over_feet =
@@ -157,10 +144,10 @@ impl GetUp {
         let standing = s.com.y - 0.5 * (s.ankles[0].y + s.ankles[1].y) > up.on_feet * leg;
         match self.phase {
             Phase::Falling { .. } if !s.down && over_feet && standing => {
-                self.stand(sample(&self.from, BRACING, t).0, now)
+                self.stand(sample(&moves.poses, &self.from, &moves.brace, t).0, now)
             }
             Phase::Falling { still } | Phase::Unfolding { still } => {
-                let track = if matches!(self.phase, Phase::Falling { .. }) { BRACING } else { UNFOLDING };
+                let track = if matches!(self.phase, Phase::Falling { .. }) { &moves.brace } else { &moves.unfold };
                 let still = still_ticks(still, s.com_velocity.length(), tuning);
                 match self.phase {
                     _ if !at_rest(still, tuning) => self.phase = self.phase.with_still(still),
@@ -169,25 +156,25 @@ impl GetUp {
                         self.phase = self.phase.with_still(up.rest_ticks)
                     }
                     Phase::Falling { .. } if upside_down(s.torso_angle) => {
-                        self.restart(Phase::Unfolding { still: 0 }, now)
+                        self.restart(Phase::Unfolding { still: 0 }, moves, now)
                     }
-                    _ => self.restart(Phase::Rising(Lying::of(s.torso_angle)), now),
+                    _ => self.restart(Phase::Rising(Lying::of(s.torso_angle)), moves, now),
                 }
-                Order::Hold(sample(&self.from, track, t).0)
+                Order::Hold(sample(&moves.poses, &self.from, track, t).0)
             }
             Phase::Rising(lying) => {
-                let keys = lying.track();
+                let keys = lying.track(moves);
                 let t = self.hold_lunge(s, keys, t, tuning, now);
-                let (pose, done) = sample(&self.from, keys, t);
+                let (pose, done) = sample(&moves.poses, &self.from, keys, t);
                 if done && over_feet {
                     return self.stand(pose, now);
                 }
                 let now_lying = Lying::of(s.torso_angle);
                 if done && now_lying != lying {
                     // Ended on the other side (a roll that did not rise): rise from there at once.
-                    self.restart(Phase::Rising(now_lying), now);
+                    self.restart(Phase::Rising(now_lying), moves, now);
                 } else if done && t > keys[keys.len() - 1].0 + up.retry_after {
-                    self.restart(Phase::Falling { still: 0 }, now);
+                    self.restart(Phase::Falling { still: 0 }, moves, now);
                 }
                 Order::Hold(pose)
             }
@@ -213,9 +200,9 @@ impl GetUp {
     /// The track's time `t`, held at the lunge key (the track's start
     /// moved on a tick) while its front foot comes on short of
     /// `GettingUp::lunge_reach`.
-    fn hold_lunge(&mut self, s: &Senses, keys: &[(f32, &[f32; 12])], t: f32, tuning: &Tuning, now: u64) -> f32 {
+    fn hold_lunge(&mut self, s: &Senses, keys: &[(f32, PoseName)], t: f32, tuning: &Tuning, now: u64) -> f32 {
         let up = &tuning.get_up;
-        let at_lunge = keys.iter().any(|&(at, pose)| *pose == poses::LUNGE && (t - at).abs() < 0.5 * DT);
+        let at_lunge = keys.iter().any(|&(at, pose)| pose == PoseName::Lunge && (t - at).abs() < 0.5 * DT);
         let lead = s.ankles[FRONT].x - s.com.x;
         let coming = self.waited == 0 || lead > self.lead + up.lunge_gain;
         if at_lunge && lead < up.lunge_reach && coming && (self.waited as f32 * DT) < up.lunge_wait {
@@ -231,12 +218,12 @@ impl GetUp {
         now.saturating_sub(self.start) as f32 * DT
     }
 
-    fn restart(&mut self, phase: Phase, now: u64) {
+    fn restart(&mut self, phase: Phase, moves: &Moves, now: u64) {
         let t = self.elapsed(now);
         self.from = match self.phase {
-            Phase::Falling { .. } => sample(&self.from, BRACING, t).0,
-            Phase::Unfolding { .. } => sample(&self.from, UNFOLDING, t).0,
-            Phase::Rising(lying) => sample(&self.from, lying.track(), t).0,
+            Phase::Falling { .. } => sample(&moves.poses, &self.from, &moves.brace, t).0,
+            Phase::Unfolding { .. } => sample(&moves.poses, &self.from, &moves.unfold, t).0,
+            Phase::Rising(lying) => sample(&moves.poses, &self.from, lying.track(moves), t).0,
             Phase::Standing => self.from,
         };
         self.phase = phase;

@@ -4,10 +4,12 @@
 
 mod action;
 mod control;
+mod def;
 mod fighter;
 mod getup;
 mod idle;
 mod ik;
+mod moves;
 mod pose;
 mod poses;
 mod senses;
@@ -16,8 +18,10 @@ mod tuning;
 
 pub use action::Action;
 pub use control::{key_pose, Controller, Leg};
+pub use def::{FighterDef, MAX_NAME};
 pub use fighter::{Drive, Fighter};
 pub use getup::{at_rest, still_ticks, upside_down, Lying};
+pub use moves::{KeyPose, KeyPoses, Keys, Moves, PoseName, Track};
 pub use pose::{facing_to_world, forward_kinematics, world_angles, Pose};
 pub use skeleton::{
     joint, link, link_index, BodyPlan, JointSpec, JointTuning, LinkSpec, Proportions, JOINT_COUNT, JOINT_NAMES,

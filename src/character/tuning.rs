@@ -4,9 +4,9 @@
 //! default fighter's. The fighter owns its tuning and hands it to the
 //! controller, the hips' and steps' code and the get-up each tick.
 //!
-//! Left in code for now: the key poses (`poses`) and the moves' key-pose
-//! tracks (`control`, `getup`) with the key times that belong to them
-//! (`EASE_IN`, `JUMP_LIFT`, the get-up's brace and stretch).
+//! The key poses and the moves' key-pose tracks, with the key times that
+//! belong to them, are the fighter's `Moves` (`moves`), held next to its
+//! tuning.
 
 use crate::physics::MotorModel;
 

@@ -2,7 +2,6 @@
 //! ground. The clock is passed in, so the core never reads one.
 
 use crate::arena::{Arena, Spawn};
-use crate::character::Proportions;
 use crate::physics::Terrain;
 use serde::Serialize;
 
@@ -42,7 +41,7 @@ pub struct SnapshotReport {
 pub fn crowd(fighters: usize) -> Arena {
     let half = 0.5 * SPACING * fighters as f32;
     let spawns: Vec<Spawn> = (0..fighters).map(|i| Spawn::new(-half + SPACING * (i as f32 + 0.5), 1.0)).collect();
-    Arena::new(Terrain::flat(half + 5.0), &spawns, &Proportions::default())
+    Arena::new(Terrain::flat(half + 5.0), &spawns)
 }
 
 /// Steps the crowd for `seconds` of game time; `now_ms` reads a clock.

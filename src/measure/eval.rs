@@ -4,35 +4,37 @@
 //! default one, or one on another servo law.
 
 use crate::arena::Spawn;
-use crate::character::{at_rest, key_pose, link, still_ticks, upside_down, Action, Drive, Fighter, Lying};
+use crate::character::{at_rest, key_pose, link, still_ticks, upside_down, Action, Fighter, FighterDef, Lying};
 use crate::math::{Vec2, PI};
 use crate::physics::{MotorModel, Shape, TerrainKind, World};
 use crate::scenario::{Event, EventKind, Run, Scenario};
 use crate::tick::{ticks, DT};
+use std::sync::Arc;
 
 /// Pushes start at this time, once the fighter has settled.
 const PUSH_AT: f32 = 1.0;
 const PUSH_SECONDS: f32 = 0.2;
 
-/// The fighters under measurement: every trial builds its fighters with
-/// this drive (`knockabout eval --controller LAW` picks another servo law).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The fighter under measurement: every trial builds its fighters from
+/// this def (`knockabout eval --controller LAW` puts the default fighter on
+/// another servo law).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Lab {
-    /// How the measured fighters' joints are driven.
-    pub drive: Drive,
+    /// The measured fighter.
+    pub def: Arc<FighterDef>,
 }
 
 impl Default for Lab {
-    /// The default fighter's servos (`Spawn::new`).
+    /// The default fighter.
     fn default() -> Lab {
-        Lab { drive: Spawn::new(0.0, 1.0).drive }
+        Lab { def: FighterDef::shared_default() }
     }
 }
 
 impl Lab {
-    /// Fighters on servo law `model`.
+    /// The default fighter on servo law `model`.
     pub fn on(model: MotorModel) -> Lab {
-        Lab { drive: Drive::Servos(model) }
+        Lab { def: Arc::new(FighterDef::default().with_servo(model)) }
     }
 
     /// One fighter at the origin facing +x, with these inputs.
@@ -42,7 +44,7 @@ impl Lab {
 
     /// The fighter under measurement, at `x` facing `facing`.
     fn fighter(&self, x: f32, facing: f32) -> Spawn {
-        Spawn { drive: self.drive, ..Spawn::new(x, facing) }
+        Spawn { def: self.def.clone(), ..Spawn::new(x, facing) }
     }
 
     /// A torso push of `newtons` for 0.2 s, forward when positive.
@@ -222,8 +224,7 @@ impl Lab {
     /// centres of mass) floor the kicker within `seconds` of it?
     pub fn kick_floors_kicker(&self, gap: f32, seconds: f32) -> bool {
         let spawns = [self.fighter(-0.5 * gap, 1.0), self.fighter(0.5 * gap, -1.0)];
-        let mut arena =
-            crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns, &crate::character::Proportions::default());
+        let mut arena = crate::arena::Arena::new(TerrainKind::Flat.build(), &spawns);
         for now in 0..100 + ticks(seconds) {
             if now == 100 {
                 arena.act(0, Action::Kick);
@@ -273,8 +274,8 @@ impl Lab {
             }
             match rested {
                 None => {
-                    still = still_ticks(still, f.center_of_mass_velocity(w).length(), f.tuning());
-                    if at_rest(still, f.tuning()) {
+                    still = still_ticks(still, f.center_of_mass_velocity(w).length(), &f.def().tuning);
+                    if at_rest(still, &f.def().tuning) {
                         rested = Some(t);
                         lying = Some(Lying::of(f.torso_angle(w)));
                         inverted = upside_down(f.torso_angle(w));
@@ -447,7 +448,7 @@ pub fn play(scenario: Scenario, mut watch: impl FnMut(&World, &Fighter, f32)) ->
 
 /// Is the fighter upright, both feet down, still, and holding its guard?
 pub fn in_guard(world: &World, f: &Fighter) -> bool {
-    f.controller().guard_held()
+    f.controller().guard_held(&f.def().moves.poses)
         && !f.fallen()
         && f.controller().legs().iter().all(|l| *l == crate::character::Leg::Planted)
         && f.center_of_mass_velocity(world).length() < 0.15
@@ -488,7 +489,7 @@ pub struct Standing {
 /// over the joints the pose sets directly: torso tilt, neck, arms, and for a
 /// kick the kicking leg. Legs on the ground are placed by IK instead.
 pub fn key_pose_error_deg(world: &World, f: &Fighter, action: Action) -> f32 {
-    let key = key_pose(action);
+    let key = key_pose(&f.def().moves, action);
     let mut joints: Vec<usize> = (0..5).collect();
     if action == Action::Kick {
         joints.extend([5, 6]);

@@ -51,6 +51,25 @@ pub enum MotorModel {
     JointSpring,
 }
 
+impl MotorModel {
+    /// Every law, in the order of `name`'s list.
+    pub const ALL: [MotorModel; 3] = [MotorModel::StablePd, MotorModel::ExplicitPd, MotorModel::JointSpring];
+
+    /// The law's name in scenarios, scripts and the CLI.
+    pub fn name(self) -> &'static str {
+        match self {
+            MotorModel::StablePd => "stable_pd",
+            MotorModel::ExplicitPd => "explicit_pd",
+            MotorModel::JointSpring => "joint_spring",
+        }
+    }
+
+    /// The law called `name`, if any.
+    pub fn from_name(name: &str) -> Option<MotorModel> {
+        MotorModel::ALL.into_iter().find(|m| m.name() == name)
+    }
+}
+
 /// A PD servo evaluated at every substep, clamped to ±max_torque and
 /// applied +τ to the child, −τ to the parent. Evaluating it at the substep
 /// rate rather than once per 100 Hz tick keeps light links (feet, hands)

@@ -115,7 +115,7 @@ impl Cpu {
 mod tests {
     use super::*;
     use crate::arena::Spawn;
-    use crate::character::{link_index, Action, Proportions, LINK_COUNT};
+    use crate::character::{link_index, Action, LINK_COUNT};
     use crate::physics::collide::collide_shapes;
     use crate::physics::TerrainKind;
     use crate::play::{action_for, ask, Mode, Play};
@@ -143,7 +143,7 @@ mod tests {
     /// Player 1 and the CPU, `gap` apart.
     fn arena(gap: f32) -> Arena {
         let spawns = [Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)];
-        Arena::new(TerrainKind::Flat.build(), &spawns, &Proportions::default())
+        Arena::new(TerrainKind::Flat.build(), &spawns)
     }
 
     /// One tick with the CPU playing fighter 1, as `Play` does it.

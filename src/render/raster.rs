@@ -165,7 +165,6 @@ pub fn contact_sheet(frames: &[Pixmap], columns: u32) -> Pixmap {
 mod tests {
     use super::*;
     use crate::arena::{Arena, Spawn};
-    use crate::character::Proportions;
     use crate::physics::Terrain;
 
     fn near(p: tiny_skia::PremultipliedColorU8, c: Color, tolerance: i32) -> bool {
@@ -180,7 +179,7 @@ mod tests {
     #[test]
     fn two_fighters_show_in_their_colours_above_the_ground() {
         let spawns = [Spawn::new(-0.8, 1.0), Spawn::new(0.8, -1.0)];
-        let arena = Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default());
+        let arena = Arena::new(Terrain::flat(20.0), &spawns);
         let scene = Scene::of(&arena);
         let pixmap = rasterize(&scene, 320, 200);
 

@@ -68,7 +68,7 @@ const ARC_STEP: f32 = 0.15;
 const BAR_X: (f32, f32) = (0.0125, 0.36);
 const BAR_Y: (f32, f32) = (0.05, 0.075);
 const BAR_BACK: Color = Color { r: 51, g: 65, b: 77, a: 85 };
-/// Fighter `i` wears `PALETTE[i % len]`.
+/// Player `i`'s health bar (and the default fighter's colours, `FighterDef::colours`).
 const PALETTE: [Color; 2] = [Color::hex(0xd6453d), Color::hex(0x3d7bd6)];
 /// Far-side limbs are this much darker, so the side view reads in depth.
 const FAR_SHADE: f32 = 0.78;
@@ -194,7 +194,8 @@ impl Scene {
         let camera = framing(world, fighters);
         let mut items = vec![ground(world.terrain(), &camera)];
         for (i, fighter) in fighters.iter().enumerate() {
-            push_fighter(&mut items, world, fighter, PALETTE[i % PALETTE.len()]);
+            // Each fighter wears its def's colour for its side: player 1's, or player 2's.
+            push_fighter(&mut items, world, fighter, Color::hex(fighter.def().colours[i.min(1)]));
         }
         for fighter in fighters {
             push_marker(&mut items, fighter.center_of_mass(world));
@@ -462,11 +463,10 @@ fn push_marker(items: &mut Vec<Item>, com: Vec2) {
 mod tests {
     use super::*;
     use crate::arena::Spawn;
-    use crate::character::Proportions;
 
     fn two_fighters() -> Arena {
         let spawns = [Spawn::new(-0.8, 1.0), Spawn::new(0.8, -1.0)];
-        Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default())
+        Arena::new(Terrain::flat(20.0), &spawns)
     }
 
     fn fighter_colors(i: usize) -> [Color; 2] {
@@ -503,7 +503,7 @@ mod tests {
         assert!(last_far < first_near);
 
         let spawns = [Spawn::new(-6.0, 1.0), Spawn::new(6.0, -1.0)];
-        let wide = Scene::of(&Arena::new(Terrain::flat(20.0), &spawns, &Proportions::default()));
+        let wide = Scene::of(&Arena::new(Terrain::flat(20.0), &spawns));
         assert!(wide.camera.half_height * FIT_ASPECT > 6.0 + MARGIN);
     }
 

@@ -9,7 +9,15 @@ impl Controller {
     /// One tick of the legs: swings that are done land, unloaded feet lift,
     /// the kick's and the jump's legs leave and meet the ground, and with
     /// both feet down the next step is planned.
-    pub(super) fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, tuning: &Tuning, now: u64) {
+    pub(super) fn update_legs(
+        &mut self,
+        s: &Senses,
+        ground: Ground,
+        geo: &Geometry,
+        moves: &Moves,
+        tuning: &Tuning,
+        now: u64,
+    ) {
         // Swings end when their time is up and the foot has landed.
         for leg in [FRONT, REAR] {
             if let Leg::Swing { start, steps, .. } = self.legs[leg] {
@@ -65,10 +73,10 @@ impl Controller {
         }
         // The kick's lead leg leaves the ground for the strike itself.
         let t = self.elapsed(now);
-        let kicking = self.action == Action::Kick && (tuning.kick.lift..0.39).contains(&t);
+        let kicking = self.action == Action::Kick && (tuning.kick.lift..moves.kick_down).contains(&t);
         let jumping =
-            self.action == Action::Jump && t >= JUMP_LIFT && !(self.airborne && s.grounded.iter().any(|&g| g));
-        if self.action == Action::Jump && t >= JUMP_LIFT && !s.grounded.iter().any(|&g| g) {
+            self.action == Action::Jump && t >= moves.jump_lift && !(self.airborne && s.grounded.iter().any(|&g| g));
+        if self.action == Action::Jump && t >= moves.jump_lift && !s.grounded.iter().any(|&g| g) {
             self.airborne = true;
         }
         if self.action == Action::Jump && self.airborne && s.grounded.iter().any(|&g| g) {
