@@ -6,6 +6,7 @@ use std::sync::Arc;
 use crate::character::{Action, Drive, Fighter, FighterDef};
 use crate::math::Vec2;
 use crate::physics::{Terrain, World, WorldConfig};
+use crate::script::def_hash;
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 
 /// A world and the fighters in it.
@@ -13,6 +14,9 @@ use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 pub struct Arena {
     world: World,
     fighters: Vec<Fighter>,
+    /// Each fighter's `script::def_hash`: a snapshot records them, and a
+    /// restore into other fighters is refused.
+    defs: Vec<u64>,
 }
 
 /// Which fighter starts where: its def, hips above `x`, facing +1
@@ -52,7 +56,13 @@ impl Arena {
                 Fighter::spawn(&mut world, s.def.clone(), s.x, s.facing, i as u32 + 1, s.drive, idle)
             })
             .collect();
-        Arena { world, fighters }
+        let mut defs: Vec<u64> = Vec::with_capacity(spawns.len());
+        for (i, s) in spawns.iter().enumerate() {
+            // Crowds share one def: hash each distinct one once.
+            let same = i.checked_sub(1).filter(|&p| Arc::ptr_eq(&spawns[p].def, &s.def));
+            defs.push(same.map_or_else(|| def_hash(&s.def), |p| defs[p]));
+        }
+        Arena { world, fighters, defs }
     }
 
     /// The physics world.
@@ -113,13 +123,14 @@ impl Arena {
     }
 
     /// The arena's state as bytes: the world's snapshot, then each fighter's
-    /// state (`restore` reads it back).
+    /// def hash and state (`restore` reads it back).
     pub fn snapshot(&self) -> Vec<u8> {
         let mut w = Writer::new();
         w.header(b"KNKA");
         self.world.write(&mut w);
         w.len(self.fighters.len());
-        for f in &self.fighters {
+        for (f, &def) in self.fighters.iter().zip(&self.defs) {
+            w.u64(def);
             f.write(&mut w);
         }
         w.into_bytes()
@@ -140,7 +151,14 @@ impl Arena {
             return Err(SnapshotError("the snapshot has a different number of fighters".into()));
         }
         let mut fighters = self.fighters.clone();
-        for f in &mut fighters {
+        for (i, (f, &def)) in fighters.iter_mut().zip(&self.defs).enumerate() {
+            let theirs = r.u64()?;
+            if theirs != def {
+                return Err(SnapshotError(format!(
+                    "fighter {} in the snapshot is another fighter (def {theirs:016x}; this arena's is {def:016x})",
+                    i + 1
+                )));
+            }
             f.read(&mut r)?;
         }
         r.finish()?;

@@ -9,6 +9,7 @@ use crate::physics::{MotorModel, TerrainKind, GROUND_HALF_WIDTH};
 use crate::tick::DT_F64;
 use serde::{Deserialize, Serialize};
 use std::fmt;
+use std::sync::Arc;
 
 /// Scenarios larger than this are refused before parsing.
 pub const MAX_SCENARIO_BYTES: usize = 1 << 20;
@@ -75,6 +76,12 @@ struct FighterJson {
     controller: Option<String>,
     #[serde(default = "yes")]
     idle: bool,
+    /// The fighter as a pose script's text (`script`).
+    #[serde(default)]
+    script: Option<String>,
+    /// The fighter as a share link's fragment, `#s=…`.
+    #[serde(default)]
+    script_url: Option<String>,
 }
 
 fn yes() -> bool {
@@ -217,9 +224,22 @@ impl Scenario {
                     }
                 },
             };
-            let mut def = FighterDef::shared_default();
-            if law != def.servo {
-                def = std::sync::Arc::new(def.with_servo(law));
+            let mut def = match (&f.script, &f.script_url) {
+                (None, None) => FighterDef::shared_default(),
+                (Some(text), None) => Arc::new(
+                    crate::script::parse(text).map_err(|e| ScenarioError(format!("fighters[{i}].script: {e}")))?,
+                ),
+                (None, Some(link)) => {
+                    let at = format!("fighters[{i}].script_url");
+                    let [p1, _] = crate::script::url::split_fragment(link);
+                    let value = p1.ok_or_else(|| ScenarioError(format!("{at}: no #s= in the link")))?;
+                    let text = crate::script::url::decode(value).map_err(|e| ScenarioError(format!("{at}: {e}")))?;
+                    Arc::new(crate::script::parse(&text).map_err(|e| ScenarioError(format!("{at}: {e}")))?)
+                }
+                (Some(_), Some(_)) => return err(format!("fighters[{i}]"), "script or script_url, not both"),
+            };
+            if f.controller.is_some() && law != def.servo {
+                def = Arc::new(def.with_servo(law));
             }
             spawns.push(Spawn { def, x, facing: f.facing as f32, drive, idle: f.idle });
         }

@@ -10,7 +10,7 @@ use std::fmt;
 /// The snapshot layout's version. Bump it with any change to what a
 /// snapshot holds or in what order; `tests/golden/arena.snapshot` fails
 /// until the bump (and `make bless` rewrites it).
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 /// Why a snapshot was refused: truncated, of another kind or version, or
 /// holding a value no state can have.

@@ -249,3 +249,49 @@ fn no_script_that_parses_blows_up_the_world() {
         }
     });
 }
+
+/// A corpus fighter (tests/fighters/NAME.toml).
+fn corpus(name: &str) -> FighterDef {
+    let path = format!("{}/tests/fighters/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+    script::parse(&std::fs::read_to_string(&path).unwrap()).unwrap_or_else(|e| panic!("{path}:{e}"))
+}
+
+#[test]
+fn the_corpus_bodies_stand_and_do_every_action() {
+    // The paper's "short, fat" and "thin" as scripts: each stands 10 s
+    // without a fall, and does each of the twelve actions from its guard
+    // (then 4 s back in guard) without one.
+    for name in ["stocky", "lanky"] {
+        let def = Arc::new(corpus(name));
+        assert_ne!(def.body, FighterDef::default().body);
+        for action in [None].into_iter().chain(Action::ALL.map(Some)) {
+            let mut arena = Arena::new(Terrain::flat(20.0), &[Spawn { def: def.clone(), ..Spawn::new(0.0, 1.0) }]);
+            for step in 0..1000 {
+                match (step, action) {
+                    (100, Some(a)) => arena.act(0, a),
+                    (180, Some(_)) => arena.act(0, Action::Stand),
+                    _ => {}
+                }
+                arena.step();
+            }
+            let f = &arena.fighters()[0];
+            assert_eq!(f.falls(), 0, "{name}, {action:?}: fell");
+        }
+    }
+}
+
+#[test]
+fn a_snapshot_is_refused_by_an_arena_of_other_fighters() {
+    let default = Arena::new(Terrain::flat(20.0), &[Spawn::new(0.0, 1.0)]);
+    let stocky =
+        || Arena::new(Terrain::flat(20.0), &[Spawn { def: Arc::new(corpus("stocky")), ..Spawn::new(0.0, 1.0) }]);
+    let mut other = stocky();
+    let before = other.hash();
+    let e = other.restore(&default.snapshot()).unwrap_err();
+    assert!(e.to_string().contains("another fighter"), "{e}");
+    assert_eq!(other.hash(), before, "a refused restore changes nothing");
+    // The same def built anew restores.
+    let mut again = stocky();
+    again.restore(&other.snapshot()).unwrap();
+    assert_eq!(again.hash(), other.hash());
+}
