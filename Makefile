@@ -19,7 +19,7 @@ BENCH ?= 2:20 100:5 1000:1
 # The suites `make test` runs, in this order (each is also a target of its own).
 TEST_STEPS := lint test-native test-determinism test-js test-browser
 
-.PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) bless bench bench-web report clean
+.PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) fuzz bless bench bench-web report clean
 
 help: ## List the targets
 	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
@@ -52,6 +52,11 @@ lint: tools ## The layering (scripts/layers.py), rustfmt --check, and clippy wit
 	$(CARGO) fmt --check
 	$(CARGO) clippy --all-targets -- -D warnings
 	$(CARGO) clippy --target wasm32-unknown-unknown --lib -- -D warnings
+
+# The bounded fuzz run in make test does 3000 iterations; this one FUZZ_ITERS.
+FUZZ_ITERS ?= 200000
+fuzz: ## Fuzz the script parser and the share-link decoder longer (FUZZ_ITERS mutations, default 200000)
+	KNOCKABOUT_FUZZ_ITERS=$(FUZZ_ITERS) $(CARGO) test --release --test script fuzzed -- --nocapture
 
 test-native: test-deps ## Native cargo tests (the wgpu one on lavapipe)
 	$(CARGO) test --release
