@@ -135,10 +135,19 @@ fn links_carry_scripts_and_stay_short() {
     let link = url::fragment(&full, None);
     let few = "[joints.knee_l]\nkp = 1800\n[body]\nthigh = { mass = 12 }\n";
     let short = url::fragment(few, None);
-    println!("links: the default fighter written out {} characters, a two-value script {}", link.len(), short.len());
+    let every = url::fragment(&script::write(&set(0.37)), None);
+    println!(
+        "links: the default fighter written out {} characters, a two-value script {}, every value changed {}",
+        link.len(),
+        short.len(),
+        every.len()
+    );
     assert!(short.len() < 300, "{short}");
-    let [p1, _] = url::split_fragment(&link);
-    assert_eq!(url::decode(p1.unwrap()).unwrap(), full);
+    assert!(link.len() < 2000, "{}", link.len());
+    for (f, text) in [(&link, &full), (&short, &few.to_string())] {
+        let [p1, _] = url::split_fragment(f);
+        assert_eq!(&url::decode(p1.unwrap()).unwrap(), text);
+    }
 }
 
 /// Fuzz iterations: a bounded run in `make test`, more with

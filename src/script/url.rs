@@ -1,7 +1,10 @@
 //! Scripts in links: `#s=<version>.<base64url of the raw-deflated text>`
-//! (player 1) and `&s2=…` (player 2) in the page's fragment. Links come
-//! from strangers: the encoded text and what it inflates to are capped,
-//! and every failure is an error saying which.
+//! (player 1) and `&s2=…` (player 2) in the page's fragment. The deflate
+//! runs with a preset dictionary, the default fighter's script as version 1
+//! froze it (`link-dictionary.toml`), so that a script that resembles it,
+//! even written out in full, makes a short link. Links come from strangers:
+//! the encoded text and what it inflates to are capped, and every failure
+//! is an error saying which.
 
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
@@ -16,10 +19,48 @@ pub const MAX_ENCODED: usize = 16 * 1024;
 /// cap applies).
 pub const MAX_INFLATED: usize = 256 * 1024;
 
+/// Version 1's preset dictionary. Never edit it: links already shared
+/// refer back into it (a test pins its hash); a new one is a new version.
+const DICTIONARY: &str = include_str!("link-dictionary.toml");
+
+/// Raw deflate of `text` as if it followed `DICTIONARY`: only the bytes
+/// after the dictionary's own (sync-flushed, so they end on a byte).
+fn deflate(text: &[u8]) -> Vec<u8> {
+    use miniz_oxide::deflate::core::{compress, create_comp_flags_from_zip_params, CompressorOxide, TDEFLFlush};
+    let mut c = CompressorOxide::new(create_comp_flags_from_zip_params(10, -15, 0));
+    let mut out = vec![0; 2 * (DICTIONARY.len() + text.len()) + 64];
+    let mut run = |mut input: &[u8], flush, at: &mut usize| loop {
+        let (status, read, wrote) = compress(&mut c, input, &mut out[*at..], flush);
+        *at += wrote;
+        input = &input[read..];
+        if input.is_empty() || status != miniz_oxide::deflate::core::TDEFLStatus::Okay {
+            return;
+        }
+    };
+    let mut at = 0;
+    run(DICTIONARY.as_bytes(), TDEFLFlush::Sync, &mut at);
+    let prefix = at;
+    run(text, TDEFLFlush::Finish, &mut at);
+    out[prefix..at].to_vec()
+}
+
+/// The dictionary as deflate's stored (uncompressed, not final) blocks, to
+/// put before a link's bytes when inflating.
+fn stored_dictionary() -> Vec<u8> {
+    let mut out = Vec::with_capacity(DICTIONARY.len() + 16);
+    for chunk in DICTIONARY.as_bytes().chunks(0xffff) {
+        let n = chunk.len() as u16;
+        out.push(0);
+        out.extend_from_slice(&n.to_le_bytes());
+        out.extend_from_slice(&(!n).to_le_bytes());
+        out.extend_from_slice(chunk);
+    }
+    out
+}
+
 /// A script's text as a link value, `1.<base64url>`.
 pub fn encode(text: &str) -> String {
-    let packed = miniz_oxide::deflate::compress_to_vec(text.as_bytes(), 10);
-    format!("{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(packed))
+    format!("{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(deflate(text.as_bytes())))
 }
 
 /// The script text a link value carries, or why it cannot be read.
@@ -32,13 +73,16 @@ pub fn decode(value: &str) -> Result<String, String> {
         return Err(format!("the link's script is in format {version:?}; this page reads {LINK_VERSION:?}"));
     }
     let packed = URL_SAFE_NO_PAD.decode(data).map_err(|_| "the link's script is not valid base64url (cut short?)")?;
-    let text = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_INFLATED).map_err(|e| {
+    let stream = [stored_dictionary(), packed].concat();
+    let limit = DICTIONARY.len() + MAX_INFLATED;
+    let mut text = miniz_oxide::inflate::decompress_to_vec_with_limit(&stream, limit).map_err(|e| {
         if e.status == miniz_oxide::inflate::TINFLStatus::HasMoreOutput {
             format!("the link's script inflates to over {MAX_INFLATED} bytes")
         } else {
             "the link's script is damaged (cut short?)".to_string()
         }
     })?;
+    text.drain(..DICTIONARY.len());
     if text.len() > MAX_SCRIPT_BYTES {
         return Err(format!("the link's script is {} bytes; at most {MAX_SCRIPT_BYTES}", text.len()));
     }
@@ -81,6 +125,11 @@ mod tests {
         let [a, b] = split_fragment(&f);
         assert_eq!(decode(a.unwrap()).unwrap(), text);
         assert_eq!(decode(b.unwrap()).unwrap(), "servo = \"joint_spring\"\n");
+    }
+
+    #[test]
+    fn the_dictionary_of_version_1_never_changes() {
+        assert_eq!(crate::snapshot::fnv1a64(DICTIONARY.as_bytes()), 9058353794824582822);
     }
 
     #[test]
