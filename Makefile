@@ -19,7 +19,7 @@ BENCH ?= 2:20 100:5 1000:1
 # The suites `make test` runs, in this order (each is also a target of its own).
 TEST_STEPS := lint test-native test-determinism test-js test-browser
 
-.PHONY: help tools test-deps build build-native build-wasm play test $(TEST_STEPS) fuzz bless bench bench-web report clean
+.PHONY: help tools test-deps build build-native build-wasm dist play test $(TEST_STEPS) fuzz bless bench bench-web report clean
 
 help: ## List the targets
 	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
@@ -41,8 +41,11 @@ build-wasm: tools ## Build the wasm library and run wasm-bindgen into pkg/
 	$(CARGO) rustc --profile wasm --target wasm32-unknown-unknown --lib --crate-type cdylib
 	$(WASM_BINDGEN) --target web --remove-name-section --remove-producers-section --out-dir pkg $(WASM)
 
-play: build ## Build, then serve the repo root on http://127.0.0.1:PORT/
-	python3 scripts/serve.py $(PORT)
+dist: build-wasm ## Write dist/: the static site (HTML, JS, CSS, wasm and nothing else), for any static host
+	bash scripts/dist.sh
+
+play: build dist ## Build, then serve dist/ on http://127.0.0.1:PORT/
+	python3 scripts/serve.py $(PORT) dist
 
 test: build $(TEST_STEPS) ## Build, then run every test suite (TEST_STEPS)
 	@echo "make test: all passed ($(TEST_STEPS))"
@@ -67,7 +70,7 @@ test-determinism: build ## Native vs wasm reports and golden hashes over tests/s
 test-js: ## The page's own JS modules (node --test)
 	node --test web/
 
-test-browser: build test-deps ## The page in headless Chromium: WebGPU, WebGL2 and CPU renderers; figures and screenshots in out/browser/
+test-browser: build dist test-deps ## The page (dist/, served under a sub-path) in headless Chromium: WebGPU, WebGL2 and CPU renderers, share links; figures and screenshots in out/browser/
 	node tests/browser/run.mjs
 
 bless: build-native ## Rewrite tests/golden/*.hash from the native runner (on purpose only)
@@ -76,7 +79,7 @@ bless: build-native ## Rewrite tests/golden/*.hash from the native runner (on pu
 bench: build ## Native vs wasm (Node) step times for BENCH runs, with the ratio
 	bash scripts/bench.sh $(BENCH)
 
-bench-web: build test-deps ## Browser figures: page weight, time to first frame, per-frame simulation and drawing cost
+bench-web: build dist test-deps ## Browser figures: page weight, time to first frame, per-frame simulation and drawing cost
 	node tests/browser/run.mjs --figures
 
 report: build-native ## Rewrite docs/behaviour.md from knockabout eval, robustness and matches --seeds 400 (about 2 min)

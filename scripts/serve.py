@@ -1,8 +1,11 @@
-"""Serves the repository root on 127.0.0.1 for `make play`.
+"""Serves the static site for `make play` and the browser tests.
 
-Usage: python3 scripts/serve.py [PORT]   (default 8000)
-.wasm goes out as application/wasm (needed for streaming compilation) and
-nothing is cached, so a rebuild shows up on reload.
+Usage: python3 scripts/serve.py [PORT] [DIR] [--prefix /PATH/]
+(default 8000, dist/ of the repository, prefix /). With a prefix the site
+is served only under it, as a host would serve it from a sub-path
+(https://host/knockabout/); everything else is 404. .wasm goes out as
+application/wasm (needed for streaming compilation) and nothing is cached,
+so a rebuild shows up on reload.
 """
 import functools
 import http.server
@@ -19,6 +22,12 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         ".js": "text/javascript",
         ".mjs": "text/javascript",
     }
+    prefix = "/"
+
+    def translate_path(self, path):
+        if not path.startswith(self.prefix):
+            return os.path.join(self.directory, "\0not-served")
+        return super().translate_path("/" + path[len(self.prefix):])
 
     def end_headers(self):
         self.send_header("Cache-Control", "no-store")
@@ -26,10 +35,21 @@ class Handler(http.server.SimpleHTTPRequestHandler):
 
 
 def main():
-    port = int(sys.argv[1]) if len(sys.argv) > 1 else 8000
-    handler = functools.partial(Handler, directory=ROOT)
+    args = sys.argv[1:]
+    prefix = "/"
+    if "--prefix" in args:
+        i = args.index("--prefix")
+        prefix = "/" + args[i + 1].strip("/") + "/" if args[i + 1].strip("/") else "/"
+        del args[i:i + 2]
+    port = int(args[0]) if args else 8000
+    directory = os.path.abspath(args[1]) if len(args) > 1 else os.path.join(ROOT, "dist")
+    if not os.path.isfile(os.path.join(directory, "index.html")):
+        sys.exit(f"serve: {directory} has no index.html (run make dist)")
+    Handler.prefix = prefix
+    handler = functools.partial(Handler, directory=directory)
     with http.server.ThreadingHTTPServer(("127.0.0.1", port), handler) as server:
-        print(f"\n  Knockabout is at  http://127.0.0.1:{port}/\n  (serving {ROOT}; Ctrl-C to stop)\n", flush=True)
+        print(f"\n  Knockabout is at  http://127.0.0.1:{port}{prefix}\n  (serving {directory}; Ctrl-C to stop)\n",
+              flush=True)
         try:
             server.serve_forever()
         except KeyboardInterrupt:

@@ -75,6 +75,11 @@ impl Arena {
         &self.fighters
     }
 
+    /// Each fighter's def hash (`script::def_hash`), in spawn order.
+    pub fn def_hashes(&self) -> &[u64] {
+        &self.defs
+    }
+
     /// Steps taken since the arena was built.
     pub fn steps(&self) -> u64 {
         self.world.steps()

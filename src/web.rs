@@ -1,9 +1,14 @@
 //! The wasm-bindgen surface, kept thin: scenarios and the benchmark as JSON
-//! in and out, and `Game` — a `Play` session plus the canvas it draws on.
+//! in and out, fighter scripts and share links, and `Game` — a `Play`
+//! session plus the canvas it draws on.
 
+use std::sync::Arc;
+
+use crate::character::FighterDef;
 use crate::play::{Mode, Play, BUTTON_NAMES, FULL_HEALTH};
 use crate::render::{draw_2d, Gpu};
 use crate::scenario::run_json;
+use crate::script;
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -53,6 +58,30 @@ pub fn button_names() -> Vec<String> {
     BUTTON_NAMES.iter().map(|s| s.to_string()).collect()
 }
 
+/// Checks a fighter script: "" when it is good, else "line:col: message".
+#[wasm_bindgen]
+pub fn check_script(text: &str) -> String {
+    script::parse(text).err().map(|e| e.to_string()).unwrap_or_default()
+}
+
+/// The default fighter's full script.
+#[wasm_bindgen]
+pub fn default_script() -> String {
+    script::write(&FighterDef::default())
+}
+
+/// A script as a share link's value (`#s=` takes it).
+#[wasm_bindgen]
+pub fn script_link(text: &str) -> String {
+    script::url::encode(text)
+}
+
+/// The script a share link's value carries; throws why it cannot be read.
+#[wasm_bindgen]
+pub fn script_from_link(value: &str) -> Result<String, JsError> {
+    script::url::decode(value).map_err(|e| JsError::new(&e))
+}
+
 /// What draws the page: the canvas's 2D context, or wgpu on a surface.
 enum Renderer {
     Cpu(CanvasRenderingContext2d),
@@ -72,6 +101,8 @@ struct GpuTarget {
 #[wasm_bindgen]
 pub struct Game {
     play: Play,
+    /// Player 1's and player 2's fighters, from their scripts.
+    defs: [Arc<FighterDef>; 2],
     canvas: HtmlCanvasElement,
     renderer: Renderer,
 }
@@ -111,7 +142,8 @@ impl Game {
                     .unchecked_into(),
             ),
         };
-        Ok(Game { play: Play::new(mode), canvas, renderer })
+        let defs = [FighterDef::shared_default(), FighterDef::shared_default()];
+        Ok(Game { play: Play::with_defs(mode, defs.clone()), defs, canvas, renderer })
     }
 
     /// The canvas being drawn on (a fresh one after a failed GPU start).
@@ -128,11 +160,20 @@ impl Game {
         .into()
     }
 
-    /// Starts over in `mode` with both fighters back at their marks, under
-    /// physics control.
+    /// Player `player`'s (0 or 1) fighter from now on: the one `text`
+    /// describes, from the next `restart`. Throws the parser's
+    /// "line:col: message" and changes nothing on a bad script.
+    pub fn set_script(&mut self, player: usize, text: &str) -> Result<(), JsError> {
+        let slot = self.defs.get_mut(player).ok_or_else(|| JsError::new("player is 0 or 1"))?;
+        *slot = Arc::new(script::parse(text).map_err(|e| JsError::new(&e.to_string()))?);
+        Ok(())
+    }
+
+    /// Starts over in `mode` with both fighters (the scripts' last set)
+    /// back at their marks, under physics control.
     pub fn restart(&mut self, mode: String) -> Result<(), JsError> {
         let debug = self.play.debug();
-        self.play = Play::new(parse_mode(&mode)?);
+        self.play = Play::with_defs(parse_mode(&mode)?, self.defs.clone());
         self.play.set_debug(debug);
         Ok(())
     }
@@ -181,15 +222,19 @@ impl Game {
     }
 
     /// For the page's HUD and tests: `{tick, renderer, kinematic, fighters:
-    /// [{action, fallen, health, com}]}` as JSON.
+    /// [{name, def (its hash), action, fallen, health, com}]}` as JSON.
     pub fn state(&self) -> String {
         let arena = self.play.arena();
         let fighters: Vec<_> = arena
             .fighters()
             .iter()
-            .map(|f| {
+            .zip(arena.def_hashes())
+            .map(|(f, def)| {
                 let com = f.center_of_mass(arena.world());
-                serde_json::json!({"action": f.action().name(), "fallen": f.fallen(), "health": FULL_HEALTH, "com": [com.x, com.y]})
+                serde_json::json!({
+                    "name": f.def().name, "def": format!("{def:016x}"), "action": f.action().name(),
+                    "fallen": f.fallen(), "health": FULL_HEALTH, "com": [com.x, com.y]
+                })
             })
             .collect();
         let kinematic = self.play.kinematic();

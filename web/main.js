@@ -5,6 +5,7 @@
 import init, { Game, button_names, tick_hz } from '../pkg/knockabout.js';
 import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
+import { Fighters } from './fighters.js';
 
 const MATCH_SECONDS = 60;
 const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
@@ -31,7 +32,7 @@ function fitCanvas() {
 
 // The tick rate comes from the wasm core once it has loaded (`tick_hz`).
 let TICKS_PER_SECOND, step;
-let game, input;
+let game, input, fighters;
 let screen = 'title';
 let mode = 'training';
 let debug = false;
@@ -60,6 +61,18 @@ function startMatch(m) {
 function togglePause() {
   if (screen === 'match') show('pause');
   else if (screen === 'pause') show('match');
+}
+
+// A message that does not stop the game (a bad share link, a failed save).
+function notice(text) {
+  $('notice-text').textContent = text;
+  $('notice').hidden = false;
+}
+
+function toggleFighters() {
+  $('fighters').hidden = !$('fighters').hidden;
+  $('fighters-button').classList.toggle('on', !$('fighters').hidden);
+  if (!$('fighters').hidden) fighters.show();
 }
 
 function toggleHelp() {
@@ -97,6 +110,11 @@ function checkEnd(s) {
 }
 
 function updateHud(s) {
+  s.fighters.forEach((f, i) => {
+    const label = `Player ${i + 1} · ${f.name}`;
+    const el = document.querySelector(`.label.p${i + 1}`);
+    if (el.textContent !== label) el.textContent = label;
+  });
   $('clock').textContent = mode === 'training'
     ? `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`
     : String(Math.max(0, Math.ceil(MATCH_SECONDS - s.tick / TICKS_PER_SECOND)));
@@ -143,7 +161,10 @@ function helpTable() {
 
 function wire() {
   window.addEventListener('keydown', (e) => {
+    // Typing in the fighters' panel is typing, not playing.
+    if (e.target.closest?.('input, textarea, select')) return;
     if (e.key === '?') return toggleHelp();
+    if (e.code === 'KeyO') return toggleFighters();
     if (e.code === 'Escape' || e.code === 'KeyP') return togglePause();
     if (e.code === 'Backquote') return toggleDebug();
     if (e.code === 'KeyY' && screen !== 'title') return toggleKinematic();
@@ -170,6 +191,11 @@ function wire() {
   $('debug-button').onclick = toggleDebug;
   $('kinematic-button').onclick = toggleKinematic;
   $('pause-button').onclick = togglePause;
+  $('fighters-button').onclick = toggleFighters;
+  $('fighters-close').onclick = toggleFighters;
+  $('title-fighters').onclick = toggleFighters;
+  $('notice-close').onclick = () => { $('notice').hidden = true; };
+  fighters.wire();
 
   if (window.matchMedia('(pointer: coarse)').matches) $('touch').hidden = false;
   for (const b of document.querySelectorAll('#touch [data-button]')) {
@@ -192,12 +218,16 @@ async function start() {
   game = await Game.create(canvas, want, 'training');
   canvas = game.canvas();
   $('renderer').textContent = RENDERER_LABELS[game.renderer()];
+  fighters = new Fighters(game, () => (screen === 'title' ? game.restart(mode) : startMatch(mode)), notice);
+  fighters.openLink(location.hash);
+  game.restart(mode);
   helpTable();
   wire();
   window.knockabout = {
     state,
     stats: () => ({ ...stats, screen }),
     start: startMatch,
+    shareLink: () => fighters.shareLink(),
   };
   const m = params.get('mode');
   if (MODES[m]) startMatch(m);

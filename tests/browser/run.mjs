@@ -18,6 +18,7 @@ import zlib from 'node:zlib';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { initSync, script_link } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const figuresOnly = process.argv.includes('--figures');
@@ -39,6 +40,9 @@ const FIGHTER_COLORS = [[0xd6, 0x45, 0x3d], [0x3d, 0x7b, 0xd6]];
 // yellow over a fighter, about this colour).
 const CONTACT_COLOR = [0xff, 0x2b, 0xd6];
 const LIMIT_COLOR = [0xf0, 0xb0, 0x60];
+
+const SUB_PATH = '/knockabout/';
+const dist = path.join(root, 'dist');
 
 let passed = 0;
 let failed = 0;
@@ -62,8 +66,10 @@ async function serve() {
   const port = await freePort();
   // Its request log goes to a file, to read when something fails.
   const log = fs.openSync(path.join(root, 'out/browser/serve.log'), 'w');
-  const server = spawn('python3', [path.join(root, 'scripts/serve.py'), String(port)], { stdio: ['ignore', log, log] });
-  const url = `http://127.0.0.1:${port}/`;
+  // dist/ under a sub-path, as a static host would serve it.
+  const server = spawn('python3', [path.join(root, 'scripts/serve.py'), String(port), path.join(root, 'dist'),
+    '--prefix', SUB_PATH], { stdio: ['ignore', log, log] });
+  const url = `http://127.0.0.1:${port}${SUB_PATH}`;
   for (let i = 0; i < 100; i++) {
     try {
       if ((await fetch(url)).ok) return { server, url };
@@ -297,11 +303,97 @@ async function runInput(url) {
   }
 }
 
+// Share links, against dist/ under the sub-path: a script edited in the
+// panel, its link opened in a fresh page (same text, same fighter), and
+// hostile links (garbage, cut short, 5 MB, a deflate bomb, unknown version,
+// a script with errors, a name that is HTML), each of which must leave a
+// message (or, for the HTML name, plain text), run no script, leave the
+// saved scripts as they were and keep the game at 100 ticks/s.
+async function runLinks(url) {
+  initSync({ module: fs.readFileSync(path.join(dist, 'pkg/knockabout_bg.wasm')) });
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const context = await browser.newContext({ viewport: { width: 960, height: 540 } });
+    const { page, errors } = await open(context, `${url}?mode=training&renderer=cpu`);
+    await page.keyboard.press('KeyO');
+    check('[links] O opens the fighters panel', await page.locator('#fighters').isVisible());
+    const text = 'name = "Edited"\n[joints.knee_l]\nkp = 1800\n';
+    await page.fill('#script-text', 'name = "Edited"\n[joints.knee_l]\nkpp = 1800\n');
+    const typo = await page.locator('#script-error').textContent();
+    check('[links] the editor shows a typo at its line as you type', typo.startsWith('3:1: unknown key `kpp`'), typo);
+    await page.fill('#script-text', text);
+    await page.click('#script-apply');
+    await page.fill('#script-name', 'mine');
+    await page.click('#script-save');
+    const saved = await page.evaluate(() => localStorage.getItem('knockabout.scripts'));
+    await page.click('#script-share');
+    await page.waitForFunction(() => document.getElementById('script-link').value !== '');
+    const link = await page.inputValue('#script-link');
+    const length = await page.locator('#script-link-length').textContent();
+    const s1 = await page.evaluate(() => window.knockabout.state());
+    check('[links] the applied script plays', s1.fighters[0].name === 'Edited', s1.fighters[0].name);
+    check('[links] the link is built on the page\'s own sub-path', link.startsWith(url) && link.includes('#s=1.'), link);
+    check('[links] the page shows the link\'s length', length.startsWith(`${link.length} characters`), length);
+    check('[links] no console error while editing', errors.length === 0, errors.join('; '));
+    await page.close();
+
+    const fresh = await open(context, link);
+    const s2 = await fresh.page.evaluate(() => window.knockabout.state());
+    check('[links] a fresh page opens the link\'s fighter (same def hash)', s2.fighters[0].def === s1.fighters[0].def,
+      `${s2.fighters[0].def} vs ${s1.fighters[0].def}`);
+    await fresh.page.keyboard.press('KeyO');
+    check('[links] and shows the same script text', (await fresh.page.inputValue('#script-text')) === text);
+    await fresh.page.close();
+
+    const bomb = zlib.deflateRawSync(Buffer.alloc(300 * 1024, 32), { level: 9 }).toString('base64url');
+    const good = script_link(text).slice(2);
+    const hostile = {
+      'random bytes': `1.${Buffer.from(Array.from({ length: 300 }, (_, i) => (i * 131 + 7) % 256)).toString('base64url')}`,
+      'a truncated link': script_link(text).slice(0, -6),
+      'a 5 MB fragment': `1.${'A'.repeat(5 * 1024 * 1024)}`,
+      'a deflate bomb': `1.${bomb}`,
+      'an unknown version': `9.${good}`,
+      'a script with errors': script_link('[body]\nheel = 5\n'),
+      'an HTML name': script_link('name = "<img src=x onerror=alert(1)>"\n'),
+    };
+    for (const [what, value] of Object.entries(hostile)) {
+      const tab = await context.newPage();
+      let dialogs = 0;
+      tab.on('dialog', (d) => { dialogs += 1; d.dismiss(); });
+      if (value.length > 1_000_000) {
+        // Over the 2 MB Chromium takes in an address bar: given to the page
+        // as its fragment before its scripts run.
+        await tab.addInitScript((v) => history.replaceState(null, '', `${location.pathname}${location.search}#s=${v}`), value);
+        await tab.goto(`${url}?mode=training&renderer=cpu`);
+      } else {
+        await tab.goto(`${url}?mode=training&renderer=cpu#s=${value}`);
+      }
+      await tab.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null, null, { timeout: 30_000 });
+      const t0 = await tab.evaluate(() => [performance.now(), window.knockabout.state().tick]);
+      await tab.waitForTimeout(1500);
+      const t1 = await tab.evaluate(() => [performance.now(), window.knockabout.state().tick]);
+      const rate = ((t1[1] - t0[1]) * 1000) / (t1[0] - t0[0]);
+      const s = await tab.evaluate(() => window.knockabout.state());
+      const notice = await tab.locator('#notice').isVisible() ? await tab.locator('#notice-text').textContent() : '';
+      const html = what === 'an HTML name';
+      const images = await tab.locator('img').count();
+      const ok = (html ? s.fighters[0].name === '<img src=x onerror=alert(1)>' && images === 0 : notice.includes('could not be opened')
+        && s.fighters[0].name === 'Knockabout') && dialogs === 0 && !(await tab.locator('#banner').isVisible())
+        && (await tab.evaluate(() => localStorage.getItem('knockabout.scripts'))) === saved && rate > 80;
+      check(`[links] ${what}: ${html ? 'the name stays text' : 'a message, the default fighter'}, no script run, saved scripts intact, ${rate.toFixed(0)} ticks/s`,
+        ok, html ? `name ${s.fighters[0].name}, ${images} img` : notice.split('\n')[0].slice(0, 160));
+      await tab.close();
+    }
+  } finally {
+    await close();
+  }
+}
+
 function pageWeight() {
-  const files = ['index.html', 'web/style.css', ...fs.readdirSync(path.join(root, 'web')).filter((f) => f.endsWith('.js')).map((f) => `web/${f}`),
-    'pkg/knockabout.js', 'pkg/knockabout_bg.wasm'];
+  // Everything dist/ holds: what a host serves.
+  const files = fs.readdirSync(dist, { recursive: true }).filter((f) => fs.statSync(path.join(dist, f)).isFile()).sort();
   const sizes = files.map((f) => {
-    const bytes = fs.readFileSync(path.join(root, f));
+    const bytes = fs.readFileSync(path.join(dist, f));
     return { file: f, bytes: bytes.length, gzipped: zlib.gzipSync(bytes).length };
   });
   const total = (key) => sizes.reduce((sum, s) => sum + s[key], 0);
@@ -322,6 +414,7 @@ async function main() {
     }
     if (!figuresOnly) {
       await runInput(url).catch((e) => check('[input] ran', false, e.message.split('\n')[0]));
+      await runLinks(url).catch((e) => check('[links] ran', false, e.message.split('\n')[0]));
     }
   } finally {
     server.kill();
