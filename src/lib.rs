@@ -8,6 +8,7 @@
 
 pub mod arena;
 pub mod character;
+pub mod game;
 pub mod math;
 pub mod measure;
 pub mod physics;

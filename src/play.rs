@@ -7,6 +7,7 @@ mod cpu;
 
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, Action, Drive, FighterDef};
+use crate::game::{Event, Referee, Rules};
 use crate::math::Vec2;
 use crate::physics::TerrainKind;
 use crate::render::Scene;
@@ -18,8 +19,6 @@ use std::sync::Arc;
 const PUSH_IMPULSE: f32 = 60.0;
 /// Where a session starts: two fighters face to face on flat ground.
 const START: [(f32, f32); 2] = [(-0.8, 1.0), (0.8, -1.0)];
-/// Every fighter's health (of 100) until hits exist.
-pub const FULL_HEALTH: f32 = 100.0;
 /// The CPU opponent's seed unless told otherwise.
 const CPU_SEED: u64 = 1;
 
@@ -62,6 +61,10 @@ pub struct Play {
     /// told only about changes.
     asked: [Action; 2],
     last_buttons: [u32; 2],
+    /// The match's rules and state (vs CPU and two players; training has none).
+    referee: Option<Referee>,
+    /// What the referee saw since the page last took them.
+    events: Vec<Event>,
     prev: Scene,
     current: Scene,
 }
@@ -72,7 +75,8 @@ impl Play {
         Play::with_defs(mode, [FighterDef::shared_default(), FighterDef::shared_default()])
     }
 
-    /// A session in `mode` between fighters `defs` (player 1's, player 2's).
+    /// A session in `mode` between fighters `defs` (player 1's, player 2's):
+    /// a match under the default rules, except in training.
     pub fn with_defs(mode: Mode, defs: [Arc<FighterDef>; 2]) -> Play {
         let mut defs = defs.into_iter();
         let arena =
@@ -87,9 +91,34 @@ impl Play {
             debug: false,
             asked: [Action::Stand; 2],
             last_buttons: [0; 2],
+            referee: (mode != Mode::Training).then(|| Referee::new(Rules::default())),
+            events: Vec::new(),
             prev: current.clone(),
             current,
         }
+    }
+
+    /// The same session with no match rules: play goes on whatever happens
+    /// (the controller's measurements play CPU against CPU this way).
+    pub fn without_rules(mut self) -> Play {
+        self.referee = None;
+        self
+    }
+
+    /// The same session under `rules` (training too).
+    pub fn with_rules(mut self, rules: Rules) -> Play {
+        self.referee = Some(Referee::new(rules));
+        self
+    }
+
+    /// The match's referee, if the session has rules.
+    pub fn referee(&self) -> Option<&Referee> {
+        self.referee.as_ref()
+    }
+
+    /// What the referee saw since the last call.
+    pub fn take_events(&mut self) -> Vec<Event> {
+        std::mem::take(&mut self.events)
     }
 
     /// The arena being played.
@@ -151,9 +180,18 @@ impl Play {
 
     /// Exactly one 0.01 s step with these held buttons (player 1, player 2).
     /// In vs-CPU mode player 2's buttons are ignored: the CPU holds its own.
+    /// Under match rules, buttons count only while fighting, and a tick of
+    /// hit-stop leaves everything where it is.
     pub fn tick(&mut self, mut buttons: [u32; 2]) {
-        if self.mode == Mode::Cpu {
-            buttons[1] = self.cpu.buttons(&self.arena, 1, self.ticks);
+        self.ticks += 1;
+        if self.referee.as_mut().is_some_and(|r| r.freeze()) {
+            self.prev = self.current.clone();
+            return;
+        }
+        if !self.referee.as_ref().is_none_or(|r| r.accepts_inputs()) {
+            buttons = [0; 2];
+        } else if self.mode == Mode::Cpu {
+            buttons[1] = self.cpu.buttons(&self.arena, 1, self.ticks - 1);
         }
         for (i, &b) in buttons.iter().enumerate() {
             let action = action_for(b, self.arena.fighters()[i].facing());
@@ -165,9 +203,30 @@ impl Play {
         }
         self.last_buttons = buttons;
         self.arena.step();
-        self.ticks += 1;
+        if let Some(r) = self.referee.as_mut() {
+            self.events.extend(r.observe(&self.arena));
+            if r.new_round_begun() {
+                self.back_to_marks();
+            }
+        }
         let now = self.scene_now();
         self.prev = std::mem::replace(&mut self.current, now);
+    }
+
+    /// Both fighters built anew at their starting marks (a new round).
+    fn back_to_marks(&mut self) {
+        let defs: Vec<_> = self.arena.fighters().iter().map(|f| f.def().clone()).collect();
+        let drive = if self.kinematic { Drive::Kinematic } else { Drive::Servos };
+        self.arena = arena(
+            START
+                .iter()
+                .zip(defs)
+                .map(|(&(x, facing), def)| Spawn { def, drive, ..Spawn::new(x, facing) })
+                .collect::<Vec<_>>(),
+        );
+        self.asked = [Action::Stand; 2];
+        self.last_buttons = [0; 2];
+        self.current = self.scene_now();
     }
 
     /// The scene `alpha` of the way from the previous step to the last one.
@@ -176,8 +235,8 @@ impl Play {
     }
 
     fn scene_now(&self) -> Scene {
-        // Full until hits exist.
-        let scene = Scene::of(&self.arena).with_health_bars([1.0; 2]);
+        let health = self.referee.as_ref().map_or([1.0; 2], |r| r.health().map(|h| h / r.rules().health));
+        let scene = Scene::of(&self.arena).with_health_bars(health);
         if self.debug {
             scene.with_debug(&self.arena)
         } else {

@@ -5,7 +5,8 @@
 use std::sync::Arc;
 
 use crate::character::FighterDef;
-use crate::play::{Mode, Play, BUTTON_NAMES, FULL_HEALTH};
+use crate::game::{Event, Phase};
+use crate::play::{Mode, Play, BUTTON_NAMES};
 use crate::render::{draw_2d, Gpu};
 use crate::scenario::run_json;
 use crate::script;
@@ -221,25 +222,72 @@ impl Game {
         Ok(())
     }
 
-    /// For the page's HUD and tests: `{tick, renderer, kinematic, fighters:
-    /// [{name, def (its hash), action, fallen, health, com}]}` as JSON.
+    /// For the page's HUD and tests: `{tick, renderer, kinematic, match,
+    /// fighters: [{name, def (its hash), action, fallen, health, com}]}` as
+    /// JSON; `match` is null in training, else `{phase, round,
+    /// seconds_left, winner, how, rounds: [won, won], hits, blocks,
+    /// knockdowns}` (winner and how: the round's or the match's, when over).
     pub fn state(&self) -> String {
         let arena = self.play.arena();
+        let referee = self.play.referee();
+        let health = referee.map_or([100.0; 2], |r| r.health());
         let fighters: Vec<_> = arena
             .fighters()
             .iter()
             .zip(arena.def_hashes())
-            .map(|(f, def)| {
+            .zip(health)
+            .map(|((f, def), health)| {
                 let com = f.center_of_mass(arena.world());
                 serde_json::json!({
                     "name": f.def().name, "def": format!("{def:016x}"), "action": f.action().name(),
-                    "fallen": f.fallen(), "health": FULL_HEALTH, "com": [com.x, com.y]
+                    "fallen": f.fallen(), "health": health, "com": [com.x, com.y]
                 })
             })
             .collect();
+        let game = referee.map(|r| {
+            let (winner, how) = match r.phase() {
+                Phase::RoundOver { winner, how } => (winner, Some(how.name())),
+                Phase::MatchOver { winner } => (winner, None),
+                _ => (None, None),
+            };
+            let t = r.tally();
+            serde_json::json!({
+                "phase": r.phase().name(), "round": r.round(), "seconds_left": r.seconds_left(),
+                "winner": winner, "how": how, "rounds": [t[0].rounds, t[1].rounds],
+                "hits": [t[0].hits, t[1].hits], "blocks": [t[0].blocks, t[1].blocks],
+                "knockdowns": [t[0].knockdowns, t[1].knockdowns]
+            })
+        });
         let kinematic = self.play.kinematic();
-        serde_json::json!({"tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "fighters": fighters})
-            .to_string()
+        serde_json::json!({
+            "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
+            "fighters": fighters
+        })
+        .to_string()
+    }
+
+    /// What the referee saw since the last call, as a JSON array: `{kind:
+    /// "hit", attacker, defender, damage, blocked, region}`, `{kind:
+    /// "knockdown", fighter}`, `{kind: "round_end", round, winner, how}`,
+    /// `{kind: "match_end", winner}`.
+    pub fn events(&mut self) -> String {
+        let events: Vec<_> = self
+            .play
+            .take_events()
+            .into_iter()
+            .map(|e| match e {
+                Event::Hit { attacker, defender, at, damage, blocked, .. } => serde_json::json!({
+                    "kind": "hit", "attacker": attacker, "defender": defender, "damage": damage,
+                    "blocked": blocked, "region": crate::game::Region::of(at).name()
+                }),
+                Event::Knockdown { fighter } => serde_json::json!({"kind": "knockdown", "fighter": fighter}),
+                Event::RoundEnd { round, winner, how } => {
+                    serde_json::json!({"kind": "round_end", "round": round, "winner": winner, "how": how.name()})
+                }
+                Event::MatchEnd { winner } => serde_json::json!({"kind": "match_end", "winner": winner}),
+            })
+            .collect();
+        serde_json::Value::Array(events).to_string()
     }
 }
 

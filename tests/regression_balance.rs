@@ -621,7 +621,7 @@ fn a_fall_that_ends_on_the_feet_hands_over_to_the_balance_at_once() {
     use knockabout::play::{Cpu, Mode, Play};
     let mut longest = (0, 0);
     for seed in 0..10 {
-        let mut play = Play::new(Mode::Cpu);
+        let mut play = Play::new(Mode::Cpu).without_rules();
         play.set_cpu_seed(seed);
         let mut cpu = Cpu::new(seed + 1000);
         let mut spell = [0; 2];

@@ -7,7 +7,6 @@ import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
 import { Fighters } from './fighters.js';
 
-const MATCH_SECONDS = 60;
 const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
 const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (Canvas 2D)' };
 
@@ -33,6 +32,8 @@ function fitCanvas() {
 // The tick rate comes from the wasm core once it has loaded (`tick_hz`).
 let TICKS_PER_SECOND, step;
 let game, input, fighters;
+// The referee's last 100 events (hits, knockdowns, round ends), for tests.
+let recent = [];
 let screen = 'title';
 let mode = 'training';
 let debug = false;
@@ -54,6 +55,8 @@ function startMatch(m) {
   kinematic = false;
   $('kinematic-button').classList.remove('on');
   Object.assign(stats, { frames: 0, ticks: 0, simMs: 0, drawMs: 0 });
+  recent = [];
+  game.events();
   $('mode').textContent = MODES[mode];
   show('match');
 }
@@ -96,18 +99,16 @@ function state() {
   return JSON.parse(game.state());
 }
 
-// Until the match-rules issue lands: a fall loses, the clock running out draws.
+// The match's rules are the core's (src/game): the page only shows them.
 function checkEnd(s) {
-  if (mode === 'training') return;
-  const fell = s.fighters.map((f) => f.fallen);
-  const timeUp = s.tick >= MATCH_SECONDS * TICKS_PER_SECOND;
-  if (!fell.includes(true) && !timeUp) return;
-  let text = 'Draw';
-  if (fell[0] !== fell[1]) text = `Player ${fell[0] ? 2 : 1} wins — player ${fell[0] ? 1 : 2} went down`;
-  else if (timeUp) text = 'Time — a draw';
-  $('result-text').textContent = text;
+  if (s.match?.phase !== 'match_over') return;
+  const [a, b] = s.match.rounds;
+  const w = s.match.winner;
+  $('result-text').textContent = w === null ? `A draw, ${a}–${b}` : `Player ${w + 1} wins, ${Math.max(a, b)}–${Math.min(a, b)}`;
   show('results');
 }
+
+const CALLS = { ko: 'KO', time: 'Time', ring_out: 'Ring out' };
 
 function updateHud(s) {
   s.fighters.forEach((f, i) => {
@@ -115,9 +116,15 @@ function updateHud(s) {
     const el = document.querySelector(`.label.p${i + 1}`);
     if (el.textContent !== label) el.textContent = label;
   });
-  $('clock').textContent = mode === 'training'
-    ? `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`
-    : String(Math.max(0, Math.ceil(MATCH_SECONDS - s.tick / TICKS_PER_SECOND)));
+  const m = s.match;
+  $('clock').textContent = m ? String(Math.ceil(m.seconds_left)) : `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`;
+  const modeText = m ? `${MODES[mode]} · round ${m.round} · ${m.rounds[0]}–${m.rounds[1]}` : MODES[mode];
+  if ($('mode').textContent !== modeText) $('mode').textContent = modeText;
+  let call = '';
+  if (m?.phase === 'intro') call = `Round ${m.round}`;
+  else if (m?.phase === 'round_over') call = `${CALLS[m.how]}${m.winner === null ? ' — a draw' : ` — player ${m.winner + 1}`}`;
+  if ($('call').textContent !== call) $('call').textContent = call;
+  $('call').hidden = !call;
 }
 
 let padStartWas = false;
@@ -139,6 +146,7 @@ function frame(now) {
       stats.ticks += ticks;
       stats.simMs += t1 - t0;
       stats.drawMs += t2 - t1;
+      recent = [...recent, ...JSON.parse(game.events())].slice(-100);
       const s = state();
       updateHud(s);
       checkEnd(s);
@@ -228,6 +236,7 @@ async function start() {
     stats: () => ({ ...stats, screen }),
     start: startMatch,
     shareLink: () => fighters.shareLink(),
+    events: () => recent,
   };
   const m = params.get('mode');
   if (MODES[m]) startMatch(m);

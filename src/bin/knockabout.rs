@@ -28,6 +28,8 @@ const USAGE: &str = "usage:
   knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps
   knockabout matches [--seeds N] [--from S]  CPU against CPU, one minute for each of seeds S..S+N
                                          (default 400 from 0): falls, time down, the first fall
+  knockabout match [--seed N]            a whole CPU-against-CPU match under the rules, as JSON
+  knockabout fights [--seeds N]          the figures of N such matches (default 20): hits, blocks, knockdowns, endings
   knockabout script check FILE|-         check a fighter script (exit 2 with FILE:line:col: message)
   knockabout script write                the default fighter's full script
   knockabout script url FILE|-           the share-link fragment (#s=...) for a script";
@@ -43,6 +45,8 @@ fn main() -> ExitCode {
         Some("robustness") => measure(&args[1..], robustness::report),
         Some("matches") => matches(&args[1..]),
         Some("script") => script(&args[1..]),
+        Some("match") => match_(&args[1..]),
+        Some("fights") => fights(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -89,6 +93,28 @@ fn matches(args: &[String]) -> Result<String, String> {
         }
     }
     Ok(robustness::matches(&Lab::default(), from..from + seeds).trim_end().to_string())
+}
+
+/// The number after `flag` in `args` (`[flag, n]`), or `default` when empty.
+fn count(args: &[String], flag: &str, default: u64) -> Result<u64, String> {
+    match args {
+        [] => Ok(default),
+        [f, n] if f == flag => n.parse().map_err(|_| format!("{flag}: {n:?} is not a whole number")),
+        _ => Err(USAGE.to_string()),
+    }
+}
+
+/// `match`: one CPU-against-CPU match under the rules.
+fn match_(args: &[String]) -> Result<String, String> {
+    let seed = count(args, "--seed", 0)?;
+    let report = knockabout::measure::fight::play_match(seed);
+    Ok(serde_json::to_string(&report).expect("a report serialises"))
+}
+
+/// `fights`: the figures of seeds 0..N.
+fn fights(args: &[String]) -> Result<String, String> {
+    let n = count(args, "--seeds", 20)?.clamp(1, 10_000);
+    Ok(knockabout::measure::fight::fights(0..n))
 }
 
 /// `script check|write|url`.

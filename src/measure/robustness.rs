@@ -135,7 +135,7 @@ fn kicks(lab: &Lab) -> String {
 /// ticks, then 4 s let go. Metres moved in all and after letting go, and
 /// whether it ended standing still.
 pub fn press(lab: &Lab, key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
-    let mut game = Play::with_defs(Mode::Versus, [lab.def.clone(), lab.def.clone()]);
+    let mut game = Play::with_defs(Mode::Versus, [lab.def.clone(), lab.def.clone()]).without_rules();
     let x = |game: &Play| game.arena().fighters()[0].center_of_mass(game.arena().world()).x;
     for _ in 0..settle {
         game.tick([0, 0]);
@@ -209,7 +209,7 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
     let mut unprovoked = 0;
     let count = seeds.end.saturating_sub(seeds.start);
     for seed in seeds {
-        let mut game = Play::with_defs(Mode::Cpu, [lab.def.clone(), lab.def.clone()]);
+        let mut game = Play::with_defs(Mode::Cpu, [lab.def.clone(), lab.def.clone()]).without_rules();
         game.set_cpu_seed(seed);
         let mut player = Cpu::new(seed + 1000);
         let mut seen = [0; 2];

@@ -309,6 +309,40 @@ async function runInput(url) {
 // a script with errors, a name that is HTML), each of which must leave a
 // message (or, for the HTML name, plain text), run no script, leave the
 // saved scripts as they were and keep the game at 100 ticks/s.
+// A new player against the CPU: walk in, jab, again, until a jab lands and
+// the CPU's health drops (the referee is the core's, the bar the scene's).
+async function runFight(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const context = await browser.newContext({ viewport: { width: 960, height: 540 } });
+    const { page, errors } = await open(context, `${url}?mode=cpu&renderer=cpu`);
+    let landed = false;
+    const t0 = Date.now();
+    while (!landed && Date.now() - t0 < 25_000) {
+      const s = await page.evaluate(() => window.knockabout.state());
+      if (s.fighters[1].com[0] - s.fighters[0].com[0] > 1.0) {
+        await page.keyboard.down('KeyD');
+        await page.waitForTimeout(200);
+        await page.keyboard.up('KeyD');
+      } else {
+        await page.keyboard.press('KeyF');
+        await page.waitForTimeout(400);
+      }
+      landed = (await page.evaluate(() => window.knockabout.events()))
+        .some((e) => e.kind === 'hit' && e.attacker === 0 && !e.blocked);
+    }
+    const s = await page.evaluate(() => window.knockabout.state());
+    await page.screenshot({ path: shotPath('fight-cpu') });
+    check('[fight] walking in and jabbing lands a hit on the CPU that lowers its health',
+      landed && s.fighters[1].health < 100, `landed ${landed}, CPU health ${s.fighters[1].health.toFixed(1)}, round ${s.match?.round}`);
+    check('[fight] the match state is the core\'s: phase, round, clock', s.match && ['fight', 'round_over', 'intro', 'match_over'].includes(s.match.phase)
+      && s.match.round >= 1 && s.match.seconds_left <= 60, JSON.stringify(s.match));
+    check('[fight] no console error', errors.length === 0, errors.join('; '));
+  } finally {
+    await close();
+  }
+}
+
 async function runLinks(url) {
   initSync({ module: fs.readFileSync(path.join(dist, 'pkg/knockabout_bg.wasm')) });
   const { browser, close } = await launch({ flags: [] });
@@ -415,6 +449,7 @@ async function main() {
     if (!figuresOnly) {
       await runInput(url).catch((e) => check('[input] ran', false, e.message.split('\n')[0]));
       await runLinks(url).catch((e) => check('[links] ran', false, e.message.split('\n')[0]));
+      await runFight(url).catch((e) => check('[fight] ran', false, e.message.split('\n')[0]));
     }
   } finally {
     server.kill();

@@ -1,0 +1,115 @@
+//! Whole matches under the rules, CPU against CPU: what `knockabout match`
+//! prints, and the figures of many (`knockabout fights`).
+
+use serde::Serialize;
+
+use crate::game::{Event, Phase};
+use crate::play::{Cpu, Mode, Play};
+use crate::tick::{ticks, DT};
+
+/// The longest a match may run before it is called off, s (three rounds
+/// with their intros and pauses take about 190 s).
+const MAX_SECONDS: f32 = 240.0;
+/// A fall with no hit this long before it came from nothing, s.
+const UNPROVOKED: f32 = 1.5;
+
+/// One round of a match.
+#[derive(Clone, Debug, Serialize)]
+pub struct RoundReport {
+    /// 0, 1, or None for a draw.
+    pub winner: Option<usize>,
+    /// ko, time or ring_out.
+    pub how: &'static str,
+    /// Ticks it lasted, intro included.
+    pub ticks: u64,
+}
+
+/// A whole match.
+#[derive(Clone, Debug, Serialize)]
+pub struct MatchReport {
+    /// The CPU seeds are `seed` (player 2) and `seed + 1000` (player 1).
+    pub seed: u64,
+    /// 0, 1, or None for a draw (or a match called off).
+    pub winner: Option<usize>,
+    /// Each round.
+    pub rounds: Vec<RoundReport>,
+    /// Health left at the end, per fighter.
+    pub health: [f32; 2],
+    /// Clean hits landed, per fighter.
+    pub hits: [u32; 2],
+    /// Hits blocked, per fighter.
+    pub blocks: [u32; 2],
+    /// Knockdowns suffered, per fighter.
+    pub knockdowns: [u32; 2],
+    /// Knockdowns with no clean hit on the fighter in the 1.5 s before.
+    pub unprovoked: u32,
+    /// Ticks played.
+    pub ticks: u64,
+}
+
+/// Plays one CPU-against-CPU match under the default rules.
+pub fn play_match(seed: u64) -> MatchReport {
+    let mut game = Play::new(Mode::Cpu);
+    game.set_cpu_seed(seed);
+    let mut player = Cpu::new(seed + 1000);
+    let (mut rounds, mut round_start, mut unprovoked) = (Vec::new(), 0u64, 0);
+    let mut last_hit = [None::<u64>; 2];
+    let mut winner = None;
+    for tick in 0..ticks(MAX_SECONDS) {
+        let buttons = player.buttons(game.arena(), 0, game.ticks());
+        game.tick([buttons, 0]);
+        for e in game.take_events() {
+            match e {
+                Event::Hit { defender, blocked: false, .. } => last_hit[defender] = Some(tick),
+                Event::Knockdown { fighter } => {
+                    let window = ticks(UNPROVOKED);
+                    unprovoked += last_hit[fighter].is_none_or(|t| tick - t > window) as u32;
+                }
+                Event::RoundEnd { winner, how, .. } => {
+                    rounds.push(RoundReport { winner, how: how.name(), ticks: tick + 1 - round_start });
+                    round_start = tick + 1;
+                }
+                _ => {}
+            }
+        }
+        if let Some(Phase::MatchOver { winner: w }) = game.referee().map(|r| r.phase()) {
+            winner = w;
+            break;
+        }
+    }
+    let r = game.referee().expect("a CPU match has rules");
+    let t = r.tally();
+    MatchReport {
+        seed,
+        winner,
+        rounds,
+        health: r.health(),
+        hits: [t[0].hits, t[1].hits],
+        blocks: [t[0].blocks, t[1].blocks],
+        knockdowns: [t[0].knockdowns, t[1].knockdowns],
+        unprovoked,
+        ticks: game.ticks(),
+    }
+}
+
+/// The figures of matches `seeds`: per round, clean hits, blocks and
+/// knockdowns; how rounds end; knockdowns that no hit brought.
+pub fn fights(seeds: std::ops::Range<u64>) -> String {
+    let reports: Vec<MatchReport> = seeds.map(play_match).collect();
+    let rounds: usize = reports.iter().map(|m| m.rounds.len()).sum();
+    let per_round = |f: &dyn Fn(&MatchReport) -> u32| reports.iter().map(f).sum::<u32>() as f32 / rounds.max(1) as f32;
+    let ended = |how: &str| reports.iter().flat_map(|m| &m.rounds).filter(|r| r.how == how).count();
+    let knockdowns: u32 = reports.iter().map(|m| m.knockdowns[0] + m.knockdowns[1]).sum();
+    let unprovoked: u32 = reports.iter().map(|m| m.unprovoked).sum();
+    let seconds = reports.iter().map(|m| m.ticks).sum::<u64>() as f32 * DT;
+    format!(
+        "{} CPU-against-CPU matches, {rounds} rounds, {seconds:.0} s: per round {:.1} clean hits, {:.1} blocks, {:.2} knockdowns; rounds ended by KO {}, time {}, ring-out {}; {unprovoked} of {knockdowns} knockdowns with no clean hit in the 1.5 s before",
+        reports.len(),
+        per_round(&|m| m.hits[0] + m.hits[1]),
+        per_round(&|m| m.blocks[0] + m.blocks[1]),
+        per_round(&|m| m.knockdowns[0] + m.knockdowns[1]),
+        ended("ko"),
+        ended("time"),
+        ended("ring_out"),
+    )
+}

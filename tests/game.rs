@@ -1,0 +1,193 @@
+//! The fight's rules (src/game): hits from contact, blocks, chip, knockdowns,
+//! KO, time-out, rounds, hit-stop, and whole CPU matches that replay.
+
+use knockabout::arena::{Arena, Spawn};
+use knockabout::character::{link, Action};
+use knockabout::game::{Ending, Event, Phase, Referee, Rules};
+use knockabout::math::Vec2;
+use knockabout::measure::fight::play_match;
+use knockabout::physics::Terrain;
+use knockabout::play::{Mode, Play};
+
+/// Two default fighters `gap` apart (hips), face to face.
+fn duel(gap: f32) -> Arena {
+    Arena::new(Terrain::flat(20.0), &[Spawn::new(-0.5 * gap, 1.0), Spawn::new(0.5 * gap, -1.0)])
+}
+
+/// Rules with a short intro, so that tests fight at once.
+fn quick() -> Rules {
+    Rules { intro_ticks: 1, ..Rules::default() }
+}
+
+/// Steps `arena` `ticks` times under `referee`, `act` first each tick;
+/// every event seen.
+fn run(arena: &mut Arena, referee: &mut Referee, ticks: u64, mut act: impl FnMut(u64, &mut Arena)) -> Vec<Event> {
+    let mut events = Vec::new();
+    for t in 0..ticks {
+        act(t, arena);
+        arena.step();
+        events.extend(referee.observe(arena));
+    }
+    events
+}
+
+fn clean_hits(events: &[Event], by: usize) -> Vec<f32> {
+    events
+        .iter()
+        .filter_map(|e| match *e {
+            Event::Hit { attacker, blocked: false, damage, .. } if attacker == by => Some(damage),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn a_jab_in_reach_lands_and_one_out_of_reach_does_not() {
+    for (gap, lands) in [(0.9, true), (2.0, false)] {
+        let mut arena = duel(gap);
+        let mut r = Referee::new(quick());
+        let events = run(&mut arena, &mut r, 100, |t, a| {
+            if t == 10 {
+                a.act(0, Action::Jab)
+            }
+        });
+        let hits = clean_hits(&events, 0);
+        assert_eq!(!hits.is_empty(), lands, "gap {gap}: {events:?}");
+        if lands {
+            assert!(r.health()[1] < 100.0 && r.health()[0] == 100.0, "{:?}", r.health());
+            assert_eq!(r.tally()[0].hits as usize, hits.len());
+        }
+    }
+}
+
+#[test]
+fn standing_together_is_not_hitting() {
+    // Guards touching, feet close, nobody striking: no hits for 5 s.
+    let mut arena = duel(0.8);
+    let mut r = Referee::new(quick());
+    let events = run(&mut arena, &mut r, 500, |_, _| {});
+    assert!(events.iter().all(|e| !matches!(e, Event::Hit { .. })), "{events:?}");
+    assert_eq!(r.health(), [100.0; 2]);
+}
+
+#[test]
+fn a_jab_into_a_guard_is_blocked_and_chip_never_knocks_out() {
+    let mut arena = duel(0.9);
+    // One health point: a clean hit would end the round, the chip must not.
+    let mut r = Referee::new(Rules { health: 1.0, ..quick() });
+    let events = run(&mut arena, &mut r, 120, |t, a| match t {
+        0 => a.act(1, Action::Protect),
+        30 => a.act(0, Action::Jab),
+        _ => {}
+    });
+    let blocked = events.iter().filter(|e| matches!(e, Event::Hit { blocked: true, .. })).count();
+    assert!(blocked >= 1, "{events:?}");
+    assert!(r.health()[1] > 0.0, "chip took the last point: {:?}", r.health());
+    assert_eq!(r.phase(), Phase::Fight, "a block ended the round");
+    assert!(r.tally()[1].blocks >= 1);
+}
+
+#[test]
+fn a_knockdown_costs_health_and_lying_too_long_is_a_ko() {
+    let mut arena = duel(3.0);
+    let rules = Rules { down_ticks: 30, round_over_ticks: 10_000, ..quick() };
+    let (cost, health) = (rules.knockdown_cost, rules.health);
+    let mut r = Referee::new(rules);
+    let events = run(&mut arena, &mut r, 300, |t, a| {
+        if t == 5 {
+            a.push(1, link::HEAD, Vec2::new(90.0, 0.0));
+        }
+    });
+    assert!(events.contains(&Event::Knockdown { fighter: 1 }), "{events:?}");
+    assert_eq!(r.tally()[1].knockdowns, 1, "{events:?}");
+    let end = events.iter().find_map(|e| match e {
+        Event::RoundEnd { winner, how, .. } => Some((*winner, *how)),
+        _ => None,
+    });
+    assert_eq!(end, Some((Some(0), Ending::Ko)), "{events:?}");
+    assert!(health - r.health()[1] >= cost);
+}
+
+#[test]
+fn at_time_the_healthier_fighter_wins_and_equal_health_draws() {
+    let rules = Rules { round_ticks: 150, ..quick() };
+    // Nothing happens: a drawn round.
+    let mut arena = duel(3.0);
+    let mut r = Referee::new(rules.clone());
+    let events = run(&mut arena, &mut r, 160, |_, _| {});
+    assert!(events.contains(&Event::RoundEnd { round: 1, winner: None, how: Ending::Time }), "{events:?}");
+    // A jab lands: its thrower wins on time.
+    let mut arena = duel(0.9);
+    let mut r = Referee::new(rules);
+    let events = run(&mut arena, &mut r, 160, |t, a| {
+        if t == 10 {
+            a.act(0, Action::Jab)
+        }
+    });
+    assert!(events.contains(&Event::RoundEnd { round: 1, winner: Some(0), how: Ending::Time }), "{events:?}");
+}
+
+#[test]
+fn a_clean_hit_freezes_the_match_for_its_hit_stop() {
+    let mut play = Play::new(Mode::Versus);
+    let jab = knockabout::play::button::JAB;
+    // Walk in (player 1 holds right) to 0.95 m, then jab until a hit lands.
+    let mut frozen = None;
+    for t in 0..3000 {
+        let w = play.arena().world();
+        let [a, b] = [0, 1].map(|i| play.arena().fighters()[i].center_of_mass(w).x);
+        let b = if b - a > 0.95 {
+            knockabout::play::button::RIGHT
+        } else if t % 50 < 5 {
+            jab
+        } else {
+            0
+        };
+        let before = play.arena().hash();
+        play.tick([b, 0]);
+        if let Some(n) = frozen.as_mut() {
+            if *n > 0 {
+                assert_eq!(play.arena().hash(), before, "tick {t}: the arena moved during hit-stop");
+                *n -= 1;
+                continue;
+            }
+            return;
+        }
+        if play.take_events().iter().any(|e| matches!(e, Event::Hit { blocked: false, .. })) {
+            frozen = Some(play.referee().unwrap().rules().hitstop_light);
+        }
+    }
+    panic!("no clean hit in 30 s of walking in and jabbing");
+}
+
+#[test]
+fn a_new_round_starts_both_fighters_afresh_at_their_marks() {
+    let mut play = Play::new(Mode::Versus).with_rules(Rules { stage_half_width: 1.5, ..Rules::default() });
+    let start: Vec<f32> = play.arena().fighters().iter().map(|f| f.center_of_mass(play.arena().world()).x).collect();
+    // Player 1 walks off the stage: ring-out, then round 2 begins.
+    for _ in 0..3000 {
+        play.tick([knockabout::play::button::LEFT, 0]);
+        if play.referee().unwrap().round() == 2 {
+            break;
+        }
+    }
+    let r = play.referee().unwrap();
+    assert_eq!(r.round(), 2, "never reached round 2");
+    assert_eq!(r.tally()[1].rounds, 1);
+    assert_eq!(r.health(), [100.0; 2]);
+    let now: Vec<f32> = play.arena().fighters().iter().map(|f| f.center_of_mass(play.arena().world()).x).collect();
+    for (a, b) in start.iter().zip(&now) {
+        assert!((a - b).abs() < 0.05, "{start:?} vs {now:?}");
+    }
+}
+
+#[test]
+fn cpu_matches_end_and_replay_bit_for_bit() {
+    for seed in [1, 2] {
+        let a = play_match(seed);
+        let b = play_match(seed);
+        assert!(a.winner.is_some() || a.rounds.iter().any(|r| r.winner.is_none()), "{a:?}");
+        assert!((2..=3).contains(&a.rounds.len()), "{a:?}");
+        assert_eq!(format!("{a:?}"), format!("{b:?}"));
+    }
+}
