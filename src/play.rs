@@ -4,6 +4,7 @@
 
 pub mod button;
 mod cpu;
+pub mod replay;
 
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, Action, Drive, FighterDef};
@@ -11,6 +12,7 @@ use crate::game::{Event, Referee, Rules};
 use crate::math::Vec2;
 use crate::physics::TerrainKind;
 use crate::render::Scene;
+use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 pub use button::BUTTON_NAMES;
 pub use cpu::Cpu;
 use std::sync::Arc;
@@ -19,8 +21,8 @@ use std::sync::Arc;
 const PUSH_IMPULSE: f32 = 60.0;
 /// Where a session starts: two fighters face to face on flat ground.
 const START: [(f32, f32); 2] = [(-0.8, 1.0), (0.8, -1.0)];
-/// The CPU opponent's seed unless told otherwise.
-const CPU_SEED: u64 = 1;
+/// The CPU opponent's seed unless told otherwise (the page's).
+pub const CPU_SEED: u64 = 1;
 
 /// Who plays player 2, and whether the training buttons work.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -34,14 +36,18 @@ pub enum Mode {
 }
 
 impl Mode {
+    /// Its name: `cpu`, `versus` or `training`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Mode::Cpu => "cpu",
+            Mode::Versus => "versus",
+            Mode::Training => "training",
+        }
+    }
+
     /// The mode named `cpu`, `versus` or `training`; `None` for any other name.
     pub fn from_name(name: &str) -> Option<Mode> {
-        match name {
-            "cpu" => Some(Mode::Cpu),
-            "versus" => Some(Mode::Versus),
-            "training" => Some(Mode::Training),
-            _ => None,
-        }
+        [Mode::Cpu, Mode::Versus, Mode::Training].into_iter().find(|m| m.name() == name)
     }
 }
 
@@ -114,6 +120,69 @@ impl Play {
     /// The match's referee, if the session has rules.
     pub fn referee(&self) -> Option<&Referee> {
         self.referee.as_ref()
+    }
+
+    /// The whole session's state as bytes: everything that decides its
+    /// future (the arena, the CPU's stream and choice, the referee, the
+    /// buttons last held, the tick), none of its presentation.
+    pub fn snapshot(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.header(b"KNKP");
+        w.u8(self.mode as u8);
+        w.u64(self.ticks);
+        w.bool(self.kinematic);
+        for i in 0..2 {
+            w.u8(self.asked[i].index());
+            w.u32(self.last_buttons[i]);
+        }
+        self.cpu.write(&mut w);
+        w.bool(self.referee.is_some());
+        if let Some(r) = &self.referee {
+            r.write(&mut w);
+        }
+        w.bytes(&self.arena.snapshot());
+        w.into_bytes()
+    }
+
+    /// The 64-bit FNV-1a hash of `snapshot()`.
+    pub fn hash(&self) -> u64 {
+        fnv1a64(&self.snapshot())
+    }
+
+    /// Restores a snapshot of a session of the same mode, fighters and
+    /// rules; on error nothing changes.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        let mut r = Reader::new(bytes);
+        r.header(b"KNKP", "session")?;
+        if r.u8()? != self.mode as u8 {
+            return Err(SnapshotError("the snapshot is of a session in another mode".into()));
+        }
+        let ticks = r.u64()?;
+        let kinematic = r.bool()?;
+        if kinematic != self.kinematic {
+            return Err(SnapshotError("the snapshot's fighters are driven otherwise (kinematic)".into()));
+        }
+        let mut asked = self.asked;
+        let mut last_buttons = self.last_buttons;
+        for i in 0..2 {
+            asked[i] = Action::from_index(r.u8()?).ok_or_else(|| SnapshotError("bad action".into()))?;
+            last_buttons[i] = r.u32()?;
+        }
+        let cpu = Cpu::read(&mut r)?;
+        let mut referee = self.referee.clone();
+        match (r.bool()?, referee.as_mut()) {
+            (true, Some(referee)) => referee.read(&mut r)?,
+            (false, None) => {}
+            _ => return Err(SnapshotError("the snapshot is of a session with other rules".into())),
+        }
+        let mut arena = self.arena.clone();
+        arena.restore(r.bytes()?)?;
+        r.finish()?;
+        (self.ticks, self.asked, self.last_buttons, self.cpu, self.referee, self.arena) =
+            (ticks, asked, last_buttons, cpu, referee, arena);
+        self.current = self.scene_now();
+        self.prev = self.current.clone();
+        Ok(())
     }
 
     /// What the referee saw since the last call.
@@ -329,8 +398,21 @@ mod tests {
     }
 
     #[test]
-    fn a_tick_is_one_step_and_buttons_become_actions() {
+    fn under_match_rules_buttons_wait_for_the_intro_to_end() {
         let mut play = Play::new(Mode::Versus);
+        play.tick([button::JAB, 0]);
+        assert_eq!(play.arena().fighters()[0].action(), Action::Stand);
+        let intro = play.referee().unwrap().rules().intro_ticks;
+        for _ in 0..intro {
+            play.tick([0, 0]);
+        }
+        play.tick([button::JAB, 0]);
+        assert_eq!(play.arena().fighters()[0].action(), Action::Jab);
+    }
+
+    #[test]
+    fn a_tick_is_one_step_and_buttons_become_actions() {
+        let mut play = Play::new(Mode::Versus).without_rules();
         play.tick([button::JAB, 0]);
         assert_eq!(play.arena().steps(), 1);
         assert_eq!(play.arena().fighters()[0].action(), Action::Jab);
@@ -342,7 +424,7 @@ mod tests {
         // Letting go of the button (a `stand`) does not cut a strike short:
         // each strike tapped for 0.03 s reaches as far as one held throughout.
         let reach = |b: u32, held: u64| {
-            let mut play = Play::new(Mode::Versus);
+            let mut play = Play::new(Mode::Versus).without_rules();
             let mut far = f32::MIN;
             for t in 0..100 {
                 play.tick([if t < held { b } else { 0 }, 0]);
@@ -362,7 +444,7 @@ mod tests {
 
     #[test]
     fn the_kinematic_toggle_rebuilds_the_fighters_where_they_stand() {
-        let mut play = Play::new(Mode::Versus);
+        let mut play = Play::new(Mode::Versus).without_rules();
         for _ in 0..100 {
             play.tick([button::RIGHT, 0]);
         }
@@ -394,7 +476,7 @@ mod tests {
         // A step action is one foot length and stops: held, it is asked
         // again, so holding walks on, backward as well as forward.
         for (key, ticks, steps, least) in [(button::RIGHT, 500, 6, 0.45f32), (button::LEFT, 800, 8, -0.3)] {
-            let mut play = Play::new(Mode::Versus);
+            let mut play = Play::new(Mode::Versus).without_rules();
             let x = |play: &Play| play.arena().fighters()[0].center_of_mass(play.arena().world()).x;
             let start = x(&play);
             for _ in 0..ticks {
@@ -412,7 +494,7 @@ mod tests {
 
     #[test]
     fn in_cpu_mode_player_2s_buttons_are_ignored() {
-        let mut play = Play::new(Mode::Cpu);
+        let mut play = Play::new(Mode::Cpu).without_rules();
         play.tick([0, button::JAB]);
         assert_ne!(play.arena().fighters()[1].action(), Action::Jab);
         assert_eq!(Mode::from_name("cpu"), Some(Mode::Cpu));
@@ -422,7 +504,7 @@ mod tests {
     #[test]
     fn push_shoves_the_opponent_in_training_only_on_the_press() {
         let speed = |training: bool, hold: bool| {
-            let mut play = Play::new(if training { Mode::Training } else { Mode::Versus });
+            let mut play = Play::new(if training { Mode::Training } else { Mode::Versus }).without_rules();
             play.tick([button::PUSH, 0]);
             play.tick([if hold { button::PUSH } else { 0 }, 0]);
             play.tick([button::PUSH, 0]);

@@ -98,6 +98,12 @@ impl Writer {
     pub fn len(&mut self, n: usize) {
         self.u32(n as u32);
     }
+
+    /// Bytes, their count first (another snapshot inside this one).
+    pub fn bytes(&mut self, b: &[u8]) {
+        self.len(b.len());
+        self.buf.extend_from_slice(b);
+    }
 }
 
 /// Reads a snapshot back, refusing whatever is truncated or out of range.
@@ -194,6 +200,12 @@ impl<'a> Reader<'a> {
             return Err(SnapshotError(format!("length {n} exceeds the data")));
         }
         Ok(n)
+    }
+
+    /// Bytes written by `Writer::bytes`.
+    pub fn bytes(&mut self) -> Result<&'a [u8], SnapshotError> {
+        let n = self.len(1)?;
+        self.take(n)
     }
 
     /// Ends the read: every byte must have been taken.

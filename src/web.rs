@@ -6,7 +6,8 @@ use std::sync::Arc;
 
 use crate::character::FighterDef;
 use crate::game::{Event, Phase};
-use crate::play::{Mode, Play, BUTTON_NAMES};
+use crate::play::replay::{Recorder, Replay};
+use crate::play::{Mode, Play, BUTTON_NAMES, CPU_SEED};
 use crate::render::{draw_2d, Gpu};
 use crate::scenario::run_json;
 use crate::script;
@@ -104,6 +105,11 @@ pub struct Game {
     play: Play,
     /// Player 1's and player 2's fighters, from their scripts.
     defs: [Arc<FighterDef>; 2],
+    /// The session being recorded (none once kinematic control was used,
+    /// which a replay cannot carry).
+    recorder: Option<Recorder>,
+    /// A replay being watched: its runs of buttons, and the next tick's place.
+    watching: Option<(Replay, usize, u64)>,
     canvas: HtmlCanvasElement,
     renderer: Renderer,
 }
@@ -144,7 +150,10 @@ impl Game {
             ),
         };
         let defs = [FighterDef::shared_default(), FighterDef::shared_default()];
-        Ok(Game { play: Play::with_defs(mode, defs.clone()), defs, canvas, renderer })
+        let play = Play::with_defs(mode, defs.clone());
+        let mut game = Game { play, defs, recorder: None, watching: None, canvas, renderer };
+        game.record(mode);
+        Ok(game)
     }
 
     /// The canvas being drawn on (a fresh one after a failed GPU start).
@@ -171,17 +180,62 @@ impl Game {
     }
 
     /// Starts over in `mode` with both fighters (the scripts' last set)
-    /// back at their marks, under physics control.
+    /// back at their marks, under physics control, recording.
     pub fn restart(&mut self, mode: String) -> Result<(), JsError> {
+        let mode = parse_mode(&mode)?;
         let debug = self.play.debug();
-        self.play = Play::with_defs(parse_mode(&mode)?, self.defs.clone());
+        self.play = Play::with_defs(mode, self.defs.clone());
         self.play.set_debug(debug);
+        self.watching = None;
+        self.record(mode);
         Ok(())
     }
 
-    /// Exactly one 0.01 s step with the players' held buttons.
+    fn record(&mut self, mode: Mode) {
+        let scripts = [0, 1].map(|i| script::write(&self.defs[i]));
+        self.recorder = Some(Recorder::new(mode.name(), CPU_SEED, scripts));
+    }
+
+    /// Exactly one 0.01 s step with the players' held buttons (ignored
+    /// while a replay is watched: it holds its own).
     pub fn tick(&mut self, p1: u32, p2: u32) {
-        self.play.tick([p1, p2]);
+        let mut buttons = [p1, p2];
+        if let Some((replay, run, done)) = self.watching.as_mut() {
+            let Some(&[n, a, b]) = replay.inputs.get(*run) else { return };
+            buttons = [a as u32, b as u32];
+            *done += 1;
+            if *done == n {
+                (*run, *done) = (*run + 1, 0);
+            }
+        } else if let Some(r) = self.recorder.as_mut() {
+            r.push(buttons);
+        }
+        self.play.tick(buttons);
+    }
+
+    /// The session so far as a replay (JSON); throws when it cannot be
+    /// replayed (kinematic control was used).
+    pub fn replay(&self) -> Result<String, JsError> {
+        match (&self.recorder, &self.watching) {
+            (_, Some((replay, ..))) => Ok(replay.to_json()),
+            (Some(r), None) => Ok(r.snapshot(&self.play).to_json()),
+            (None, None) => Err(JsError::new("kinematic control was used: this session has no replay")),
+        }
+    }
+
+    /// Starts watching a replay (its JSON text) from its beginning; throws
+    /// why it cannot be played, changing nothing.
+    pub fn watch(&mut self, text: &str) -> Result<String, JsError> {
+        let replay = Replay::parse(text).map_err(|e| JsError::new(&e))?;
+        let mode = parse_mode(&replay.mode)?;
+        let def = |i: usize| script::parse(&replay.fighters[i]).map(Arc::new).map_err(|e| JsError::new(&e.to_string()));
+        let mut play = Play::with_defs(mode, [def(0)?, def(1)?]);
+        play.set_cpu_seed(replay.cpu_seed);
+        play.set_debug(self.play.debug());
+        self.play = play;
+        self.recorder = None;
+        self.watching = Some((replay, 0, 0));
+        Ok(mode.name().into())
     }
 
     pub fn set_debug(&mut self, on: bool) {
@@ -191,6 +245,7 @@ impl Game {
     /// Physics control (false) or the seed's kinematic comparison (true).
     pub fn set_kinematic(&mut self, on: bool) {
         self.play.set_kinematic(on);
+        self.recorder = None;
     }
 
     /// Draws the moment `alpha` (0–1) of the way from the previous step to
@@ -259,9 +314,13 @@ impl Game {
             })
         });
         let kinematic = self.play.kinematic();
+        let watching = self
+            .watching
+            .as_ref()
+            .map(|(r, ..)| serde_json::json!({"ticks": r.ticks, "hash": r.hash, "done": self.play.ticks() >= r.ticks}));
         serde_json::json!({
             "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
-            "fighters": fighters
+            "fighters": fighters, "hash": format!("{:016x}", self.play.hash()), "watching": watching
         })
         .to_string()
     }

@@ -184,10 +184,85 @@ fn a_new_round_starts_both_fighters_afresh_at_their_marks() {
 #[test]
 fn cpu_matches_end_and_replay_bit_for_bit() {
     for seed in [1, 2] {
-        let a = play_match(seed);
-        let b = play_match(seed);
+        let (a, replay) = play_match(seed);
+        let (b, _) = play_match(seed);
         assert!(a.winner.is_some() || a.rounds.iter().any(|r| r.winner.is_none()), "{a:?}");
         assert!((2..=3).contains(&a.rounds.len()), "{a:?}");
         assert_eq!(format!("{a:?}"), format!("{b:?}"));
+        // Its replay, through its text, plays again to the same hash.
+        let text = replay.to_json();
+        let back = knockabout::play::replay::Replay::parse(&text).unwrap();
+        assert_eq!(back, replay);
+        assert_eq!(back.verify(), Ok(true));
+        assert!(text.len() < 40_000, "{} bytes", text.len());
     }
+}
+
+#[test]
+fn bad_replays_are_refused_with_the_reason() {
+    use knockabout::play::replay::Replay;
+    let (_, replay) = play_match(3);
+    let text = replay.to_json();
+    let refused = |t: &str| Replay::parse(t).unwrap_err();
+    assert!(refused(&text[..text.len() / 2]).starts_with("not a replay"));
+    assert!(refused(&text.replace("\"format\":1", "\"format\":2")).contains("format 2"));
+    let mut short = replay.clone();
+    short.inputs.pop();
+    assert!(refused(&short.to_json()).contains("cut short"));
+    let mut wrong = replay.clone();
+    wrong.inputs[0][1] = 1 << 20;
+    assert!(refused(&wrong.to_json()).contains("bad run"));
+    let mut tampered = replay.clone();
+    tampered.inputs[0][0] += 1;
+    tampered.inputs[1][0] -= 1;
+    assert_eq!(
+        Replay::parse(&tampered.to_json()).map(|r| r.verify()),
+        Ok(Ok(false)),
+        "a changed input changes the end"
+    );
+}
+
+#[test]
+fn a_session_restored_mid_hit_stop_or_mid_round_ends_the_same() {
+    // CPU against a scripted player 1 (walks in, jabs): snapshots at
+    // several ticks, restored into a fresh session, go on to the same hash.
+    let buttons = |play: &Play, t: u64| {
+        let w = play.arena().world();
+        let [a, b] = [0, 1].map(|i| play.arena().fighters()[i].center_of_mass(w).x);
+        if b - a > 0.95 {
+            knockabout::play::button::RIGHT
+        } else if t % 50 < 5 {
+            knockabout::play::button::JAB
+        } else {
+            0
+        }
+    };
+    let mut play = Play::new(Mode::Cpu);
+    let mut saved = Vec::new();
+    let mut in_hitstop = false;
+    for t in 0..3000 {
+        let b = buttons(&play, t);
+        let before = play.arena().hash();
+        play.tick([b, 0]);
+        let frozen = play.arena().hash() == before && t > 200;
+        if [500, 1500].contains(&t) || (frozen && !in_hitstop) {
+            in_hitstop |= frozen;
+            saved.push((t, play.snapshot()));
+        }
+    }
+    assert!(in_hitstop, "no hit-stop to snapshot in 30 s");
+    let end = play.hash();
+    for (at, bytes) in saved {
+        let mut again = Play::new(Mode::Cpu);
+        again.restore(&bytes).unwrap();
+        for t in at + 1..3000 {
+            let b = buttons(&again, t);
+            again.tick([b, 0]);
+        }
+        assert_eq!(again.hash(), end, "restored at tick {at}");
+    }
+    // Refused: another mode, and damage.
+    let bytes = play.snapshot();
+    assert!(Play::new(Mode::Versus).restore(&bytes).is_err());
+    assert!(Play::new(Mode::Cpu).restore(&bytes[..bytes.len() - 3]).is_err());
 }

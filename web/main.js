@@ -61,6 +61,35 @@ function startMatch(m) {
   show('match');
 }
 
+// Watches a replay file: the core re-simulates it tick by tick.
+async function watchReplay(file) {
+  if (!file) return;
+  if (file.size > 4 * 1024 * 1024) return notice('That file is over 4 MiB: not a replay.');
+  try {
+    mode = game.watch(await file.text());
+  } catch (e) {
+    return notice(`That replay cannot be played: ${e?.message ?? e}`);
+  }
+  kinematic = false;
+  $('kinematic-button').classList.remove('on');
+  recent = [];
+  show('match');
+}
+
+function saveReplay() {
+  let text;
+  try {
+    text = game.replay();
+  } catch (e) {
+    return notice(e?.message ?? String(e));
+  }
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
+  a.download = `knockabout-${mode}-replay.json`;
+  a.click();
+  URL.revokeObjectURL(a.href);
+}
+
 function togglePause() {
   if (screen === 'match') show('pause');
   else if (screen === 'pause') show('match');
@@ -194,6 +223,8 @@ function wire() {
   $('resume').onclick = togglePause;
   for (const b of document.querySelectorAll('.to-title')) b.onclick = () => show('title');
   $('rematch').onclick = () => startMatch(mode);
+  $('replay-save').onclick = saveReplay;
+  $('replay-open').onchange = (e) => watchReplay(e.target.files?.[0]);
   $('help-button').onclick = toggleHelp;
   $('help-close').onclick = toggleHelp;
   $('debug-button').onclick = toggleDebug;
@@ -237,6 +268,8 @@ async function start() {
     start: startMatch,
     shareLink: () => fighters.shareLink(),
     events: () => recent,
+    replay: () => game.replay(),
+    watch: (text) => { mode = game.watch(text); recent = []; show('match'); },
   };
   const m = params.get('mode');
   if (MODES[m]) startMatch(m);

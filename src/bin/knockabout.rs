@@ -28,7 +28,9 @@ const USAGE: &str = "usage:
   knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps
   knockabout matches [--seeds N] [--from S]  CPU against CPU, one minute for each of seeds S..S+N
                                          (default 400 from 0): falls, time down, the first fall
-  knockabout match [--seed N]            a whole CPU-against-CPU match under the rules, as JSON
+  knockabout match [--seed N] [--record FILE]  a whole CPU-against-CPU match under the rules, as JSON
+                                         (--record: its replay to FILE)
+  knockabout replay FILE                 play a replay again: exit 0 if it ends on its hash, 1 if not, 2 if bad
   knockabout fights [--seeds N]          the figures of N such matches (default 20): hits, blocks, knockdowns, endings
   knockabout script check FILE|-         check a fighter script (exit 2 with FILE:line:col: message)
   knockabout script write                the default fighter's full script
@@ -47,6 +49,7 @@ fn main() -> ExitCode {
         Some("script") => script(&args[1..]),
         Some("match") => match_(&args[1..]),
         Some("fights") => fights(&args[1..]),
+        Some("replay") => return replay(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -106,9 +109,61 @@ fn count(args: &[String], flag: &str, default: u64) -> Result<u64, String> {
 
 /// `match`: one CPU-against-CPU match under the rules.
 fn match_(args: &[String]) -> Result<String, String> {
+    let (args, record) = match args {
+        [rest @ .., flag, file] if flag == "--record" => (rest, Some(file)),
+        _ => (args, None),
+    };
     let seed = count(args, "--seed", 0)?;
-    let report = knockabout::measure::fight::play_match(seed);
+    let (report, replay) = knockabout::measure::fight::play_match(seed);
+    if let Some(file) = record {
+        std::fs::write(file, replay.to_json()).map_err(|e| format!("{file}: {e}"))?;
+    }
     Ok(serde_json::to_string(&report).expect("a report serialises"))
+}
+
+/// `replay FILE`: exit 0 when it ends on its hash, 1 when not, 2 when bad.
+fn replay(args: &[String]) -> ExitCode {
+    use knockabout::play::replay::{Replay, MAX_REPLAY_BYTES};
+    let [path] = args else {
+        eprintln!("{USAGE}");
+        return ExitCode::from(2);
+    };
+    let text = match std::fs::File::open(path).and_then(|f| {
+        let mut t = String::new();
+        f.take(MAX_REPLAY_BYTES as u64 + 1).read_to_string(&mut t).map(|_| t)
+    }) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("knockabout: {path}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let replay = match Replay::parse(&text) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("knockabout: {path}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    match replay.play() {
+        Ok(play) => {
+            let hash = format!("{:016x}", play.hash());
+            let same = hash == replay.hash;
+            println!(
+                "{{\"ticks\":{},\"hash\":\"{hash}\",\"recorded\":\"{}\",\"same\":{same}}}",
+                replay.ticks, replay.hash
+            );
+            if same {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            }
+        }
+        Err(e) => {
+            eprintln!("knockabout: {path}: {e}");
+            ExitCode::from(2)
+        }
+    }
 }
 
 /// `fights`: the figures of seeds 0..N.

@@ -9,6 +9,7 @@ pub use rules::Rules;
 
 use crate::arena::Arena;
 use crate::character::{link, Action, LINK_COUNT};
+use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 use crate::tick::DT;
 
 /// Where a hit lands, for its damage.
@@ -258,6 +259,88 @@ impl Referee {
     /// Each fighter's tally.
     pub fn tally(&self) -> [Tally; 2] {
         self.tally
+    }
+
+    /// Its state, for a session's snapshot; the rules are the match's
+    /// setup, recorded by their hash so that a restore under other rules
+    /// is refused.
+    pub fn write(&self, w: &mut Writer) {
+        w.u64(fnv1a64(format!("{:?}", self.rules).as_bytes()));
+        let (phase, winner, how) = match self.phase {
+            Phase::Intro => (0, None, None),
+            Phase::Fight => (1, None, None),
+            Phase::RoundOver { winner, how } => (2, winner, Some(how)),
+            Phase::MatchOver { winner } => (3, winner, None),
+        };
+        w.u8(phase);
+        w.u8(winner.map_or(2, |i| i as u8));
+        w.u8(how.map_or(0, |h| h as u8));
+        w.u32(self.round);
+        w.u64(self.clock);
+        w.u64(self.pause);
+        w.u32(self.hitstop);
+        for i in 0..2 {
+            w.f32(self.health[i]);
+            let t = self.tally[i];
+            for n in [t.hits, t.blocks, t.knockdowns, t.rounds] {
+                w.u32(n);
+            }
+            for l in 0..LINK_COUNT {
+                w.f32(self.touch[i][l]);
+                w.u32(self.cooldown[i][l]);
+            }
+            w.bool(self.down[i]);
+            w.u64(self.down_ticks[i]);
+            w.u64(self.up_ticks[i]);
+        }
+    }
+
+    /// Reads the state `write` wrote into this referee (same rules, or an
+    /// error); on error it is unchanged.
+    pub fn read(&mut self, r: &mut Reader) -> Result<(), SnapshotError> {
+        if r.u64()? != fnv1a64(format!("{:?}", self.rules).as_bytes()) {
+            return Err(SnapshotError("the snapshot is of a match under other rules".into()));
+        }
+        let mut next = self.clone();
+        let (phase, winner, how) = (r.u8()?, r.u8()?, r.u8()?);
+        let winner = match winner {
+            0 | 1 => Some(winner as usize),
+            2 => None,
+            w => return Err(SnapshotError(format!("bad winner {w}"))),
+        };
+        let how = match how {
+            0 => Ending::Ko,
+            1 => Ending::Time,
+            2 => Ending::RingOut,
+            h => return Err(SnapshotError(format!("bad ending {h}"))),
+        };
+        next.phase = match phase {
+            0 => Phase::Intro,
+            1 => Phase::Fight,
+            2 => Phase::RoundOver { winner, how },
+            3 => Phase::MatchOver { winner },
+            p => return Err(SnapshotError(format!("bad phase {p}"))),
+        };
+        next.round = r.u32()?;
+        next.clock = r.u64()?;
+        next.pause = r.u64()?;
+        next.hitstop = r.u32()?;
+        for i in 0..2 {
+            next.health[i] = r.f32()?;
+            let t = &mut next.tally[i];
+            for n in [&mut t.hits, &mut t.blocks, &mut t.knockdowns, &mut t.rounds] {
+                *n = r.u32()?;
+            }
+            for l in 0..LINK_COUNT {
+                next.touch[i][l] = r.f32()?;
+                next.cooldown[i][l] = r.u32()?;
+            }
+            next.down[i] = r.bool()?;
+            next.down_ticks[i] = r.u64()?;
+            next.up_ticks[i] = r.u64()?;
+        }
+        *self = next;
+        Ok(())
     }
 
     /// Whether the players' buttons count this tick.

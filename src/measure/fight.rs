@@ -4,6 +4,7 @@
 use serde::Serialize;
 
 use crate::game::{Event, Phase};
+use crate::play::replay::{Recorder, Replay};
 use crate::play::{Cpu, Mode, Play};
 use crate::tick::{ticks, DT};
 
@@ -45,12 +46,17 @@ pub struct MatchReport {
     pub unprovoked: u32,
     /// Ticks played.
     pub ticks: u64,
+    /// The session's final hash, hex.
+    pub hash: String,
 }
 
-/// Plays one CPU-against-CPU match under the default rules.
-pub fn play_match(seed: u64) -> MatchReport {
+/// Plays one CPU-against-CPU match under the default rules; its report,
+/// and its replay.
+pub fn play_match(seed: u64) -> (MatchReport, Replay) {
     let mut game = Play::new(Mode::Cpu);
     game.set_cpu_seed(seed);
+    let scripts = [0, 1].map(|i| crate::script::write(game.arena().fighters()[i].def()));
+    let mut recorder = Recorder::new("cpu", seed, scripts);
     let mut player = Cpu::new(seed + 1000);
     let (mut rounds, mut round_start, mut unprovoked) = (Vec::new(), 0u64, 0);
     let mut last_hit = [None::<u64>; 2];
@@ -58,6 +64,7 @@ pub fn play_match(seed: u64) -> MatchReport {
     for tick in 0..ticks(MAX_SECONDS) {
         let buttons = player.buttons(game.arena(), 0, game.ticks());
         game.tick([buttons, 0]);
+        recorder.push([buttons, 0]);
         for e in game.take_events() {
             match e {
                 Event::Hit { defender, blocked: false, .. } => last_hit[defender] = Some(tick),
@@ -79,7 +86,7 @@ pub fn play_match(seed: u64) -> MatchReport {
     }
     let r = game.referee().expect("a CPU match has rules");
     let t = r.tally();
-    MatchReport {
+    let report = MatchReport {
         seed,
         winner,
         rounds,
@@ -89,13 +96,15 @@ pub fn play_match(seed: u64) -> MatchReport {
         knockdowns: [t[0].knockdowns, t[1].knockdowns],
         unprovoked,
         ticks: game.ticks(),
-    }
+        hash: format!("{:016x}", game.hash()),
+    };
+    (report, recorder.finish(&game))
 }
 
 /// The figures of matches `seeds`: per round, clean hits, blocks and
 /// knockdowns; how rounds end; knockdowns that no hit brought.
 pub fn fights(seeds: std::ops::Range<u64>) -> String {
-    let reports: Vec<MatchReport> = seeds.map(play_match).collect();
+    let reports: Vec<MatchReport> = seeds.map(|s| play_match(s).0).collect();
     let rounds: usize = reports.iter().map(|m| m.rounds.len()).sum();
     let per_round = |f: &dyn Fn(&MatchReport) -> u32| reports.iter().map(f).sum::<u32>() as f32 / rounds.max(1) as f32;
     let ended = |how: &str| reports.iter().flat_map(|m| &m.rounds).filter(|r| r.how == how).count();

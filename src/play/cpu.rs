@@ -9,6 +9,7 @@
 use crate::arena::Arena;
 use crate::play::button;
 use crate::rng::Rng;
+use crate::snapshot::{Reader, SnapshotError, Writer};
 
 /// Centre-of-mass gaps (m): beyond `STRIKE_RANGE` it walks in, inside
 /// `TOO_CLOSE` it backs off; a strike is answered inside `GUARD_RANGE`.
@@ -49,6 +50,26 @@ impl Cpu {
     /// A CPU opponent whose choices follow the random stream `seed`.
     pub fn new(seed: u64) -> Cpu {
         Cpu { rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
+    }
+
+    /// Its state, for a session's snapshot.
+    pub fn write(&self, w: &mut Writer) {
+        w.u64(self.rng.state());
+        w.u32(self.held);
+        w.u64(self.until);
+        w.bool(self.foe_was_striking);
+        w.bool(self.answer);
+    }
+
+    /// The state `write` wrote.
+    pub fn read(r: &mut Reader) -> Result<Cpu, SnapshotError> {
+        Ok(Cpu {
+            rng: Rng::from_state(r.u64()?),
+            held: r.u32()?,
+            until: r.u64()?,
+            foe_was_striking: r.bool()?,
+            answer: r.bool()?,
+        })
     }
 
     /// The buttons fighter `me` holds on tick `now`.

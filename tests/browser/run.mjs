@@ -338,6 +338,17 @@ async function runFight(url) {
     check('[fight] the match state is the core\'s: phase, round, clock', s.match && ['fight', 'round_over', 'intro', 'match_over'].includes(s.match.phase)
       && s.match.round >= 1 && s.match.seconds_left <= 60, JSON.stringify(s.match));
     check('[fight] no console error', errors.length === 0, errors.join('; '));
+
+    // The match so far as a replay, watched in a fresh page: the same end.
+    const replay = await page.evaluate(() => window.knockabout.replay());
+    const recorded = JSON.parse(replay).hash;
+    const fresh = await open(context, `${url}?renderer=cpu`);
+    await fresh.page.evaluate((text) => window.knockabout.watch(text), replay);
+    await fresh.page.waitForFunction(() => window.knockabout.state().watching?.done, null, { timeout: 60_000 });
+    const end = await fresh.page.evaluate(() => window.knockabout.state());
+    check('[fight] a saved replay watched in a fresh page ends on the same hash', end.hash === recorded,
+      `${end.hash} vs ${recorded}, ${end.tick} ticks`);
+    await fresh.page.close();
   } finally {
     await close();
   }
