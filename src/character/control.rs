@@ -6,6 +6,7 @@
 //! should go is in `hips`, which step to take in `steps`.
 
 use crate::character::action::Action;
+use crate::character::def::FighterDef;
 use crate::character::getup::{GetUp, Order};
 use crate::character::idle::IdleNoise;
 use crate::character::ik::{swing_path, two_bone};
@@ -207,7 +208,8 @@ impl Controller {
 
     /// Starts an action, or has it wait (`must_wait`); ignored while down
     /// (getting up comes first).
-    pub fn act(&mut self, action: Action, moves: &Moves, tuning: &Tuning, now: u64) {
+    pub fn act(&mut self, action: Action, def: &FighterDef, now: u64) {
+        let (moves, tuning) = (&def.moves, &def.tuning);
         if self.get_up.is_some() {
             return;
         }
@@ -283,7 +285,8 @@ impl Controller {
 
     /// The eased key pose of the moment, with idle noise and no feedback at
     /// all (the kinematic drive), ending timed moves as `update` does.
-    pub fn key_pose_now(&mut self, moves: &Moves, tuning: &Tuning, now: u64) -> Pose {
+    pub fn key_pose_now(&mut self, def: &FighterDef, now: u64) -> Pose {
+        let (moves, tuning) = (&def.moves, &def.tuning);
         let (key, finished) = self.key_pose(moves, now);
         self.target = key;
         if finished {
@@ -309,20 +312,20 @@ impl Controller {
         s: &Senses,
         ground: Ground,
         geo: &Geometry,
-        moves: &Moves,
-        tuning: &Tuning,
+        def: &FighterDef,
         now: u64,
     ) -> (Pose, [bool; 2]) {
-        if let Some(pose) = self.get_up(s, ground, geo, moves, tuning, now) {
+        let (moves, tuning) = (&def.moves, &def.tuning);
+        if let Some(pose) = self.get_up(s, ground, geo, def, now) {
             return (pose, s.grounded);
         }
         if let Some(action) = self.waiting.filter(|&a| !self.must_wait(a, moves, now)) {
             self.waiting = None;
             self.begin(action, tuning, now);
         }
-        let pose = self.key_pose_now(moves, tuning, now);
+        let pose = self.key_pose_now(def, now);
 
-        self.update_legs(s, ground, geo, moves, tuning, now);
+        self.update_legs(s, ground, geo, def, now);
         let mut out = pose;
         let lean = if self.kick_slope(ground).is_some_and(|a| a.abs() > tuning.kick.uphill) {
             tuning.kick.slope_lean
@@ -400,15 +403,8 @@ impl Controller {
     /// While down: the get-up's pose, every leg following it. Once the feet
     /// are under the body they are planted, the balance controller raises
     /// it in a crouch, and the guard eases back in.
-    fn get_up(
-        &mut self,
-        s: &Senses,
-        ground: Ground,
-        geo: &Geometry,
-        moves: &Moves,
-        tuning: &Tuning,
-        now: u64,
-    ) -> Option<Pose> {
+    fn get_up(&mut self, s: &Senses, ground: Ground, geo: &Geometry, def: &FighterDef, now: u64) -> Option<Pose> {
+        let tuning = &def.tuning;
         if self.get_up.is_none() {
             if !s.down {
                 return None;
@@ -419,7 +415,7 @@ impl Controller {
         }
         let [a, b] = s.ankles.map(|a| a.x);
         let support = (a.min(b) - geo.heel, a.max(b) + geo.toe);
-        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, moves, tuning, now) {
+        match self.get_up.as_mut().expect("set above").update(s, support, geo.thigh + geo.shank, def, now) {
             Order::Hold(target) => {
                 self.target = target;
                 self.legs = [Leg::Posed; 2];

@@ -218,7 +218,7 @@ impl Fighter {
     }
 
     pub(crate) fn act(&mut self, action: Action, now: u64) {
-        self.controller.act(action, &self.def.moves, &self.def.tuning, now);
+        self.controller.act(action, &self.def, now);
     }
 
     /// The controller: what it is doing, and each leg's state.
@@ -305,7 +305,7 @@ impl Fighter {
         let senses = self.senses(world);
         let (pose, support) = {
             let ground = facing_ground(world.terrain(), self.facing, 0.0);
-            self.controller.update(&senses, &ground, &self.geometry, &self.def.moves, &self.def.tuning, world.steps())
+            self.controller.update(&senses, &ground, &self.geometry, &self.def, world.steps())
         };
         self.target = pose;
         // Ankle caps while balancing, none otherwise.
@@ -341,10 +341,7 @@ impl Fighter {
     fn pose_kinematically(&mut self, world: &mut World) {
         let x = world.joint(self.joints[joint::HIP_L]).anchor(world.bodies()).x;
         let slope = self.facing * world.terrain().angle_at(x);
-        let pose = self
-            .controller
-            .key_pose_now(&self.def.moves, &self.def.tuning, world.steps())
-            .with_flat_feet(&self.plan, slope);
+        let pose = self.controller.key_pose_now(&self.def, world.steps()).with_flat_feet(&self.plan, slope);
         self.target = pose;
         let clearance = self.def.tuning.contact.spawn_clearance;
         let frames = standing_frames(&self.plan, &pose, x, self.facing, world.terrain(), clearance);

@@ -10,6 +10,7 @@
 //! side's rise. Nothing but its own joint torques and the ground lifts it
 //! (the seed's stated limitation, fixed).
 
+use crate::character::def::FighterDef;
 use crate::character::moves::{Moves, PoseName};
 use crate::character::poses::sample;
 use crate::character::senses::{Senses, FRONT};
@@ -128,15 +129,8 @@ impl GetUp {
 
     /// One tick of getting up; `leg` is the thigh and shank's length.
     /// The tracks are `moves`'.
-    pub fn update(
-        &mut self,
-        s: &Senses,
-        support: (f32, f32),
-        leg: f32,
-        moves: &Moves,
-        tuning: &Tuning,
-        now: u64,
-    ) -> Order {
+    pub fn update(&mut self, s: &Senses, support: (f32, f32), leg: f32, def: &FighterDef, now: u64) -> Order {
+        let (moves, tuning) = (&def.moves, &def.tuning);
         let up = &tuning.get_up;
         let t = self.elapsed(now);
         let over_feet =

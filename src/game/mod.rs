@@ -179,6 +179,17 @@ fn guarding(l: usize) -> bool {
     (2..=5).contains(&l)
 }
 
+/// Which of two scores is ahead: 0, 1, or None when level.
+fn ahead<T: PartialOrd>(a: T, b: T) -> Option<usize> {
+    if a > b {
+        Some(0)
+    } else if b > a {
+        Some(1)
+    } else {
+        None
+    }
+}
+
 /// A fighter must be up this long (ticks) before going down again is
 /// another knockdown.
 const UP_AGAIN: u64 = 50;
@@ -486,15 +497,7 @@ impl Referee {
             _ => {}
         }
         if self.clock >= self.rules.intro_ticks + self.rules.round_ticks {
-            let [a, b] = self.health;
-            let winner = if a > b {
-                Some(0)
-            } else if b > a {
-                Some(1)
-            } else {
-                None
-            };
-            return Some((winner, Ending::Time));
+            return Some((ahead(self.health[0], self.health[1]), Ending::Time));
         }
         None
     }
@@ -507,13 +510,7 @@ impl Referee {
         let [a, b] = [self.tally[0].rounds, self.tally[1].rounds];
         let need = self.rules.rounds_to_win;
         if a >= need || b >= need || self.round >= self.rules.max_rounds {
-            let winner = if a > b {
-                Some(0)
-            } else if b > a {
-                Some(1)
-            } else {
-                None
-            };
+            let winner = ahead(a, b);
             self.phase = Phase::MatchOver { winner };
             events.push(Event::MatchEnd { winner });
         } else {
