@@ -14,7 +14,7 @@ use crate::physics::TerrainKind;
 use crate::render::Scene;
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 pub use button::BUTTON_NAMES;
-pub use cpu::Cpu;
+pub use cpu::{Cpu, Level};
 use std::sync::Arc;
 
 /// The training shove (N·s on the torso): 1 m/s to a 60 kg fighter.
@@ -205,9 +205,20 @@ impl Play {
         self.kinematic
     }
 
-    /// Restarts the CPU opponent's random stream (for tests and replays).
+    /// Restarts the CPU opponent's random stream (for tests and replays),
+    /// at its level.
     pub fn set_cpu_seed(&mut self, seed: u64) {
-        self.cpu = Cpu::new(seed);
+        self.cpu = Cpu::at(seed, self.cpu.level());
+    }
+
+    /// The CPU opponent's level.
+    pub fn cpu_level(&self) -> Level {
+        self.cpu.level()
+    }
+
+    /// A CPU opponent of `level` on the random stream `seed`.
+    pub fn set_cpu(&mut self, seed: u64, level: Level) {
+        self.cpu = Cpu::at(seed, level);
     }
 
     /// Switches every fighter between physics control (its joint servos)

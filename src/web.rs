@@ -7,7 +7,7 @@ use std::sync::Arc;
 use crate::character::FighterDef;
 use crate::game::{Event, Phase};
 use crate::play::replay::{Recorder, Replay};
-use crate::play::{Mode, Play, BUTTON_NAMES, CPU_SEED};
+use crate::play::{Level, Mode, Play, BUTTON_NAMES, CPU_SEED};
 use crate::render::{draw_2d, Gpu};
 use crate::scenario::run_json;
 use crate::script;
@@ -110,6 +110,8 @@ pub struct Game {
     recorder: Option<Recorder>,
     /// A replay being watched: its runs of buttons, and the next tick's place.
     watching: Option<(Replay, usize, u64)>,
+    /// The CPU opponent's level.
+    level: Level,
     canvas: HtmlCanvasElement,
     renderer: Renderer,
 }
@@ -151,7 +153,7 @@ impl Game {
         };
         let defs = [FighterDef::shared_default(), FighterDef::shared_default()];
         let play = Play::with_defs(mode, defs.clone());
-        let mut game = Game { play, defs, recorder: None, watching: None, canvas, renderer };
+        let mut game = Game { play, defs, recorder: None, watching: None, level: Level::NORMAL, canvas, renderer };
         game.record(mode);
         Ok(game)
     }
@@ -185,15 +187,22 @@ impl Game {
         let mode = parse_mode(&mode)?;
         let debug = self.play.debug();
         self.play = Play::with_defs(mode, self.defs.clone());
+        self.play.set_cpu(CPU_SEED, self.level);
         self.play.set_debug(debug);
         self.watching = None;
         self.record(mode);
         Ok(())
     }
 
+    /// The CPU opponent's level from the next `restart`: easy, normal or hard.
+    pub fn set_cpu_level(&mut self, name: &str) -> Result<(), JsError> {
+        self.level = Level::from_name(name).ok_or_else(|| JsError::new("the levels are easy, normal and hard"))?;
+        Ok(())
+    }
+
     fn record(&mut self, mode: Mode) {
         let scripts = [0, 1].map(|i| script::write(&self.defs[i]));
-        self.recorder = Some(Recorder::new(mode.name(), CPU_SEED, scripts));
+        self.recorder = Some(Recorder::new(mode.name(), CPU_SEED, self.level, scripts));
     }
 
     /// Exactly one 0.01 s step with the players' held buttons (ignored
@@ -230,7 +239,8 @@ impl Game {
         let mode = parse_mode(&replay.mode)?;
         let def = |i: usize| script::parse(&replay.fighters[i]).map(Arc::new).map_err(|e| JsError::new(&e.to_string()));
         let mut play = Play::with_defs(mode, [def(0)?, def(1)?]);
-        play.set_cpu_seed(replay.cpu_seed);
+        let level = Level::from_name(&replay.cpu_level).ok_or_else(|| JsError::new("unknown CPU level"))?;
+        play.set_cpu(replay.cpu_seed, level);
         play.set_debug(self.play.debug());
         self.play = play;
         self.recorder = None;
@@ -320,7 +330,8 @@ impl Game {
             .map(|(r, ..)| serde_json::json!({"ticks": r.ticks, "hash": r.hash, "done": self.play.ticks() >= r.ticks}));
         serde_json::json!({
             "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
-            "fighters": fighters, "hash": format!("{:016x}", self.play.hash()), "watching": watching
+            "fighters": fighters, "hash": format!("{:016x}", self.play.hash()), "watching": watching,
+            "cpu_level": self.play.cpu_level().name
         })
         .to_string()
     }

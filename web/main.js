@@ -147,7 +147,8 @@ function updateHud(s) {
   });
   const m = s.match;
   $('clock').textContent = m ? String(Math.ceil(m.seconds_left)) : `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`;
-  const modeText = m ? `${MODES[mode]} · round ${m.round} · ${m.rounds[0]}–${m.rounds[1]}` : MODES[mode];
+  const vs = mode === 'cpu' ? `vs CPU (${s.cpu_level})` : MODES[mode];
+  const modeText = m ? `${vs} · round ${m.round} · ${m.rounds[0]}–${m.rounds[1]}` : MODES[mode];
   if ($('mode').textContent !== modeText) $('mode').textContent = modeText;
   let call = '';
   if (m?.phase === 'intro') call = `Round ${m.round}`;
@@ -224,6 +225,7 @@ function wire() {
   for (const b of document.querySelectorAll('.to-title')) b.onclick = () => show('title');
   $('rematch').onclick = () => startMatch(mode);
   $('replay-save').onclick = saveReplay;
+  $('cpu-level').onchange = () => game.set_cpu_level($('cpu-level').value);
   $('replay-open').onchange = (e) => watchReplay(e.target.files?.[0]);
   $('help-button').onclick = toggleHelp;
   $('help-close').onclick = toggleHelp;

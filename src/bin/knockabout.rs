@@ -30,6 +30,7 @@ const USAGE: &str = "usage:
                                          (default 400 from 0): falls, time down, the first fall
   knockabout match [--seed N] [--record FILE]  a whole CPU-against-CPU match under the rules, as JSON
                                          (--record: its replay to FILE)
+  knockabout levels [--seeds N]          the CPU levels against each other and a walk-in-and-jab player
   knockabout replay FILE                 play a replay again: exit 0 if it ends on its hash, 1 if not, 2 if bad
   knockabout fights [--seeds N]          the figures of N such matches (default 20): hits, blocks, knockdowns, endings
   knockabout script check FILE|-         check a fighter script (exit 2 with FILE:line:col: message)
@@ -49,6 +50,8 @@ fn main() -> ExitCode {
         Some("script") => script(&args[1..]),
         Some("match") => match_(&args[1..]),
         Some("fights") => fights(&args[1..]),
+        Some("levels") => count(&args[1..], "--seeds", 20)
+            .map(|n| knockabout::measure::fight::levels(0..n.clamp(1, 10_000)).trim_end().to_string()),
         Some("replay") => return replay(&args[1..]),
         _ => Err(USAGE.to_string()),
     };

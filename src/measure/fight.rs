@@ -5,7 +5,7 @@ use serde::Serialize;
 
 use crate::game::{Event, Phase};
 use crate::play::replay::{Recorder, Replay};
-use crate::play::{Cpu, Mode, Play};
+use crate::play::{button, Cpu, Level, Mode, Play};
 use crate::tick::{ticks, DT};
 
 /// The longest a match may run before it is called off, s (three rounds
@@ -50,19 +50,28 @@ pub struct MatchReport {
     pub hash: String,
 }
 
-/// Plays one CPU-against-CPU match under the default rules; its report,
-/// and its replay.
+/// Plays one normal-against-normal CPU match under the default rules; its
+/// report, and its replay.
 pub fn play_match(seed: u64) -> (MatchReport, Replay) {
+    play_levels(seed, Some(Level::NORMAL), Level::NORMAL)
+}
+
+/// Plays one match under the default rules: player 1 a CPU of level `p1`
+/// (None: a player who only walks in and jabs), player 2 a CPU of `p2`.
+pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level) -> (MatchReport, Replay) {
     let mut game = Play::new(Mode::Cpu);
-    game.set_cpu_seed(seed);
+    game.set_cpu(seed, p2);
+    let mut player = p1.map(|l| Cpu::at(seed + 1000, l));
     let scripts = [0, 1].map(|i| crate::script::write(game.arena().fighters()[i].def()));
-    let mut recorder = Recorder::new("cpu", seed, scripts);
-    let mut player = Cpu::new(seed + 1000);
+    let mut recorder = Recorder::new("cpu", seed, p2, scripts);
     let (mut rounds, mut round_start, mut unprovoked) = (Vec::new(), 0u64, 0);
     let mut last_hit = [None::<u64>; 2];
     let mut winner = None;
     for tick in 0..ticks(MAX_SECONDS) {
-        let buttons = player.buttons(game.arena(), 0, game.ticks());
+        let buttons = match player.as_mut() {
+            Some(cpu) => cpu.buttons(game.arena(), 0, game.ticks()),
+            None => walk_in_and_jab(&game, tick),
+        };
         game.tick([buttons, 0]);
         recorder.push([buttons, 0]);
         for e in game.take_events() {
@@ -101,6 +110,33 @@ pub fn play_match(seed: u64) -> (MatchReport, Replay) {
     (report, recorder.finish(&game))
 }
 
+/// A new player's whole plan: walk in to 1 m, then jab every half second.
+fn walk_in_and_jab(game: &Play, tick: u64) -> u32 {
+    let w = game.arena().world();
+    let [a, b] = [0, 1].map(|i| game.arena().fighters()[i].center_of_mass(w).x);
+    if b - a > 1.0 {
+        button::RIGHT
+    } else if tick % 50 < 5 {
+        button::JAB
+    } else {
+        0
+    }
+}
+
+/// How often player 1 (level `p1`, None: walk in and jab) beats player 2
+/// (`p2`) in matches `seeds`: (wins, losses, draws).
+pub fn record(p1: Option<Level>, p2: Level, seeds: std::ops::Range<u64>) -> (u32, u32, u32) {
+    let mut out = (0, 0, 0);
+    for seed in seeds {
+        match play_levels(seed, p1, p2).0.winner {
+            Some(0) => out.0 += 1,
+            Some(_) => out.1 += 1,
+            None => out.2 += 1,
+        }
+    }
+    out
+}
+
 /// The figures of matches `seeds`: per round, clean hits, blocks and
 /// knockdowns; how rounds end; knockdowns that no hit brought.
 pub fn fights(seeds: std::ops::Range<u64>) -> String {
@@ -121,4 +157,24 @@ pub fn fights(seeds: std::ops::Range<u64>) -> String {
         ended("time"),
         ended("ring_out"),
     )
+}
+
+/// The CPU levels against each other and against a player who only walks
+/// in and jabs, over matches `seeds`: one line each, wins-losses-draws.
+pub fn levels(seeds: std::ops::Range<u64>) -> String {
+    let n = seeds.end - seeds.start;
+    let pairs = [
+        (Some(Level::HARD), Level::EASY),
+        (Some(Level::NORMAL), Level::EASY),
+        (Some(Level::HARD), Level::NORMAL),
+        (None, Level::EASY),
+        (None, Level::HARD),
+    ];
+    let mut out = String::new();
+    for (p1, p2) in pairs {
+        let (w, l, d) = record(p1, p2, seeds.clone());
+        let who = p1.map_or("walk in and jab", |l| l.name);
+        out += &format!("{who} against {}: {w} won, {l} lost, {d} drawn of {n}\n", p2.name);
+    }
+    out
 }

@@ -26,17 +26,72 @@ const STEP_TICKS: u64 = 25;
 const STRIKE_TICKS: u64 = 40;
 const GUARD_TICKS: u64 = 45;
 const WAIT_TICKS: u64 = 30;
-/// Ticks from seeing a strike start to answering it, and how often it does.
-const REACTION_TICKS: u64 = 12;
-const REACT_CHANCE: f32 = 0.7;
-/// Per choice in range: the chance to back off or to wait in guard instead
-/// of striking.
-const BACK_OFF_CHANCE: f32 = 0.15;
-const WAIT_CHANCE: f32 = 0.15;
+/// How well the CPU plays: how soon and how often it answers a strike,
+/// how often it hangs back, and its mix of strikes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Level {
+    /// easy, normal or hard.
+    pub name: &'static str,
+    /// Ticks from seeing a strike start to answering it (hard: still 0.1 s).
+    pub reaction_ticks: u64,
+    /// The chance it answers a strike at all.
+    pub react_chance: f32,
+    /// Per choice in range: the chance to back off, and to wait in guard,
+    /// instead of striking.
+    pub back_off_chance: f32,
+    /// See `back_off_chance`.
+    pub wait_chance: f32,
+    /// Of its strikes, the share of jabs, and of jabs and uppercuts together
+    /// (the rest are kicks).
+    pub jab: f32,
+    /// See `jab`.
+    pub jab_or_upper: f32,
+}
+
+impl Level {
+    /// Slow to react, often idle, never kicks.
+    pub const EASY: Level = Level {
+        name: "easy",
+        reaction_ticks: 30,
+        react_chance: 0.3,
+        back_off_chance: 0.1,
+        wait_chance: 0.5,
+        jab: 0.8,
+        jab_or_upper: 1.0,
+    };
+    /// The page's CPU before there were levels.
+    pub const NORMAL: Level = Level {
+        name: "normal",
+        reaction_ticks: 12,
+        react_chance: 0.7,
+        back_off_chance: 0.15,
+        wait_chance: 0.15,
+        jab: 0.55,
+        jab_or_upper: 0.85,
+    };
+    /// Answers nearly every strike after 0.1 s, seldom idle, all three strikes.
+    pub const HARD: Level = Level {
+        name: "hard",
+        reaction_ticks: 10,
+        react_chance: 0.95,
+        back_off_chance: 0.1,
+        wait_chance: 0.05,
+        jab: 0.5,
+        jab_or_upper: 0.85,
+    };
+    /// Every level, easiest first.
+    pub const ALL: [Level; 3] = [Level::EASY, Level::NORMAL, Level::HARD];
+
+    /// The level called `name`.
+    pub fn from_name(name: &str) -> Option<Level> {
+        Level::ALL.into_iter().find(|l| l.name == name)
+    }
+}
 
 /// The CPU opponent's state: its random stream and the choice it holds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cpu {
+    level: Level,
     rng: Rng,
     held: u32,
     /// The tick the current choice ends on.
@@ -47,13 +102,24 @@ pub struct Cpu {
 }
 
 impl Cpu {
-    /// A CPU opponent whose choices follow the random stream `seed`.
+    /// A normal CPU opponent whose choices follow the random stream `seed`.
     pub fn new(seed: u64) -> Cpu {
-        Cpu { rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
+        Cpu::at(seed, Level::NORMAL)
+    }
+
+    /// A CPU opponent of `level` whose choices follow the random stream `seed`.
+    pub fn at(seed: u64, level: Level) -> Cpu {
+        Cpu { level, rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
+    }
+
+    /// Its level.
+    pub fn level(&self) -> Level {
+        self.level
     }
 
     /// Its state, for a session's snapshot.
     pub fn write(&self, w: &mut Writer) {
+        w.u8(Level::ALL.iter().position(|l| *l == self.level).unwrap_or(1) as u8);
         w.u64(self.rng.state());
         w.u32(self.held);
         w.u64(self.until);
@@ -63,7 +129,9 @@ impl Cpu {
 
     /// The state `write` wrote.
     pub fn read(r: &mut Reader) -> Result<Cpu, SnapshotError> {
+        let level = *Level::ALL.get(r.u8()? as usize).ok_or_else(|| SnapshotError("bad CPU level".into()))?;
         Ok(Cpu {
+            level,
             rng: Rng::from_state(r.u64()?),
             held: r.u32()?,
             until: r.u64()?,
@@ -75,9 +143,9 @@ impl Cpu {
     /// The buttons fighter `me` holds on tick `now`.
     pub fn buttons(&mut self, arena: &Arena, me: usize, now: u64) -> u32 {
         let foe_striking = arena.fighters()[1 - me].action().is_strike();
-        if foe_striking && !self.foe_was_striking && self.rng.next_f32() < REACT_CHANCE {
+        if foe_striking && !self.foe_was_striking && self.rng.next_f32() < self.level.react_chance {
             self.answer = true;
-            self.until = now + REACTION_TICKS;
+            self.until = now + self.level.reaction_ticks;
         }
         self.foe_was_striking = foe_striking;
         if now >= self.until {
@@ -116,16 +184,17 @@ impl Cpu {
             // Up close: make room, or uppercut, the close-range strike.
             return if roll < 0.5 { (back, STEP_TICKS) } else { (button::UPPER, STRIKE_TICKS) };
         }
-        if roll < BACK_OFF_CHANCE {
+        let level = self.level;
+        if roll < level.back_off_chance {
             return (back, STEP_TICKS);
         }
-        if roll < BACK_OFF_CHANCE + WAIT_CHANCE {
+        if roll < level.back_off_chance + level.wait_chance {
             return (0, WAIT_TICKS);
         }
         // Kicks are rare: the fighter often loses its balance after one.
         let strike = match self.rng.next_f32() {
-            r if r < 0.55 => button::JAB,
-            r if r < 0.85 => button::UPPER,
+            r if r < level.jab => button::JAB,
+            r if r < level.jab_or_upper => button::UPPER,
             _ => button::KICK,
         };
         (strike, STRIKE_TICKS)
@@ -258,7 +327,7 @@ mod tests {
     fn the_cpu_guards_against_most_strikes_after_a_delay() {
         let answered: Vec<u64> = (1..=20).filter_map(|seed| guards_after(seed, true)).collect();
         assert!((9..=19).contains(&answered.len()), "answered {} of 20 jabs: {answered:?}", answered.len());
-        assert!(answered.iter().all(|&t| t >= REACTION_TICKS), "too quick: {answered:?}");
+        assert!(answered.iter().all(|&t| t >= Level::NORMAL.reaction_ticks), "too quick: {answered:?}");
         assert!((1..=20).all(|seed| guards_after(seed, false).is_none()), "guards against nothing");
     }
 }

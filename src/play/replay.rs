@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use crate::play::{button, Mode, Play};
+use crate::play::{button, Level, Mode, Play};
 use crate::script;
 
 /// The replay format's version.
@@ -27,6 +27,8 @@ pub struct Replay {
     pub mode: String,
     /// The CPU opponent's seed.
     pub cpu_seed: u64,
+    /// Its level: easy, normal or hard.
+    pub cpu_level: String,
     /// Player 1's and player 2's fighters, as scripts.
     pub fighters: [String; 2],
     /// Runs of held buttons: [ticks, player 1's, player 2's].
@@ -45,11 +47,12 @@ pub struct Recorder {
 impl Recorder {
     /// Starts a record of a session in `mode` whose CPU has `cpu_seed`,
     /// between the fighters `scripts` describe.
-    pub fn new(mode: &str, cpu_seed: u64, scripts: [String; 2]) -> Recorder {
+    pub fn new(mode: &str, cpu_seed: u64, cpu_level: Level, scripts: [String; 2]) -> Recorder {
         let replay = Replay {
             format: REPLAY_FORMAT,
             mode: mode.into(),
             cpu_seed,
+            cpu_level: cpu_level.name.into(),
             fighters: scripts,
             inputs: Vec::new(),
             ticks: 0,
@@ -91,6 +94,7 @@ impl Replay {
             return Err(format!("a replay of format {}; this build plays format {REPLAY_FORMAT}", r.format));
         }
         Mode::from_name(&r.mode).ok_or_else(|| format!("unknown mode {:?}", r.mode))?;
+        Level::from_name(&r.cpu_level).ok_or_else(|| format!("unknown CPU level {:?}", r.cpu_level))?;
         if r.ticks > MAX_REPLAY_TICKS {
             return Err(format!("{} ticks; at most {MAX_REPLAY_TICKS}", r.ticks));
         }
@@ -125,7 +129,9 @@ impl Replay {
         let def =
             |i: usize| script::parse(&self.fighters[i]).map(Arc::new).map_err(|e| format!("fighter {}: {e}", i + 1));
         let mut play = Play::with_defs(mode, [def(0)?, def(1)?]);
-        play.set_cpu_seed(self.cpu_seed);
+        let level =
+            Level::from_name(&self.cpu_level).ok_or_else(|| format!("unknown CPU level {:?}", self.cpu_level))?;
+        play.set_cpu(self.cpu_seed, level);
         for &[n, a, b] in &self.inputs {
             for _ in 0..n {
                 play.tick([a as u32, b as u32]);

@@ -349,6 +349,14 @@ async function runFight(url) {
     check('[fight] a saved replay watched in a fresh page ends on the same hash', end.hash === recorded,
       `${end.hash} vs ${recorded}, ${end.tick} ticks`);
     await fresh.page.close();
+
+    // The title screen's CPU level reaches the core.
+    const title = await open(context, `${url}?renderer=cpu`);
+    await title.page.selectOption('#cpu-level', 'easy');
+    await title.page.click('[data-mode="cpu"]');
+    const easy = await title.page.evaluate(() => window.knockabout.state());
+    check('[fight] the title screen picks the CPU level', easy.cpu_level === 'easy' && easy.match !== null, easy.cpu_level);
+    await title.page.close();
   } finally {
     await close();
   }
