@@ -84,6 +84,23 @@ pub fn script_from_link(value: &str) -> Result<String, JsError> {
     script::url::decode(value).map_err(|e| JsError::new(&e))
 }
 
+/// Every number of a script's fighter, as JSON `[{key, value, lo, hi}]`;
+/// throws the parser's message for a bad script.
+#[wasm_bindgen]
+pub fn script_fields(text: &str) -> Result<String, JsError> {
+    let def = script::parse(text).map_err(|e| JsError::new(&e.to_string()))?;
+    Ok(serde_json::to_string(&script::fields::fields(&def)).expect("fields serialise"))
+}
+
+/// The script's fighter with the number at `key` set to `value`, written
+/// out in full; throws why it cannot be.
+#[wasm_bindgen]
+pub fn script_set(text: &str, key: &str, value: f32) -> Result<String, JsError> {
+    let def = script::parse(text).map_err(|e| JsError::new(&e.to_string()))?;
+    let def = script::fields::set_field(&def, key, value).map_err(|e| JsError::new(&e))?;
+    Ok(script::write(&def))
+}
+
 /// What draws the page: the canvas's 2D context, or wgpu on a surface.
 enum Renderer {
     Cpu(CanvasRenderingContext2d),

@@ -4,7 +4,7 @@
 // this file only moves text between it, the page and local storage. Text
 // from a script or a link reaches the page as text only (textContent,
 // input values), never as HTML.
-import { check_script, default_script, script_link, script_from_link } from '../pkg/knockabout.js';
+import { check_script, default_script, script_fields, script_link, script_from_link, script_set } from '../pkg/knockabout.js';
 
 const STORE = 'knockabout.scripts';
 const $ = (id) => document.getElementById(id);
@@ -38,6 +38,69 @@ export class Fighters {
     this.notice = notice;
     // The text each player's fighter came from (null: the default fighter).
     this.texts = [null, null];
+    // The editor's earlier and undone texts.
+    this.undone = [];
+    this.history = [];
+  }
+
+  // Replaces the editor's text, keeping the old one to undo.
+  setText(text) {
+    const old = $('script-text').value;
+    if (old === text) return;
+    this.history.push(old);
+    this.undone = [];
+    $('script-text').value = text;
+    this.check();
+  }
+
+  // Applies the editor's text to the chosen player: the session restarts with it.
+  apply() {
+    if (!this.check()) return false;
+    const text = $('script-text').value;
+    this.game.set_script(this.player(), text);
+    this.texts[this.player()] = text;
+    this.restart();
+    return true;
+  }
+
+  // Sliders and number fields for the numbers whose key has the filter in it.
+  showNumbers() {
+    const list = $('number-list');
+    if (!$('numbers').open) return list.replaceChildren();
+    let fields;
+    try {
+      fields = JSON.parse(script_fields($('script-text').value));
+    } catch {
+      const p = document.createElement('p');
+      p.textContent = 'Fix the script first.';
+      return list.replaceChildren(p);
+    }
+    const filter = $('number-filter').value.trim();
+    const shown = fields.filter((f) => f.key.includes(filter)).slice(0, 60);
+    list.replaceChildren(...shown.flatMap((f) => {
+      const label = document.createElement('label');
+      label.textContent = f.key;
+      label.title = f.key;
+      label.htmlFor = `n-${f.key}`;
+      const slider = document.createElement('input');
+      Object.assign(slider, { type: 'range', id: `n-${f.key}`, min: f.lo, max: f.hi, step: (f.hi - f.lo) / 200, value: f.value });
+      const number = document.createElement('input');
+      Object.assign(number, { type: 'number', min: f.lo, max: f.hi, step: 'any', value: f.value });
+      number.setAttribute('aria-label', `${f.key}, ${f.lo} to ${f.hi}`);
+      const set = (value) => {
+        try {
+          this.setText(script_set($('script-text').value, f.key, Number(value)));
+          this.apply();
+        } catch (e) {
+          this.notice(e?.message ?? String(e));
+        }
+        this.showNumbers();
+      };
+      slider.addEventListener('input', () => { number.value = slider.value; });
+      slider.addEventListener('change', () => set(slider.value));
+      number.addEventListener('change', () => set(number.value));
+      return [label, slider, number];
+    }));
   }
 
   // Opens the fighters a share link carries. A bad one is reported and
@@ -76,6 +139,7 @@ export class Fighters {
   show() {
     $('script-text').value = this.texts[this.player()] ?? default_script();
     this.check();
+    this.showNumbers();
   }
 
   // The parser's verdict on the editor's text, as it is typed.
@@ -100,16 +164,21 @@ export class Fighters {
   wire() {
     $('script-player').onchange = () => this.show();
     $('script-text').addEventListener('input', () => this.check());
-    $('script-apply').onclick = () => {
-      if (!this.check()) return;
-      const text = $('script-text').value;
-      this.game.set_script(this.player(), text);
-      this.texts[this.player()] = text;
-      this.restart();
+    $('script-apply').onclick = () => this.apply();
+    $('script-default').onclick = () => this.setText(default_script());
+    $('numbers').addEventListener('toggle', () => this.showNumbers());
+    $('number-filter').addEventListener('input', () => this.showNumbers());
+    $('script-undo').onclick = () => {
+      if (!this.history.length) return;
+      this.undone.push($('script-text').value);
+      $('script-text').value = this.history.pop();
+      if (this.apply()) this.showNumbers();
     };
-    $('script-default').onclick = () => {
-      $('script-text').value = default_script();
-      this.check();
+    $('script-redo').onclick = () => {
+      if (!this.undone.length) return;
+      this.history.push($('script-text').value);
+      $('script-text').value = this.undone.pop();
+      if (this.apply()) this.showNumbers();
     };
     $('script-share').onclick = async () => {
       const link = this.shareLink();
@@ -132,9 +201,7 @@ export class Fighters {
     };
     $('script-load').onclick = () => {
       const text = saved()[$('script-saved').value];
-      if (text === undefined) return;
-      $('script-text').value = text;
-      this.check();
+      if (text !== undefined) this.setText(text);
     };
     $('script-rename').onclick = () => {
       const from = $('script-saved').value;
@@ -164,8 +231,7 @@ export class Fighters {
       const file = e.target.files?.[0];
       if (!file) return;
       if (file.size > 64 * 1024) return this.notice('That file is over 64 KiB: not a fighter script.');
-      $('script-text').value = await file.text();
-      this.check();
+      this.setText(await file.text());
     };
     this.refreshSaved();
   }

@@ -4,6 +4,7 @@
 //! value is range-checked (`schema`), and an error names its line and
 //! column. `write` gives the canonical text: `parse(&write(d)) == Ok(d)`.
 
+pub mod fields;
 mod read;
 mod schema;
 pub mod url;

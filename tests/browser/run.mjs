@@ -398,6 +398,28 @@ async function runLinks(url) {
     check('[links] and shows the same script text', (await fresh.page.inputValue('#script-text')) === text);
     await fresh.page.close();
 
+    // Sliders and number fields: set a gain, see it in the script and the
+    // fighter, undo and redo it.
+    const edit = await open(context, `${url}?mode=training&renderer=cpu`);
+    await edit.page.keyboard.press('KeyO');
+    await edit.page.click('#numbers summary');
+    await edit.page.fill('#number-filter', 'joints.knee_l.kp');
+    const field = edit.page.locator('#number-list input[type=number]').first();
+    const before = await edit.page.evaluate(() => window.knockabout.state().fighters[0].def);
+    await field.fill('1800');
+    await field.dispatchEvent('change');
+    const edited = await edit.page.inputValue('#script-text');
+    const after = await edit.page.evaluate(() => window.knockabout.state().fighters[0].def);
+    check('[links] a number field sets the gain in the script and the fighter', edited.includes('knee_l = { min = -150, max = 0, kp = 1800,')
+      && after !== before, `def ${before} → ${after}`);
+    await edit.page.click('#script-undo');
+    const undone = await edit.page.evaluate(() => window.knockabout.state().fighters[0].def);
+    await edit.page.click('#script-redo');
+    const redone = await edit.page.evaluate(() => window.knockabout.state().fighters[0].def);
+    check('[links] undo and redo the change', undone === before && redone === after, `${undone} ${redone}`);
+    check('[links] no console error with the sliders', edit.errors.length === 0, edit.errors.join('; '));
+    await edit.page.close();
+
     const bomb = zlib.deflateRawSync(Buffer.alloc(300 * 1024, 32), { level: 9 }).toString('base64url');
     const good = script_link(text).slice(2);
     const hostile = {
