@@ -29,6 +29,28 @@ pub struct World {
     /// Current contacts sorted by (a, b); ground contacts have a = GROUND.
     contacts: Vec<Contact>,
     steps: u64,
+    scratch: Scratch,
+}
+
+/// Buffers the step reuses, so that a steady step allocates nothing. Not
+/// state: never snapshotted, and any two are equal.
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    reach: Vec<f32>,
+    aabbs: Vec<Aabb>,
+    pairs: Vec<(u32, u32)>,
+    order: Vec<u32>,
+    forces: Vec<Vec2>,
+    torques: Vec<f32>,
+    angles: Vec<f32>,
+    /// Last step's contacts, while this step's are made.
+    previous: Vec<Contact>,
+}
+
+impl PartialEq for Scratch {
+    fn eq(&self, _: &Scratch) -> bool {
+        true
+    }
 }
 
 impl World {
@@ -46,6 +68,7 @@ impl World {
             jointed: Vec::new(),
             contacts: Vec::new(),
             steps: 0,
+            scratch: Scratch::default(),
         }
     }
 
@@ -163,25 +186,30 @@ impl World {
     /// Advances the world by one step of `config().dt`, in `config().substeps` substeps.
     pub fn step(&mut self) {
         let ctx = StepContext::new(&self.config);
-        self.update_contacts();
-        let (forces, torques) = self.clamped_loads();
+        let mut scratch = std::mem::take(&mut self.scratch);
+        self.update_contacts(&mut scratch);
+        let Scratch { forces, torques, angles, .. } = &mut scratch;
+        self.clamped_loads(forces, torques);
         // Joint angles cost an atan2 each: computed once per pose.
-        let mut angles: Vec<f32> = self.joints.iter().map(|j| j.angle(&self.bodies)).collect();
+        angles.clear();
+        angles.extend(self.joints.iter().map(|j| j.angle(&self.bodies)));
+        let (forces, torques) = (&*forces, &*torques);
         for _ in 0..self.config.substeps.max(1) {
-            self.integrate_velocities(&ctx, &forces, &torques, &angles);
+            self.integrate_velocities(&ctx, forces, torques, angles);
             for joint in &self.joints {
                 joint.warm_start(&mut self.bodies);
             }
             for contact in &self.contacts {
                 contact.warm_start(&mut self.bodies);
             }
-            self.solve(&ctx, &angles, true);
+            self.solve(&ctx, angles, true);
             self.integrate_positions(&ctx);
             for (angle, joint) in angles.iter_mut().zip(&self.joints) {
                 *angle = joint.angle(&self.bodies);
             }
-            self.solve(&ctx, &angles, false);
+            self.solve(&ctx, angles, false);
         }
+        self.scratch = scratch;
         self.project_joints();
         for body in &mut self.bodies {
             body.force = Vec2::ZERO;
@@ -214,11 +242,11 @@ impl World {
     }
 
     /// This step's external loads per body, clamped to the configured limits.
-    fn clamped_loads(&self) -> (Vec<Vec2>, Vec<f32>) {
-        let forces = self.bodies.iter().map(|b| b.force.clamp_length_max(self.config.max_force)).collect();
-        let torques =
-            self.bodies.iter().map(|b| b.torque.clamp(-self.config.max_torque, self.config.max_torque)).collect();
-        (forces, torques)
+    fn clamped_loads(&self, forces: &mut Vec<Vec2>, torques: &mut Vec<f32>) {
+        forces.clear();
+        forces.extend(self.bodies.iter().map(|b| b.force.clamp_length_max(self.config.max_force)));
+        torques.clear();
+        torques.extend(self.bodies.iter().map(|b| b.torque.clamp(-self.config.max_torque, self.config.max_torque)));
     }
 
     fn integrate_velocities(&mut self, ctx: &StepContext, forces: &[Vec2], torques: &[f32], angles: &[f32]) {
@@ -252,25 +280,28 @@ impl World {
 
     /// Broad phase (sort and sweep on x), narrow phase, and warm-start
     /// matching against the previous contacts by (pair, feature id).
-    fn update_contacts(&mut self) {
+    fn update_contacts(&mut self, scratch: &mut Scratch) {
+        let Scratch { reach, aabbs, pairs, order, previous, .. } = scratch;
         // Each body reaches ahead by what it can travel this step, so fast
         // bodies get their (speculative) contacts before they arrive.
         let dt = self.config.dt;
-        let reach: Vec<f32> = self
-            .bodies
-            .iter()
-            .map(|b| 0.5 * self.config.contact_margin + dt * (b.v.length() + b.w.abs() * b.shape.extent()))
-            .collect();
-        let aabbs: Vec<Aabb> =
-            self.bodies.iter().zip(&reach).map(|(b, &r)| b.shape.aabb(b.transform()).grow(r)).collect();
+        reach.clear();
+        reach.extend(
+            self.bodies
+                .iter()
+                .map(|b| 0.5 * self.config.contact_margin + dt * (b.v.length() + b.w.abs() * b.shape.extent())),
+        );
+        aabbs.clear();
+        aabbs.extend(self.bodies.iter().zip(reach.iter()).map(|(b, &r)| b.shape.aabb(b.transform()).grow(r)));
 
-        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        pairs.clear();
         for (i, body) in self.bodies.iter().enumerate().skip(1) {
             if body.inv_mass > 0.0 {
                 pairs.push((World::GROUND.0, i as u32));
             }
         }
-        let mut order: Vec<u32> = (1..self.bodies.len() as u32).collect();
+        order.clear();
+        order.extend(1..self.bodies.len() as u32);
         order.sort_unstable_by(|&i, &j| aabbs[i as usize].min.x.total_cmp(&aabbs[j as usize].min.x).then(i.cmp(&j)));
         for (k, &i) in order.iter().enumerate() {
             let box_i = &aabbs[i as usize];
@@ -286,9 +317,10 @@ impl World {
         }
         pairs.sort_unstable();
 
-        let previous = std::mem::take(&mut self.contacts);
+        std::mem::swap(&mut self.contacts, previous);
+        self.contacts.clear();
         let mut old = previous.iter().peekable();
-        for (a, b) in pairs {
+        for &(a, b) in pairs.iter() {
             let (ba, bb) = (&self.bodies[a as usize], &self.bodies[b as usize]);
             let margin = reach[a as usize] + reach[b as usize];
             let manifold = if a == World::GROUND.0 {
