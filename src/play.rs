@@ -84,9 +84,7 @@ impl Play {
     /// A session in `mode` between fighters `defs` (player 1's, player 2's):
     /// a match under the default rules, except in training.
     pub fn with_defs(mode: Mode, defs: [Arc<FighterDef>; 2]) -> Play {
-        let mut defs = defs.into_iter();
-        let arena =
-            arena(START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), ..Spawn::new(x, facing) }));
+        let arena = at_marks(defs, Drive::Servos);
         let current = Scene::of(&arena);
         Play {
             arena,
@@ -231,7 +229,7 @@ impl Play {
             return;
         }
         self.kinematic = on;
-        let drive = if on { Drive::Kinematic } else { Drive::Servos };
+        let drive = self.drive();
         let world = self.arena.world();
         let spawns: Vec<Spawn> = self
             .arena
@@ -293,17 +291,19 @@ impl Play {
         self.prev = std::mem::replace(&mut self.current, now);
     }
 
+    /// How the fighters' bodies are moved now.
+    fn drive(&self) -> Drive {
+        if self.kinematic {
+            Drive::Kinematic
+        } else {
+            Drive::Servos
+        }
+    }
+
     /// Both fighters built anew at their starting marks (a new round).
     fn back_to_marks(&mut self) {
-        let defs: Vec<_> = self.arena.fighters().iter().map(|f| f.def().clone()).collect();
-        let drive = if self.kinematic { Drive::Kinematic } else { Drive::Servos };
-        self.arena = arena(
-            START
-                .iter()
-                .zip(defs)
-                .map(|(&(x, facing), def)| Spawn { def, drive, ..Spawn::new(x, facing) })
-                .collect::<Vec<_>>(),
-        );
+        let defs = [0, 1].map(|i| self.arena.fighters()[i].def().clone());
+        self.arena = at_marks(defs, self.drive());
         self.asked = [Action::Stand; 2];
         self.last_buttons = [0; 2];
         self.current = self.scene_now();
@@ -352,6 +352,12 @@ fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
 /// Two fighters on the session's flat ground.
 fn arena<S: AsRef<[Spawn]>>(spawns: S) -> Arena {
     Arena::new(TerrainKind::Flat.build(), spawns.as_ref())
+}
+
+/// Fighters `defs` (player 1's, player 2's) at their starting marks.
+fn at_marks(defs: [Arc<FighterDef>; 2], drive: Drive) -> Arena {
+    let mut defs = defs.into_iter();
+    arena(START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), drive, ..Spawn::new(x, facing) }))
 }
 
 /// Held buttons to an action, for a fighter facing `facing`: an attack wins,

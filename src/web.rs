@@ -253,16 +253,13 @@ impl Game {
     /// why it cannot be played, changing nothing.
     pub fn watch(&mut self, text: &str) -> Result<String, JsError> {
         let replay = Replay::parse(text).map_err(|e| JsError::new(&e))?;
-        let mode = parse_mode(&replay.mode)?;
-        let def = |i: usize| script::parse(&replay.fighters[i]).map(Arc::new).map_err(|e| JsError::new(&e.to_string()));
-        let mut play = Play::with_defs(mode, [def(0)?, def(1)?]);
-        let level = Level::from_name(&replay.cpu_level).ok_or_else(|| JsError::new("unknown CPU level"))?;
-        play.set_cpu(replay.cpu_seed, level);
+        let mut play = replay.session().map_err(|e| JsError::new(&e))?;
         play.set_debug(self.play.debug());
         self.play = play;
         self.recorder = None;
+        let mode = replay.mode.clone();
         self.watching = Some((replay, 0, 0));
-        Ok(mode.name().into())
+        Ok(mode)
     }
 
     pub fn set_debug(&mut self, on: bool) {
@@ -347,10 +344,16 @@ impl Game {
             .map(|(r, ..)| serde_json::json!({"ticks": r.ticks, "hash": r.hash, "done": self.play.ticks() >= r.ticks}));
         serde_json::json!({
             "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
-            "fighters": fighters, "hash": format!("{:016x}", self.play.hash()), "watching": watching,
+            "fighters": fighters, "watching": watching,
             "cpu_level": self.play.cpu_level().name
         })
         .to_string()
+    }
+
+    /// The session's state hash (`Play::hash`), hex: a replay's end is
+    /// checked against it.
+    pub fn hash(&self) -> String {
+        format!("{:016x}", self.play.hash())
     }
 
     /// What the referee saw since the last call, as a JSON array: `{kind:

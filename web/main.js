@@ -271,6 +271,7 @@ async function start() {
     shareLink: () => fighters.shareLink(),
     events: () => recent,
     replay: () => game.replay(),
+    hash: () => game.hash(),
     watch: (text) => { mode = game.watch(text); recent = []; show('match'); },
   };
   const m = params.get('mode');

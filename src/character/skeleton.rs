@@ -68,6 +68,14 @@ pub mod link {
     pub const TORSO: usize = 0;
     /// The head.
     pub const HEAD: usize = 1;
+    /// The lead upper arm.
+    pub const UPPER_ARM_L: usize = 2;
+    /// The lead forearm, hand included (the jab's).
+    pub const FOREARM_L: usize = 3;
+    /// The rear upper arm.
+    pub const UPPER_ARM_R: usize = 4;
+    /// The rear forearm, hand included (the uppercut's).
+    pub const FOREARM_R: usize = 5;
     /// The front leg's thigh.
     pub const THIGH_L: usize = 6;
     /// The front leg's shank.
@@ -347,6 +355,10 @@ mod tests {
         let links = [
             link::TORSO,
             link::HEAD,
+            link::UPPER_ARM_L,
+            link::FOREARM_L,
+            link::UPPER_ARM_R,
+            link::FOREARM_R,
             link::THIGH_L,
             link::SHANK_L,
             link::FOOT_L,
@@ -354,7 +366,20 @@ mod tests {
             link::SHANK_R,
             link::FOOT_R,
         ];
-        let names = ["torso", "head", "thigh_l", "shank_l", "foot_l", "thigh_r", "shank_r", "foot_r"];
+        let names = [
+            "torso",
+            "head",
+            "upper_arm_l",
+            "forearm_l",
+            "upper_arm_r",
+            "forearm_r",
+            "thigh_l",
+            "shank_l",
+            "foot_l",
+            "thigh_r",
+            "shank_r",
+            "foot_r",
+        ];
         for (l, name) in links.into_iter().zip(names) {
             assert_eq!(LINK_NAMES[l], name);
         }

@@ -157,16 +157,21 @@ pub struct Tally {
 /// rear forearm, the kick's lead shank and foot.
 fn strikes_with(action: Action, l: usize) -> bool {
     match action {
-        Action::Jab => l == 3,
-        Action::Upper => l == 5,
+        Action::Jab => l == link::FOREARM_L,
+        Action::Upper => l == link::FOREARM_R,
         Action::Kick => matches!(l, link::SHANK_L | link::FOOT_L),
         _ => false,
     }
 }
 
+/// A shank or a foot.
+fn lower_leg(l: usize) -> bool {
+    matches!(l, link::SHANK_L | link::FOOT_L | link::SHANK_R | link::FOOT_R)
+}
+
 /// The links that can hit outside a strike, moving fast: the forearms and the lower legs.
 fn striking(l: usize) -> bool {
-    matches!(l, 3 | 5 | link::SHANK_L | link::FOOT_L | link::SHANK_R | link::FOOT_R)
+    matches!(l, link::FOREARM_L | link::FOREARM_R) || lower_leg(l)
 }
 
 /// A leg: leg against leg is a tangle, not a hit, unless it is a kick.
@@ -176,7 +181,7 @@ fn leg(l: usize) -> bool {
 
 /// The links a guard blocks with: upper arms and forearms.
 fn guarding(l: usize) -> bool {
-    (2..=5).contains(&l)
+    (link::UPPER_ARM_L..=link::FOREARM_R).contains(&l)
 }
 
 /// Which of two scores is ahead: 0, 1, or None when level.
@@ -446,7 +451,7 @@ impl Referee {
         for (att, with, at, impulse) in landed {
             let def = 1 - att;
             let guard = fighters[def].action();
-            let high = !matches!(with, link::SHANK_L | link::SHANK_R | link::FOOT_L | link::FOOT_R);
+            let high = !lower_leg(with);
             let blocked =
                 (guard == Action::Protect && guarding(at)) || (guard == Action::Duck && high && at != link::HEAD);
             let r = &self.rules;
@@ -482,18 +487,14 @@ impl Referee {
 
     /// The round's result, if it has one now.
     fn decided(&self, arena: &Arena) -> Option<(Option<usize>, Ending)> {
-        let out = |i: usize| {
-            let f = &arena.fighters()[i];
-            self.health[i] <= 0.0
-                || self.down_ticks[i] >= self.rules.down_ticks
-                || f.center_of_mass(arena.world()).x.abs() > self.rules.stage_half_width
-        };
         let ring_out =
-            |i: usize| arena.fighters()[i].center_of_mass(arena.world()).x.abs() > self.rules.stage_half_width;
-        match (out(0), out(1)) {
-            (true, true) => return Some((None, Ending::Ko)),
-            (true, false) => return Some((Some(1), if ring_out(0) { Ending::RingOut } else { Ending::Ko })),
-            (false, true) => return Some((Some(0), if ring_out(1) { Ending::RingOut } else { Ending::Ko })),
+            [0, 1].map(|i| arena.fighters()[i].center_of_mass(arena.world()).x.abs() > self.rules.stage_half_width);
+        let out = [0, 1].map(|i| self.health[i] <= 0.0 || self.down_ticks[i] >= self.rules.down_ticks || ring_out[i]);
+        let how = |loser: usize| if ring_out[loser] { Ending::RingOut } else { Ending::Ko };
+        match out {
+            [true, true] => return Some((None, Ending::Ko)),
+            [true, false] => return Some((Some(1), how(0))),
+            [false, true] => return Some((Some(0), how(1))),
             _ => {}
         }
         if self.clock >= self.rules.intro_ticks + self.rules.round_ticks {

@@ -125,6 +125,17 @@ impl Replay {
 
     /// Plays it again from the start; the session at its end.
     pub fn play(&self) -> Result<Play, String> {
+        let mut play = self.session()?;
+        for &[n, a, b] in &self.inputs {
+            for _ in 0..n {
+                play.tick([a as u32, b as u32]);
+            }
+        }
+        Ok(play)
+    }
+
+    /// The session as it began: its mode, fighters and CPU.
+    pub fn session(&self) -> Result<Play, String> {
         let mode = Mode::from_name(&self.mode).ok_or_else(|| format!("unknown mode {:?}", self.mode))?;
         let def =
             |i: usize| script::parse(&self.fighters[i]).map(Arc::new).map_err(|e| format!("fighter {}: {e}", i + 1));
@@ -132,11 +143,6 @@ impl Replay {
         let level =
             Level::from_name(&self.cpu_level).ok_or_else(|| format!("unknown CPU level {:?}", self.cpu_level))?;
         play.set_cpu(self.cpu_seed, level);
-        for &[n, a, b] in &self.inputs {
-            for _ in 0..n {
-                play.tick([a as u32, b as u32]);
-            }
-        }
         Ok(play)
     }
 

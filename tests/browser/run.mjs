@@ -345,7 +345,7 @@ async function runFight(url) {
     const fresh = await open(context, `${url}?renderer=cpu`);
     await fresh.page.evaluate((text) => window.knockabout.watch(text), replay);
     await fresh.page.waitForFunction(() => window.knockabout.state().watching?.done, null, { timeout: 60_000 });
-    const end = await fresh.page.evaluate(() => window.knockabout.state());
+    const end = await fresh.page.evaluate(() => ({ ...window.knockabout.state(), hash: window.knockabout.hash() }));
     check('[fight] a saved replay watched in a fresh page ends on the same hash', end.hash === recorded,
       `${end.hash} vs ${recorded}, ${end.tick} ticks`);
     await fresh.page.close();
