@@ -8,9 +8,8 @@ pub mod replay;
 
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, Action, Drive, FighterDef};
-use crate::game::{Event, Referee, Rules};
+use crate::game::{Event, Referee, Rules, Stage};
 use crate::math::Vec2;
-use crate::physics::TerrainKind;
 use crate::render::Scene;
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 pub use button::BUTTON_NAMES;
@@ -19,7 +18,7 @@ use std::sync::Arc;
 
 /// The training shove (N·s on the torso): 1 m/s to a 60 kg fighter.
 const PUSH_IMPULSE: f32 = 60.0;
-/// Where a session starts: two fighters face to face on flat ground.
+/// Where a session starts: two fighters face to face.
 const START: [(f32, f32); 2] = [(-0.8, 1.0), (0.8, -1.0)];
 /// The CPU opponent's seed unless told otherwise (the page's).
 pub const CPU_SEED: u64 = 1;
@@ -55,6 +54,7 @@ impl Mode {
 pub struct Play {
     arena: Arena,
     mode: Mode,
+    stage: Stage,
     cpu: Cpu,
     /// Ticks since the session started (the arena is rebuilt when the drive
     /// changes, so its own step count restarts).
@@ -84,11 +84,12 @@ impl Play {
     /// A session in `mode` between fighters `defs` (player 1's, player 2's):
     /// a match under the default rules, except in training.
     pub fn with_defs(mode: Mode, defs: [Arc<FighterDef>; 2]) -> Play {
-        let arena = at_marks(defs, Drive::Servos);
+        let arena = at_marks(Stage::Flat, defs, Drive::Servos);
         let current = Scene::of(&arena);
         Play {
             arena,
             mode,
+            stage: Stage::Flat,
             cpu: Cpu::new(CPU_SEED),
             ticks: 0,
             kinematic: false,
@@ -100,6 +101,24 @@ impl Play {
             prev: current.clone(),
             current,
         }
+    }
+
+    /// The same session on `stage`, from the start.
+    pub fn on_stage(mut self, stage: Stage) -> Play {
+        self.stage = stage;
+        self.back_to_marks();
+        self.prev = self.current.clone();
+        self
+    }
+
+    /// Who plays player 2, and whether the training buttons work.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The stage the session is played on.
+    pub fn stage(&self) -> Stage {
+        self.stage
     }
 
     /// The same session with no match rules: play goes on whatever happens
@@ -127,6 +146,7 @@ impl Play {
         let mut w = Writer::new();
         w.header(b"KNKP");
         w.u8(self.mode as u8);
+        w.u8(self.stage.index());
         w.u64(self.ticks);
         w.bool(self.kinematic);
         for i in 0..2 {
@@ -147,13 +167,16 @@ impl Play {
         fnv1a64(&self.snapshot())
     }
 
-    /// Restores a snapshot of a session of the same mode, fighters and
-    /// rules; on error nothing changes.
+    /// Restores a snapshot of a session of the same mode, stage, fighters
+    /// and rules; on error nothing changes.
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
         let mut r = Reader::new(bytes);
         r.header(b"KNKP", "session")?;
         if r.u8()? != self.mode as u8 {
             return Err(SnapshotError("the snapshot is of a session in another mode".into()));
+        }
+        if r.u8()? != self.stage.index() {
+            return Err(SnapshotError("the snapshot is of a session on another stage".into()));
         }
         let ticks = r.u64()?;
         let kinematic = r.bool()?;
@@ -237,7 +260,7 @@ impl Play {
             .iter()
             .map(|f| Spawn { def: f.def().clone(), drive, ..Spawn::new(f.center_of_mass(world).x, f.facing()) })
             .collect();
-        self.arena = arena(spawns);
+        self.arena = arena(self.stage, spawns);
         for (i, &action) in self.asked.iter().enumerate() {
             self.arena.act(i, action);
         }
@@ -303,7 +326,7 @@ impl Play {
     /// Both fighters built anew at their starting marks (a new round).
     fn back_to_marks(&mut self) {
         let defs = [0, 1].map(|i| self.arena.fighters()[i].def().clone());
-        self.arena = at_marks(defs, self.drive());
+        self.arena = at_marks(self.stage, defs, self.drive());
         self.asked = [Action::Stand; 2];
         self.last_buttons = [0; 2];
         self.current = self.scene_now();
@@ -349,15 +372,15 @@ fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
     }
 }
 
-/// Two fighters on the session's flat ground.
-fn arena<S: AsRef<[Spawn]>>(spawns: S) -> Arena {
-    Arena::new(TerrainKind::Flat.build(), spawns.as_ref())
+/// Two fighters on `stage`.
+fn arena<S: AsRef<[Spawn]>>(stage: Stage, spawns: S) -> Arena {
+    Arena::new(stage.terrain().build(), spawns.as_ref())
 }
 
-/// Fighters `defs` (player 1's, player 2's) at their starting marks.
-fn at_marks(defs: [Arc<FighterDef>; 2], drive: Drive) -> Arena {
+/// Fighters `defs` (player 1's, player 2's) at their starting marks on `stage`.
+fn at_marks(stage: Stage, defs: [Arc<FighterDef>; 2], drive: Drive) -> Arena {
     let mut defs = defs.into_iter();
-    arena(START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), drive, ..Spawn::new(x, facing) }))
+    arena(stage, START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), drive, ..Spawn::new(x, facing) }))
 }
 
 /// Held buttons to an action, for a fighter facing `facing`: an attack wins,

@@ -5,7 +5,7 @@
 use std::sync::Arc;
 
 use crate::character::FighterDef;
-use crate::game::{Event, Phase};
+use crate::game::{Event, Phase, Stage};
 use crate::play::replay::{Recorder, Replay};
 use crate::play::{Level, Mode, Play, BUTTON_NAMES, CPU_SEED};
 use crate::render::{draw_2d, Gpu};
@@ -84,6 +84,19 @@ pub fn script_from_link(value: &str) -> Result<String, JsError> {
     script::url::decode(value).map_err(|e| JsError::new(&e))
 }
 
+/// The stages a match can be played on, in the order to offer them.
+#[wasm_bindgen]
+pub fn stage_names() -> Vec<String> {
+    Stage::ALL.iter().map(|s| s.name().to_string()).collect()
+}
+
+/// The replay a `#r=` link's value carries, as its JSON text (for
+/// `Game::watch`); throws why it cannot be played.
+#[wasm_bindgen]
+pub fn replay_from_link(value: &str) -> Result<String, JsError> {
+    Replay::from_link(value).map(|r| r.to_json()).map_err(|e| JsError::new(&e))
+}
+
 /// Every number of a script's fighter, as JSON `[{key, value, lo, hi}]`;
 /// throws the parser's message for a bad script.
 #[wasm_bindgen]
@@ -129,6 +142,8 @@ pub struct Game {
     watching: Option<(Replay, usize, u64)>,
     /// The CPU opponent's level.
     level: Level,
+    /// The stage of the next `restart`.
+    stage: Stage,
     canvas: HtmlCanvasElement,
     renderer: Renderer,
 }
@@ -170,8 +185,17 @@ impl Game {
         };
         let defs = [FighterDef::shared_default(), FighterDef::shared_default()];
         let play = Play::with_defs(mode, defs.clone());
-        let mut game = Game { play, defs, recorder: None, watching: None, level: Level::NORMAL, canvas, renderer };
-        game.record(mode);
+        let mut game = Game {
+            play,
+            defs,
+            recorder: None,
+            watching: None,
+            level: Level::NORMAL,
+            stage: Stage::Flat,
+            canvas,
+            renderer,
+        };
+        game.record();
         Ok(game)
     }
 
@@ -203,11 +227,11 @@ impl Game {
     pub fn restart(&mut self, mode: String) -> Result<(), JsError> {
         let mode = parse_mode(&mode)?;
         let debug = self.play.debug();
-        self.play = Play::with_defs(mode, self.defs.clone());
+        self.play = Play::with_defs(mode, self.defs.clone()).on_stage(self.stage);
         self.play.set_cpu(CPU_SEED, self.level);
         self.play.set_debug(debug);
         self.watching = None;
-        self.record(mode);
+        self.record();
         Ok(())
     }
 
@@ -217,9 +241,15 @@ impl Game {
         Ok(())
     }
 
-    fn record(&mut self, mode: Mode) {
+    /// The stage from the next `restart`: one of `stage_names()`.
+    pub fn set_stage(&mut self, name: &str) -> Result<(), JsError> {
+        self.stage = Stage::from_name(name).ok_or_else(|| JsError::new("the stages are flat, slope and bumps"))?;
+        Ok(())
+    }
+
+    fn record(&mut self) {
         let scripts = [0, 1].map(|i| script::write(&self.defs[i]));
-        self.recorder = Some(Recorder::new(mode.name(), CPU_SEED, self.level, scripts));
+        self.recorder = Some(Recorder::new(&self.play, CPU_SEED, scripts));
     }
 
     /// Exactly one 0.01 s step with the players' held buttons (ignored
@@ -247,6 +277,17 @@ impl Game {
             (Some(r), None) => Ok(r.snapshot(&self.play).to_json()),
             (None, None) => Err(JsError::new("kinematic control was used: this session has no replay")),
         }
+    }
+
+    /// The session so far as a link's fragment, `#r=…`; throws why not
+    /// (too long for a link: save it as a file; kinematic control used).
+    pub fn replay_link(&self) -> Result<String, JsError> {
+        let replay = match (&self.recorder, &self.watching) {
+            (_, Some((replay, ..))) => replay.clone(),
+            (Some(r), None) => r.snapshot(&self.play),
+            (None, None) => return Err(JsError::new("kinematic control was used: this session has no replay")),
+        };
+        Ok(format!("#r={}", replay.to_link().map_err(|e| JsError::new(&e))?))
     }
 
     /// Starts watching a replay (its JSON text) from its beginning; throws
@@ -344,7 +385,7 @@ impl Game {
             .map(|(r, ..)| serde_json::json!({"ticks": r.ticks, "hash": r.hash, "done": self.play.ticks() >= r.ticks}));
         serde_json::json!({
             "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
-            "fighters": fighters, "watching": watching,
+            "fighters": fighters, "watching": watching, "stage": self.play.stage().name(),
             "cpu_level": self.play.cpu_level().name
         })
         .to_string()

@@ -3,11 +3,11 @@
 
 use knockabout::arena::{Arena, Spawn};
 use knockabout::character::{link, Action};
-use knockabout::game::{Ending, Event, Phase, Referee, Rules};
+use knockabout::game::{Ending, Event, Phase, Referee, Rules, Stage};
 use knockabout::math::Vec2;
 use knockabout::measure::fight::play_match;
 use knockabout::physics::Terrain;
-use knockabout::play::{Mode, Play};
+use knockabout::play::{Level, Mode, Play};
 
 /// Two default fighters `gap` apart (hips), face to face.
 fn duel(gap: f32) -> Arena {
@@ -205,7 +205,8 @@ fn bad_replays_are_refused_with_the_reason() {
     let text = replay.to_json();
     let refused = |t: &str| Replay::parse(t).unwrap_err();
     assert!(refused(&text[..text.len() / 2]).starts_with("not a replay"));
-    assert!(refused(&text.replace("\"format\":1", "\"format\":2")).contains("format 2"));
+    assert!(refused(&text.replace("\"format\":2", "\"format\":1")).contains("format 1"));
+    assert!(refused(&text.replace("\"stage\":\"flat\"", "\"stage\":\"moon\"")).contains("unknown stage"));
     let mut short = replay.clone();
     short.inputs.pop();
     assert!(refused(&short.to_json()).contains("cut short"));
@@ -281,4 +282,56 @@ fn regression_cpu_levels_over_20_seeded_matches() {
     assert!(wins(Some(Level::NORMAL), Level::EASY) >= 13);
     assert!(wins(Some(Level::HARD), Level::NORMAL) >= 12);
     assert!(wins(None, Level::EASY) >= 10, "a new player must be able to beat easy");
+}
+
+#[test]
+fn a_whole_match_travels_in_a_replay_link_and_bad_links_say_why() {
+    use knockabout::play::replay::{Replay, MAX_REPLAY_LINK};
+    let (report, replay) = knockabout::measure::fight::play_levels(2, Some(Level::HARD), Level::EASY, Stage::Bumps);
+    let link = replay.to_link().expect("a three-round match fits a link");
+    assert!(link.len() <= MAX_REPLAY_LINK, "{} characters", link.len());
+    let back = Replay::from_link(&link).unwrap();
+    assert_eq!(back, replay);
+    assert_eq!((back.stage.as_str(), back.verify()), ("bumps", Ok(true)), "{report:?}");
+    let refused = |v: &str| Replay::from_link(v).unwrap_err();
+    assert!(refused(&link[..link.len() - 40]).contains("damaged"));
+    assert!(refused(&link.replacen("1.", "2.", 1)).contains("format \"2\""));
+    assert!(refused("1.%%%").contains("base64"));
+    assert!(refused("nodot").contains("version"));
+    assert!(refused(&"A".repeat(MAX_REPLAY_LINK + 1)).contains("at most"));
+    // A link to 2 MB of spaces (a few kB packed) is refused before it is read as a replay.
+    let bomb = knockabout::script::url::pack(b"", &vec![b' '; 2 << 20]);
+    use base64::Engine;
+    let bomb = format!("1.{}", base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(bomb));
+    assert!(bomb.len() < MAX_REPLAY_LINK && refused(&bomb).contains("inflates"), "{}", bomb.len());
+    // A well-formed link to a tampered replay plays, and ends off its hash.
+    let mut tampered = replay.clone();
+    tampered.inputs[3][1] ^= knockabout::play::button::JAB as u64;
+    assert_eq!(Replay::from_link(&tampered.to_link().unwrap()).map(|r| r.verify()), Ok(Ok(false)));
+}
+
+#[test]
+fn the_stage_is_part_of_the_match() {
+    // Each stage's ground is under the fighters' feet, and a session's
+    // snapshot goes only into a session on the same stage.
+    let play = |stage| {
+        let mut p = Play::new(Mode::Cpu).on_stage(stage);
+        for _ in 0..300 {
+            p.tick([0, 0]);
+        }
+        p
+    };
+    let [flat, slope, bumps] = Stage::ALL.map(play);
+    let ground = |p: &Play, x: f32| p.arena().world().terrain().height_at(x);
+    assert_eq!(ground(&flat, 2.0), 0.0);
+    assert!(ground(&slope, 2.0) - ground(&slope, -2.0) > 0.2, "a slope rises to +x");
+    assert!((0..40).any(|k| ground(&bumps, -4.0 + 0.2 * k as f32).abs() > 0.01), "bumps");
+    for p in [&flat, &slope, &bumps] {
+        assert!(p.arena().fighters().iter().all(|f| !f.fallen()), "{:?}: both stand through the intro", p.stage());
+    }
+    let mut other = Play::new(Mode::Cpu);
+    assert!(other.restore(&slope.snapshot()).unwrap_err().0.contains("stage"));
+    let mut same = Play::new(Mode::Cpu).on_stage(Stage::Slope);
+    same.restore(&slope.snapshot()).unwrap();
+    assert_eq!(same.hash(), slope.hash());
 }

@@ -28,10 +28,12 @@ const USAGE: &str = "usage:
   knockabout robustness [--controller LAW]  the same over families of pushes, start times, slopes and gaps
   knockabout matches [--seeds N] [--from S]  CPU against CPU, one minute for each of seeds S..S+N
                                          (default 400 from 0): falls, time down, the first fall
-  knockabout match [--seed N] [--record FILE]  a whole CPU-against-CPU match under the rules, as JSON
-                                         (--record: its replay to FILE)
+  knockabout match [--seed N] [--p1 cpu:LEVEL|jabber] [--p2 cpu:LEVEL] [--stage flat|slope|bumps] [--record FILE]
+                                         a whole match under the rules, as JSON (levels easy, normal,
+                                         hard, default normal; jabber walks in and jabs; --record: its replay)
   knockabout levels [--seeds N]          the CPU levels against each other and a walk-in-and-jab player
-  knockabout replay FILE                 play a replay again: exit 0 if it ends on its hash, 1 if not, 2 if bad
+  knockabout replay FILE [--render DIR [--every N]]  play a replay again: exit 0 if it ends on its hash,
+                                         1 if not, 2 if bad (--render: DIR/frame_TICK.png every N ticks)
   knockabout fights [--seeds N]          the figures of N such matches (default 20): hits, blocks, knockdowns, endings
   knockabout script check FILE|-         check a fighter script (exit 2 with FILE:line:col: message)
   knockabout script write                the default fighter's full script
@@ -110,63 +112,88 @@ fn count(args: &[String], flag: &str, default: u64) -> Result<u64, String> {
     }
 }
 
-/// `match`: one CPU-against-CPU match under the rules.
+/// `match`: one match under the rules, CPU against CPU (or the jabber).
 fn match_(args: &[String]) -> Result<String, String> {
-    let (args, record) = match args {
-        [rest @ .., flag, file] if flag == "--record" => (rest, Some(file)),
-        _ => (args, None),
+    use knockabout::game::Stage;
+    use knockabout::play::Level;
+    let (mut seed, mut p1, mut p2, mut stage, mut record) = (0, Some(Level::NORMAL), Level::NORMAL, Stage::Flat, None);
+    let level = |flag: &str, v: &str| {
+        v.strip_prefix("cpu:")
+            .and_then(Level::from_name)
+            .ok_or_else(|| format!("{flag}: {v:?} is not cpu:easy, cpu:normal or cpu:hard"))
     };
-    let seed = count(args, "--seed", 0)?;
-    let (report, replay) = knockabout::measure::fight::play_match(seed);
+    for pair in args.chunks(2) {
+        let [flag, v] = pair else { return Err(USAGE.to_string()) };
+        match flag.as_str() {
+            "--seed" => seed = v.parse().map_err(|_| format!("--seed: {v:?} is not a whole number"))?,
+            "--p1" if v == "jabber" => p1 = None,
+            "--p1" => p1 = Some(level(flag, v)?),
+            "--p2" => p2 = level(flag, v)?,
+            "--stage" => {
+                stage = Stage::from_name(v).ok_or_else(|| format!("--stage: {v:?} is not flat, slope or bumps"))?
+            }
+            "--record" => record = Some(v),
+            _ => return Err(USAGE.to_string()),
+        }
+    }
+    let (report, replay) = knockabout::measure::fight::play_levels(seed, p1, p2, stage);
     if let Some(file) = record {
         std::fs::write(file, replay.to_json()).map_err(|e| format!("{file}: {e}"))?;
     }
     Ok(serde_json::to_string(&report).expect("a report serialises"))
 }
 
-/// `replay FILE`: exit 0 when it ends on its hash, 1 when not, 2 when bad.
+/// `replay FILE [--render DIR [--every N]]`: exit 0 when it ends on its
+/// hash, 1 when not, 2 when bad.
 fn replay(args: &[String]) -> ExitCode {
-    use knockabout::play::replay::{Replay, MAX_REPLAY_BYTES};
-    let [path] = args else {
-        eprintln!("{USAGE}");
-        return ExitCode::from(2);
-    };
-    let text = match std::fs::File::open(path).and_then(|f| {
-        let mut t = String::new();
-        f.take(MAX_REPLAY_BYTES as u64 + 1).read_to_string(&mut t).map(|_| t)
-    }) {
-        Ok(t) => t,
-        Err(e) => {
-            eprintln!("knockabout: {path}: {e}");
-            return ExitCode::from(2);
+    match replay_checked(args) {
+        Ok((out, same)) => {
+            println!("{out}");
+            ExitCode::from(if same { 0 } else { 1 })
         }
-    };
-    let replay = match Replay::parse(&text) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("knockabout: {path}: {e}");
-            return ExitCode::from(2);
-        }
-    };
-    match replay.play() {
-        Ok(play) => {
-            let hash = format!("{:016x}", play.hash());
-            let same = hash == replay.hash;
-            println!(
-                "{{\"ticks\":{},\"hash\":\"{hash}\",\"recorded\":\"{}\",\"same\":{same}}}",
-                replay.ticks, replay.hash
-            );
-            if same {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            }
-        }
-        Err(e) => {
-            eprintln!("knockabout: {path}: {e}");
+        Err(message) => {
+            eprintln!("knockabout: {message}");
             ExitCode::from(2)
         }
     }
+}
+
+/// `replay`'s report and whether the replay ended on its hash.
+fn replay_checked(args: &[String]) -> Result<(String, bool), String> {
+    use knockabout::play::replay::{Replay, MAX_REPLAY_BYTES};
+    let (path, render, every) = match args {
+        [path] => (path, None, 10),
+        [path, r, dir] if r == "--render" => (path, Some(dir), 10),
+        [path, r, dir, e, n] if r == "--render" && e == "--every" => {
+            let n = n.parse().ok().filter(|&n| n >= 1).ok_or("--every: a whole number of ticks, at least 1")?;
+            (path, Some(dir), n)
+        }
+        _ => return Err(USAGE.to_string()),
+    };
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_REPLAY_BYTES as u64 + 1).read_to_string(&mut text))
+        .map_err(|e| format!("{path}: {e}"))?;
+    let replay = Replay::parse(&text).map_err(|e| format!("{path}: {e}"))?;
+    let mut play = replay.session().map_err(|e| format!("{path}: {e}"))?;
+    let mut buttons = replay.inputs.iter().flat_map(|&[n, a, b]| (0..n).map(move |_| [a as u32, b as u32]));
+    let mut frames = None;
+    if let Some(dir) = render {
+        let report = write_frames(dir, replay.ticks, every, (640, 400), |tick| {
+            while play.ticks() < tick {
+                play.tick(buttons.next().expect("the inputs cover every tick"));
+            }
+            play.scene(1.0)
+        })?;
+        frames = Some(serde_json::from_str::<serde_json::Value>(&report).expect("a report"));
+    }
+    for b in buttons {
+        play.tick(b);
+    }
+    let hash = format!("{:016x}", play.hash());
+    let same = hash == replay.hash;
+    let out = serde_json::json!({"ticks": replay.ticks, "hash": hash, "recorded": replay.hash, "same": same, "frames": frames});
+    Ok((out.to_string(), same))
 }
 
 /// `fights`: the figures of seeds 0..N.
@@ -239,20 +266,33 @@ fn render(args: &[String]) -> Result<String, String> {
     }
     let (Some(path), Some(out)) = (path, out) else { return Err(USAGE.to_string()) };
     let scenario = Scenario::parse(&read_input(path)?).map_err(|e| format!("{path}: {e}"))?;
-    std::fs::create_dir_all(out).map_err(|e| format!("{out}: {e}"))?;
-
-    // Every N-th step from 0, plus the last; the sheet keeps an even spread.
     let last = scenario.steps;
+    let mut run = Run::new(scenario);
+    write_frames(out, last, every, size, |step| {
+        while run.arena.steps() < step {
+            run.step();
+        }
+        Scene::of(&run.arena)
+    })
+}
+
+/// Writes OUT/frame_STEP.png every `every` steps from 0 (and at `last`),
+/// the scene `scene_at(step)` gives (steps asked for in order), and
+/// OUT/contact_sheet.png of an even spread of them.
+fn write_frames(
+    out: &str,
+    last: u64,
+    every: u64,
+    size: (u32, u32),
+    mut scene_at: impl FnMut(u64) -> Scene,
+) -> Result<String, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{out}: {e}"))?;
     let shots: Vec<u64> = (0..=last).filter(|s| s % every == 0 || *s == last).collect();
     let stride = shots.len().div_ceil(SHEET_FRAMES);
     let on_sheet = |k: usize| k.is_multiple_of(stride) || k + 1 == shots.len();
     let mut sheet: Vec<Pixmap> = Vec::new();
-    let mut run = Run::new(scenario);
     for (k, &shot) in shots.iter().enumerate() {
-        while run.arena.steps() < shot {
-            run.step();
-        }
-        let frame = rasterize(&Scene::of(&run.arena), size.0, size.1);
+        let frame = rasterize(&scene_at(shot), size.0, size.1);
         let file = Path::new(out).join(format!("frame_{shot:05}.png"));
         frame.save_png(&file).map_err(|e| format!("{}: {e}", file.display()))?;
         if on_sheet(k) {

@@ -4,8 +4,10 @@
 //! while it strikes. Every number of the rules is `Rules`.
 
 mod rules;
+mod stage;
 
 pub use rules::Rules;
+pub use stage::Stage;
 
 use crate::arena::Arena;
 use crate::character::{link, Action, LINK_COUNT};

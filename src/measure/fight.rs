@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::game::{Event, Phase};
+use crate::game::{Event, Phase, Stage};
 use crate::play::replay::{Recorder, Replay};
 use crate::play::{button, Cpu, Level, Mode, Play};
 use crate::tick::{ticks, DT};
@@ -30,6 +30,10 @@ pub struct RoundReport {
 pub struct MatchReport {
     /// The CPU seeds are `seed` (player 2) and `seed + 1000` (player 1).
     pub seed: u64,
+    /// Who played: `cpu:LEVEL`, or `jabber` (walks in and jabs).
+    pub players: [String; 2],
+    /// The stage's name.
+    pub stage: &'static str,
     /// 0, 1, or None for a draw (or a match called off).
     pub winner: Option<usize>,
     /// Each round.
@@ -53,17 +57,18 @@ pub struct MatchReport {
 /// Plays one normal-against-normal CPU match under the default rules; its
 /// report, and its replay.
 pub fn play_match(seed: u64) -> (MatchReport, Replay) {
-    play_levels(seed, Some(Level::NORMAL), Level::NORMAL)
+    play_levels(seed, Some(Level::NORMAL), Level::NORMAL, Stage::Flat)
 }
 
-/// Plays one match under the default rules: player 1 a CPU of level `p1`
-/// (None: a player who only walks in and jabs), player 2 a CPU of `p2`.
-pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level) -> (MatchReport, Replay) {
-    let mut game = Play::new(Mode::Cpu);
+/// Plays one match under the default rules on `stage`: player 1 a CPU of
+/// level `p1` (None: a player who only walks in and jabs), player 2 a CPU
+/// of `p2`.
+pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level, stage: Stage) -> (MatchReport, Replay) {
+    let mut game = Play::new(Mode::Cpu).on_stage(stage);
     game.set_cpu(seed, p2);
     let mut player = p1.map(|l| Cpu::at(seed + 1000, l));
     let scripts = [0, 1].map(|i| crate::script::write(game.arena().fighters()[i].def()));
-    let mut recorder = Recorder::new("cpu", seed, p2, scripts);
+    let mut recorder = Recorder::new(&game, seed, scripts);
     let (mut rounds, mut round_start, mut unprovoked) = (Vec::new(), 0u64, 0);
     let mut last_hit = [None::<u64>; 2];
     let mut winner = None;
@@ -97,6 +102,8 @@ pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level) -> (MatchReport, Rep
     let t = r.tally();
     let report = MatchReport {
         seed,
+        players: [p1.map_or("jabber".into(), |l| format!("cpu:{}", l.name)), format!("cpu:{}", p2.name)],
+        stage: stage.name(),
         winner,
         rounds,
         health: r.health(),
@@ -128,7 +135,7 @@ fn walk_in_and_jab(game: &Play, tick: u64) -> u32 {
 pub fn record(p1: Option<Level>, p2: Level, seeds: std::ops::Range<u64>) -> (u32, u32, u32) {
     let mut out = (0, 0, 0);
     for seed in seeds {
-        match play_levels(seed, p1, p2).0.winner {
+        match play_levels(seed, p1, p2, Stage::Flat).0.winner {
             Some(0) => out.0 += 1,
             Some(_) => out.1 += 1,
             None => out.2 += 1,

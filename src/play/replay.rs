@@ -1,17 +1,30 @@
-//! Replays: a session's setup (mode, CPU seed, both fighters' scripts)
-//! and every tick's held buttons, run-length coded, with the hash the
-//! session ended on. Playing one re-simulates it bit for bit; a replay of
-//! another format, a corrupt or a truncated one is refused with the reason.
+//! Replays: a session's setup (mode, stage, CPU seed and level, both
+//! fighters' scripts) and every tick's held buttons, run-length coded, with
+//! the hash the session ended on. Playing one re-simulates it bit for bit;
+//! a replay of another format, a corrupt or a truncated one is refused with
+//! the reason. A short one travels in a link: `#r=1.<base64url of its
+//! raw-deflated JSON>`.
 
 use std::sync::Arc;
 
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
+use base64::Engine;
 use serde::{Deserialize, Serialize};
 
+use crate::game::Stage;
 use crate::play::{button, Level, Mode, Play};
 use crate::script;
+use crate::script::url::{pack, unpack, Unpacked};
 
-/// The replay format's version.
-pub const REPLAY_FORMAT: u32 = 1;
+/// The replay format's version (2: the stage).
+pub const REPLAY_FORMAT: u32 = 2;
+/// The replay link format's version: the part of the value before the '.'.
+pub const REPLAY_LINK_VERSION: &str = "1";
+/// The longest replay link value (after `#r=`), characters; a longer
+/// replay is shared as a file.
+pub const MAX_REPLAY_LINK: usize = 8000;
+/// The most a replay link may inflate to, bytes.
+pub const MAX_LINK_INFLATED: usize = 1 << 20;
 /// Replays longer than this are refused unread, bytes.
 pub const MAX_REPLAY_BYTES: usize = 1 << 22;
 /// The longest replay, ticks (an hour).
@@ -25,6 +38,8 @@ pub struct Replay {
     pub format: u32,
     /// cpu, versus or training.
     pub mode: String,
+    /// flat, slope or bumps.
+    pub stage: String,
     /// The CPU opponent's seed.
     pub cpu_seed: u64,
     /// Its level: easy, normal or hard.
@@ -45,14 +60,15 @@ pub struct Recorder {
 }
 
 impl Recorder {
-    /// Starts a record of a session in `mode` whose CPU has `cpu_seed`,
+    /// Starts a record of `play` from its start: its mode, stage and CPU,
     /// between the fighters `scripts` describe.
-    pub fn new(mode: &str, cpu_seed: u64, cpu_level: Level, scripts: [String; 2]) -> Recorder {
+    pub fn new(play: &Play, cpu_seed: u64, scripts: [String; 2]) -> Recorder {
         let replay = Replay {
             format: REPLAY_FORMAT,
-            mode: mode.into(),
+            mode: play.mode().name().into(),
+            stage: play.stage().name().into(),
             cpu_seed,
-            cpu_level: cpu_level.name.into(),
+            cpu_level: play.cpu_level().name.into(),
             fighters: scripts,
             inputs: Vec::new(),
             ticks: 0,
@@ -94,6 +110,7 @@ impl Replay {
             return Err(format!("a replay of format {}; this build plays format {REPLAY_FORMAT}", r.format));
         }
         Mode::from_name(&r.mode).ok_or_else(|| format!("unknown mode {:?}", r.mode))?;
+        Stage::from_name(&r.stage).ok_or_else(|| format!("unknown stage {:?}", r.stage))?;
         Level::from_name(&r.cpu_level).ok_or_else(|| format!("unknown CPU level {:?}", r.cpu_level))?;
         if r.ticks > MAX_REPLAY_TICKS {
             return Err(format!("{} ticks; at most {MAX_REPLAY_TICKS}", r.ticks));
@@ -139,15 +156,65 @@ impl Replay {
         let mode = Mode::from_name(&self.mode).ok_or_else(|| format!("unknown mode {:?}", self.mode))?;
         let def =
             |i: usize| script::parse(&self.fighters[i]).map(Arc::new).map_err(|e| format!("fighter {}: {e}", i + 1));
-        let mut play = Play::with_defs(mode, [def(0)?, def(1)?]);
+        let stage = Stage::from_name(&self.stage).ok_or_else(|| format!("unknown stage {:?}", self.stage))?;
+        let mut play = Play::with_defs(mode, [def(0)?, def(1)?]).on_stage(stage);
         let level =
             Level::from_name(&self.cpu_level).ok_or_else(|| format!("unknown CPU level {:?}", self.cpu_level))?;
         play.set_cpu(self.cpu_seed, level);
         Ok(play)
     }
 
+    /// The replay as a link value (`1.<base64url>`, after `#r=`), or why
+    /// it is too long for one.
+    pub fn to_link(&self) -> Result<String, String> {
+        let packed = pack(&link_dictionary(), self.to_json().as_bytes());
+        let value = format!("{REPLAY_LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(packed));
+        if value.len() > MAX_REPLAY_LINK {
+            return Err(format!(
+                "this replay would make a link of {} characters, over {MAX_REPLAY_LINK}: save it as a file",
+                value.len()
+            ));
+        }
+        Ok(value)
+    }
+
+    /// The replay a link value carries, checked as `parse` checks a file,
+    /// or why it cannot be read.
+    pub fn from_link(value: &str) -> Result<Replay, String> {
+        if value.len() > MAX_REPLAY_LINK {
+            return Err(format!("the replay link is {} characters; at most {MAX_REPLAY_LINK}", value.len()));
+        }
+        let (version, data) = value.split_once('.').ok_or("the replay link has no version")?;
+        if version != REPLAY_LINK_VERSION {
+            return Err(format!("a replay link of format {version:?}; this page reads {REPLAY_LINK_VERSION:?}"));
+        }
+        let packed = URL_SAFE_NO_PAD.decode(data).map_err(|_| "the replay link is not valid base64url (cut short?)")?;
+        let text = unpack(&link_dictionary(), &packed, MAX_LINK_INFLATED).map_err(|e| match e {
+            Unpacked::TooLarge => format!("the replay link inflates to over {MAX_LINK_INFLATED} bytes"),
+            Unpacked::Damaged => "the replay link is damaged (cut short?)".to_string(),
+        })?;
+        let text = String::from_utf8(text).map_err(|_| "the replay link is not UTF-8 text")?;
+        Replay::parse(&text)
+    }
+
     /// Whether playing it again ends on its recorded hash.
     pub fn verify(&self) -> Result<bool, String> {
         Ok(format!("{:016x}", self.play()?.hash()) == self.hash)
+    }
+}
+
+/// Version 1's preset dictionary for replay links: the scripts' link
+/// dictionary as a JSON string, as a replay's scripts appear in it.
+fn link_dictionary() -> Vec<u8> {
+    serde_json::to_string(script::url::DICTIONARY).expect("a string serialises").into_bytes()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_replay_link_dictionary_never_changes() {
+        assert_eq!(crate::snapshot::fnv1a64(&link_dictionary()), 4997059052876925870);
     }
 }

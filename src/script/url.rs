@@ -21,14 +21,14 @@ pub const MAX_INFLATED: usize = 256 * 1024;
 
 /// Version 1's preset dictionary. Never edit it: links already shared
 /// refer back into it (a test pins its hash); a new one is a new version.
-const DICTIONARY: &str = include_str!("link-dictionary.toml");
+pub const DICTIONARY: &str = include_str!("link-dictionary.toml");
 
-/// Raw deflate of `text` as if it followed `DICTIONARY`: only the bytes
+/// Raw deflate of `bytes` as if it followed `dictionary`: only the bytes
 /// after the dictionary's own (sync-flushed, so they end on a byte).
-fn deflate(text: &[u8]) -> Vec<u8> {
+pub fn pack(dictionary: &[u8], bytes: &[u8]) -> Vec<u8> {
     use miniz_oxide::deflate::core::{compress, create_comp_flags_from_zip_params, CompressorOxide, TDEFLFlush};
     let mut c = CompressorOxide::new(create_comp_flags_from_zip_params(10, -15, 0));
-    let mut out = vec![0; 2 * (DICTIONARY.len() + text.len()) + 64];
+    let mut out = vec![0; 2 * (dictionary.len() + bytes.len()) + 64];
     let mut run = |mut input: &[u8], flush, at: &mut usize| loop {
         let (status, read, wrote) = compress(&mut c, input, &mut out[*at..], flush);
         *at += wrote;
@@ -38,29 +38,49 @@ fn deflate(text: &[u8]) -> Vec<u8> {
         }
     };
     let mut at = 0;
-    run(DICTIONARY.as_bytes(), TDEFLFlush::Sync, &mut at);
+    run(dictionary, TDEFLFlush::Sync, &mut at);
     let prefix = at;
-    run(text, TDEFLFlush::Finish, &mut at);
+    run(bytes, TDEFLFlush::Finish, &mut at);
     out[prefix..at].to_vec()
 }
 
-/// The dictionary as deflate's stored (uncompressed, not final) blocks, to
-/// put before a link's bytes when inflating.
-fn stored_dictionary() -> Vec<u8> {
-    let mut out = Vec::with_capacity(DICTIONARY.len() + 16);
-    for chunk in DICTIONARY.as_bytes().chunks(0xffff) {
+/// Why `unpack` failed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unpacked {
+    /// It inflates to more than the limit.
+    TooLarge,
+    /// It is not a whole deflate stream.
+    Damaged,
+}
+
+/// What `pack(dictionary, …)` packed, at most `limit` bytes of it.
+pub fn unpack(dictionary: &[u8], packed: &[u8], limit: usize) -> Result<Vec<u8>, Unpacked> {
+    // The dictionary goes first as deflate's stored (uncompressed, not
+    // final) blocks, for the packed bytes to refer back into.
+    let mut stream = Vec::with_capacity(dictionary.len() + packed.len() + 16);
+    for chunk in dictionary.chunks(0xffff) {
         let n = chunk.len() as u16;
-        out.push(0);
-        out.extend_from_slice(&n.to_le_bytes());
-        out.extend_from_slice(&(!n).to_le_bytes());
-        out.extend_from_slice(chunk);
+        stream.push(0);
+        stream.extend_from_slice(&n.to_le_bytes());
+        stream.extend_from_slice(&(!n).to_le_bytes());
+        stream.extend_from_slice(chunk);
     }
-    out
+    stream.extend_from_slice(packed);
+    let mut out =
+        miniz_oxide::inflate::decompress_to_vec_with_limit(&stream, dictionary.len() + limit).map_err(|e| {
+            if e.status == miniz_oxide::inflate::TINFLStatus::HasMoreOutput {
+                Unpacked::TooLarge
+            } else {
+                Unpacked::Damaged
+            }
+        })?;
+    out.drain(..dictionary.len());
+    Ok(out)
 }
 
 /// A script's text as a link value, `1.<base64url>`.
 pub fn encode(text: &str) -> String {
-    format!("{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(deflate(text.as_bytes())))
+    format!("{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(pack(DICTIONARY.as_bytes(), text.as_bytes())))
 }
 
 /// The script text a link value carries, or why it cannot be read.
@@ -73,16 +93,10 @@ pub fn decode(value: &str) -> Result<String, String> {
         return Err(format!("the link's script is in format {version:?}; this page reads {LINK_VERSION:?}"));
     }
     let packed = URL_SAFE_NO_PAD.decode(data).map_err(|_| "the link's script is not valid base64url (cut short?)")?;
-    let stream = [stored_dictionary(), packed].concat();
-    let limit = DICTIONARY.len() + MAX_INFLATED;
-    let mut text = miniz_oxide::inflate::decompress_to_vec_with_limit(&stream, limit).map_err(|e| {
-        if e.status == miniz_oxide::inflate::TINFLStatus::HasMoreOutput {
-            format!("the link's script inflates to over {MAX_INFLATED} bytes")
-        } else {
-            "the link's script is damaged (cut short?)".to_string()
-        }
+    let text = unpack(DICTIONARY.as_bytes(), &packed, MAX_INFLATED).map_err(|e| match e {
+        Unpacked::TooLarge => format!("the link's script inflates to over {MAX_INFLATED} bytes"),
+        Unpacked::Damaged => "the link's script is damaged (cut short?)".to_string(),
     })?;
-    text.drain(..DICTIONARY.len());
     if text.len() > MAX_SCRIPT_BYTES {
         return Err(format!("the link's script is {} bytes; at most {MAX_SCRIPT_BYTES}", text.len()));
     }
