@@ -20,6 +20,12 @@ use std::sync::Arc;
 const PUSH_IMPULSE: f32 = 60.0;
 /// Where a session starts: two fighters face to face.
 const START: [(f32, f32); 2] = [(-0.8, 1.0), (0.8, -1.0)];
+/// How long a hit's spark shows (shrinking) and its health bar flashes, ticks.
+const SPARK_TICKS: u64 = 25;
+const FLASH_TICKS: u64 = 12;
+/// A spark's width: this much, and this much more per point of damage, m.
+const SPARK_SIZE: f32 = 0.08;
+const SPARK_PER_DAMAGE: f32 = 0.02;
 /// The CPU opponent's seed unless told otherwise (the page's).
 pub const CPU_SEED: u64 = 1;
 
@@ -71,6 +77,9 @@ pub struct Play {
     referee: Option<Referee>,
     /// What the referee saw since the page last took them.
     events: Vec<Event>,
+    /// The last hits, to draw (presentation, never in a snapshot): where,
+    /// how hard, blocked or not, on whom, and the tick they landed.
+    sparks: Vec<Spark>,
     prev: Scene,
     current: Scene,
 }
@@ -98,6 +107,7 @@ impl Play {
             last_buttons: [0; 2],
             referee: (mode != Mode::Training).then(|| Referee::new(Rules::default())),
             events: Vec::new(),
+            sparks: Vec::new(),
             prev: current.clone(),
             current,
         }
@@ -201,6 +211,7 @@ impl Play {
         r.finish()?;
         (self.ticks, self.asked, self.last_buttons, self.cpu, self.referee, self.arena) =
             (ticks, asked, last_buttons, cpu, referee, arena);
+        self.sparks.clear();
         self.current = self.scene_now();
         self.prev = self.current.clone();
         Ok(())
@@ -305,11 +316,20 @@ impl Play {
         self.last_buttons = buttons;
         self.arena.step();
         if let Some(r) = self.referee.as_mut() {
-            self.events.extend(r.observe(&self.arena));
-            if r.new_round_begun() {
+            let seen = r.observe(&self.arena);
+            let begun = r.new_round_begun();
+            for e in &seen {
+                if let Event::Hit { defender, point, damage, blocked, .. } = *e {
+                    self.sparks.push(Spark { point, damage, blocked, defender, tick: self.ticks });
+                }
+            }
+            self.events.extend(seen);
+            if begun {
                 self.back_to_marks();
             }
         }
+        let now = self.ticks;
+        self.sparks.retain(|s| now - s.tick < SPARK_TICKS);
         let now = self.scene_now();
         self.prev = std::mem::replace(&mut self.current, now);
     }
@@ -329,6 +349,7 @@ impl Play {
         self.arena = at_marks(self.stage, defs, self.drive());
         self.asked = [Action::Stand; 2];
         self.last_buttons = [0; 2];
+        self.sparks.clear();
         self.current = self.scene_now();
     }
 
@@ -339,12 +360,13 @@ impl Play {
 
     fn scene_now(&self) -> Scene {
         let health = self.referee.as_ref().map_or([1.0; 2], |r| r.health().map(|h| h / r.rules().health));
-        let scene = Scene::of(&self.arena).with_health_bars(health);
-        if self.debug {
-            scene.with_debug(&self.arena)
-        } else {
-            scene
-        }
+        let flash = [0, 1].map(|i| self.sparks.iter().any(|s| s.defender == i && self.ticks - s.tick < FLASH_TICKS));
+        let scene = Scene::of(&self.arena).with_health_bars(health, flash);
+        let scene = if self.debug { scene.with_debug(&self.arena) } else { scene };
+        scene.with_sparks(self.sparks.iter().map(|s| {
+            let left = 1.0 - (self.ticks - s.tick) as f32 / SPARK_TICKS as f32;
+            (s.point, (SPARK_SIZE + SPARK_PER_DAMAGE * s.damage) * left, s.blocked)
+        }))
     }
 
     /// Player `i` shoves the other fighter away from them.
@@ -356,6 +378,16 @@ impl Play {
         let dir = if away < 0.0 { -1.0 } else { 1.0 };
         self.arena.push(other, link::TORSO, Vec2::new(dir * PUSH_IMPULSE, 0.0));
     }
+}
+
+/// A hit as drawn: a spark at `point` sized by `damage`, and a flash of
+/// the `defender`'s health bar.
+struct Spark {
+    point: Vec2,
+    damage: f32,
+    blocked: bool,
+    defender: usize,
+    tick: u64,
 }
 
 /// Passes what fighter `i`'s buttons ask for on to it when it changes
@@ -423,6 +455,7 @@ pub fn action_for(b: u32, facing: f32) -> Action {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::{Item, Primitive};
 
     #[test]
     fn every_action_has_a_chord_and_directions_follow_facing() {
@@ -435,6 +468,41 @@ mod tests {
         assert_eq!(action_for(LEFT, -1.0), Action::StepForward);
         assert_eq!(action_for(JAB | LEFT | DOWN, 1.0), Action::Jab);
         assert_eq!(BUTTON_NAMES.len(), (PUSH.trailing_zeros() + 1) as usize);
+    }
+
+    #[test]
+    fn a_hit_shows_a_spark_where_it_landed_and_flashes_the_bar_then_both_go() {
+        // Player 1 walks in and jabs until a clean hit lands.
+        let mut play = Play::new(Mode::Versus);
+        let hit = (0..3000).find_map(|t| {
+            let w = play.arena().world();
+            let gap = play.arena().fighters()[1].center_of_mass(w).x - play.arena().fighters()[0].center_of_mass(w).x;
+            let b = if gap > 0.95 {
+                button::RIGHT
+            } else if t % 50 < 5 {
+                button::JAB
+            } else {
+                0
+            };
+            play.tick([b, 0]);
+            play.take_events().into_iter().find_map(|e| match e {
+                Event::Hit { point, blocked: false, defender: 1, .. } => Some(point),
+                _ => None,
+            })
+        });
+        let point = hit.expect("a jab lands within 30 s");
+        let is_spark = |it: &Item| matches!(&it.primitive, Primitive::Polygon { points } if points.len() == 12);
+        let spark = |play: &Play| play.scene(1.0).items.into_iter().find(|it| is_spark(it));
+        let Some(Item { primitive: Primitive::Polygon { points }, .. }) = spark(&play) else { panic!("no spark") };
+        let center = points.iter().sum::<Vec2>() / 12.0;
+        assert!(center.distance(point) < 1e-3 && point.y > 0.5, "at the hit, above the floor: {point:?}");
+        let bar = |play: &Play| play.scene(1.0).hud[3].fill;
+        let flashed = bar(&play);
+        for _ in 0..SPARK_TICKS {
+            play.tick([0, 0]);
+        }
+        assert!(spark(&play).is_none(), "the spark goes");
+        assert_ne!(bar(&play), flashed, "the bar stops flashing");
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub use stage::Stage;
 
 use crate::arena::Arena;
 use crate::character::{link, Action, LINK_COUNT};
+use crate::math::Vec2;
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 use crate::tick::DT;
 
@@ -114,6 +115,8 @@ pub enum Event {
         with: usize,
         /// The link struck.
         at: usize,
+        /// Where the links touched, world space, m.
+        point: Vec2,
         /// Health taken.
         damage: f32,
         /// The normal impulse of the touch, N·s.
@@ -421,7 +424,7 @@ impl Referee {
         let world = arena.world();
         let owner = |body| (0..2).find_map(|f| fighters[f].bodies().iter().position(|&b| b == body).map(|l| (f, l)));
         let mut touching = [[false; LINK_COUNT]; 2];
-        let mut landed: Vec<(usize, usize, usize, f32)> = Vec::new();
+        let mut landed: Vec<(usize, usize, usize, f32, Vec2)> = Vec::new();
         for (a, b, force) in world.contact_forces() {
             let (Some((fa, la)), Some((fb, lb))) = (owner(a), owner(b)) else { continue };
             if fa == fb {
@@ -438,7 +441,8 @@ impl Referee {
                 touching[att][al] = true;
                 self.touch[att][al] += force * DT;
                 if self.cooldown[att][al] == 0 && self.touch[att][al] >= self.rules.hit_impulse {
-                    landed.push((att, al, dl, self.touch[att][al]));
+                    let point = world.touch_point(a, b).unwrap_or(Vec2::ZERO);
+                    landed.push((att, al, dl, self.touch[att][al], point));
                     self.cooldown[att][al] = self.rules.hit_cooldown_ticks;
                 }
             }
@@ -450,7 +454,7 @@ impl Referee {
             }
             *cooldown = cooldown.saturating_sub(1);
         }
-        for (att, with, at, impulse) in landed {
+        for (att, with, at, impulse, point) in landed {
             let def = 1 - att;
             let guard = fighters[def].action();
             let high = !lower_leg(with);
@@ -467,7 +471,7 @@ impl Referee {
                 self.hitstop = if damage >= r.heavy_damage { r.hitstop_heavy } else { r.hitstop_light };
             }
             self.health[def] = (self.health[def] - damage).max(0.0);
-            events.push(Event::Hit { attacker: att, defender: def, with, at, damage, impulse, blocked });
+            events.push(Event::Hit { attacker: att, defender: def, with, at, point, damage, impulse, blocked });
         }
     }
 

@@ -165,6 +165,16 @@ impl World {
             .is_some_and(|c| c.points().iter().any(|p| c.current_separation(p, &self.bodies) <= tolerance))
     }
 
+    /// Where bodies `a` and `b` touch (the mean of their contact points),
+    /// if they do.
+    pub fn touch_point(&self, a: BodyId, b: BodyId) -> Option<Vec2> {
+        let key = if a < b { (a, b) } else { (b, a) };
+        let c = &self.contacts[self.contacts.binary_search_by(|c| (c.a, c.b).cmp(&key)).ok()?];
+        let body = &self.bodies[c.b.0 as usize];
+        let points = c.points();
+        (!points.is_empty()).then(|| points.iter().map(|p| body.p + p.rb).sum::<Vec2>() / points.len() as f32)
+    }
+
     /// World-space contact points and normals, for drawing and debugging.
     pub fn contact_points(&self) -> impl Iterator<Item = (Vec2, Vec2)> + '_ {
         self.contacts.iter().flat_map(move |c| {

@@ -325,7 +325,7 @@ impl Gpu {
     /// Draws `scene` into `target` (`width` × `height` pixels), cleared first.
     pub fn draw(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) {
         let geometry = Geometry::of(scene, width, height);
-        let scale = height as f32 / (2.0 * scene.camera.half_height);
+        let scale = scene.camera.scale(width, height);
         let uniform = ViewUniform {
             center: scene.camera.center.into(),
             half_px: [0.5 * width as f32, 0.5 * height as f32],
@@ -467,7 +467,7 @@ mod tests {
         for _ in 0..30 {
             arena.step();
         }
-        let scene = Scene::of(&arena).with_debug(&arena).with_health_bars([1.0, 0.4]);
+        let scene = Scene::of(&arena).with_debug(&arena).with_health_bars([1.0, 0.4], [false, true]);
         gpu.draw(&scene, &texture.create_view(&Default::default()), w, h);
 
         let readback = gpu.device.create_buffer(&wgpu::BufferDescriptor {

@@ -24,7 +24,7 @@ impl View {
     pub fn new(camera: &Camera, width: u32, height: u32) -> View {
         View {
             center: camera.center,
-            scale: height as f32 / (2.0 * camera.half_height),
+            scale: camera.scale(width, height),
             half_size: 0.5 * Vec2::new(width as f32, height as f32),
         }
     }
@@ -200,7 +200,7 @@ mod tests {
         let white = Color::hex(0xffffff);
         let scene = Scene {
             background: white,
-            camera: Camera { center: Vec2::new(1.0, 2.0), half_height: 1.0 },
+            camera: Camera { center: Vec2::new(1.0, 2.0), half_height: 1.0, half_width: 1.0 },
             items: vec![Item {
                 primitive: Primitive::Capsule { a: Vec2::new(1.5, 2.5), b: Vec2::new(1.7, 2.5), radius: 0.1 },
                 fill: red,

@@ -15,11 +15,12 @@ pub const OUTLINE_WIDTH: f32 = 0.012;
 const MIN_HALF_HEIGHT: f32 = 1.2;
 /// Kept clear around the fighters' bodies (m).
 const MARGIN: f32 = 0.3;
-/// The fighters' horizontal spread is fitted for outputs at least this wide
-/// for their height (4:3 and wider); narrower ones may crop it.
+/// Outputs at least this wide for their height (4:3 and wider) are framed
+/// by the height; narrower ones by the fighters' width.
 const FIT_ASPECT: f32 = 4.0 / 3.0;
-/// The ground reaches this many half-heights either side of the centre,
-/// enough to fill outputs up to 4:1.
+/// The ground reaches this many of the camera's larger half extent either
+/// side of the centre and below the surface, enough to fill outputs from
+/// 1:4 to 4:1.
 const GROUND_REACH: f32 = 4.0;
 /// The camera never shows more ground than this band (m) at the bottom of
 /// the least framing, so fallen fighters are not drawn over a wall of earth.
@@ -69,6 +70,15 @@ const BAR_X: (f32, f32) = (0.0125, 0.36);
 const BAR_Y: (f32, f32) = (0.05, 0.075);
 const BAR_BACK: Color = Color { r: 51, g: 65, b: 77, a: 85 };
 /// Player `i`'s health bar (and the default fighter's colours, `FighterDef::colours`).
+/// A health bar just hit.
+const BAR_FLASH: Color = Color::hex(0xfff3c4);
+/// A hit's spark: a star of this many points, its inner corners this
+/// fraction of its outer radius.
+const SPARK_POINTS: usize = 6;
+const SPARK_WAIST: f32 = 0.4;
+const SPARK: Color = Color::hex(0xffe14d);
+const SPARK_BLOCKED: Color = Color::hex(0xdfe8f0);
+const SPARK_EDGE: Color = Color::hex(0xff7a1a);
 const PALETTE: [Color; 2] = [Color::hex(0xd6453d), Color::hex(0x3d7bd6)];
 /// Far-side limbs are this much darker, so the side view reads in depth.
 const FAR_SHADE: f32 = 0.78;
@@ -102,14 +112,25 @@ impl Color {
     }
 }
 
-/// What the view shows: `half_height` metres above and below `center`, and
-/// as far sideways as the output's aspect ratio makes room for.
+/// What the view shows: at least `half_height` metres above and below
+/// `center` and `half_width` either side of it, and as much more as the
+/// output's aspect ratio makes room for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
     /// The world point at the centre of the output, m.
     pub center: Vec2,
-    /// Half the height shown, m.
+    /// Half the height shown, at least, m.
     pub half_height: f32,
+    /// Half the width shown, at least, m.
+    pub half_width: f32,
+}
+
+impl Camera {
+    /// Pixels per metre on a `width` × `height` output: the larger scale
+    /// that still shows both the half height and the half width.
+    pub fn scale(&self, width: u32, height: u32) -> f32 {
+        (height as f32 / (2.0 * self.half_height)).min(width as f32 / (2.0 * self.half_width))
+    }
 }
 
 /// A shape in world coordinates (metres, y up).
@@ -204,15 +225,33 @@ impl Scene {
     }
 
     /// Adds each fighter's health bar to the HUD, `health[i]` full from 0
-    /// to 1; player 2's drains towards the centre from the right.
-    pub fn with_health_bars(mut self, health: [f32; 2]) -> Scene {
+    /// to 1; player 2's drains towards the centre from the right. A bar
+    /// whose `flash` is set (just hit) shows pale.
+    pub fn with_health_bars(mut self, health: [f32; 2], flash: [bool; 2]) -> Scene {
         for (i, h) in health.into_iter().enumerate() {
             let (x0, x1) = if i == 0 { BAR_X } else { (1.0 - BAR_X.1, 1.0 - BAR_X.0) };
             let full = (x1 - x0) * h.clamp(0.0, 1.0);
             let (f0, f1) = if i == 0 { (x0, x0 + full) } else { (x1 - full, x1) };
-            for (a, b, fill) in [(x0, x1, BAR_BACK), (f0, f1, PALETTE[i])] {
+            let fill = if flash[i] { BAR_FLASH } else { PALETTE[i] };
+            for (a, b, fill) in [(x0, x1, BAR_BACK), (f0, f1, fill)] {
                 self.hud.push(HudRect { min: Vec2::new(a, BAR_Y.0), max: Vec2::new(b, BAR_Y.1), fill });
             }
+        }
+        self
+    }
+
+    /// Adds a spark over everything at each hit: `(point, size, blocked)`,
+    /// `size` the star's width in metres; a blocked hit's is pale.
+    pub fn with_sparks(mut self, sparks: impl IntoIterator<Item = (Vec2, f32, bool)>) -> Scene {
+        for (center, size, blocked) in sparks {
+            let points = (0..2 * SPARK_POINTS)
+                .map(|k| {
+                    let r = if k % 2 == 0 { 0.5 * size } else { 0.5 * size * SPARK_WAIST };
+                    center + r * Rot::from_angle(k as f32 * std::f32::consts::PI / SPARK_POINTS as f32).rotate(Vec2::Y)
+                })
+                .collect();
+            let fill = if blocked { SPARK_BLOCKED } else { SPARK };
+            self.items.push(Item { primitive: Primitive::Polygon { points }, fill, outline: Some(SPARK_EDGE) });
         }
         self
     }
@@ -221,7 +260,7 @@ impl Scene {
     /// to draw after the items: both rasterisers draw it this way.
     pub fn hud_items(&self, width: u32, height: u32) -> Vec<Item> {
         let (w, h) = (width as f32, height as f32);
-        let scale = h / (2.0 * self.camera.half_height);
+        let scale = self.camera.scale(width, height);
         let world = |x: f32, y: f32| self.camera.center + Vec2::new((x - 0.5) * w, (0.5 - y) * h) / scale;
         self.hud
             .iter()
@@ -311,6 +350,7 @@ impl Scene {
         let camera = Camera {
             center: mix(prev.camera.center, self.camera.center),
             half_height: prev.camera.half_height + (self.camera.half_height - prev.camera.half_height) * alpha,
+            half_width: prev.camera.half_width + (self.camera.half_width - prev.camera.half_width) * alpha,
         };
         let items = self
             .items
@@ -371,7 +411,7 @@ fn framing(world: &World, fighters: &[Fighter]) -> Camera {
     let terrain = world.terrain();
     if fighters.is_empty() {
         let center = Vec2::new(0.0, terrain.height_at(0.0) + EMPTY_CENTER_HEIGHT);
-        return Camera { center, half_height: MIN_HALF_HEIGHT };
+        return Camera { center, half_height: MIN_HALF_HEIGHT, half_width: MIN_HALF_HEIGHT };
     }
     let mut center = fighters.iter().map(|f| f.center_of_mass(world)).sum::<Vec2>() / fighters.len() as f32;
     center.y = center.y.max(terrain.height_at(center.x) + MIN_HALF_HEIGHT - GROUND_BAND);
@@ -384,15 +424,17 @@ fn framing(world: &World, fighters: &[Fighter]) -> Camera {
             (aabb.min - center).abs().max((aabb.max - center).abs())
         })
         .fold(Vec2::ZERO, Vec2::max);
+    // Outputs 4:3 and wider fit by the height; narrower ones (a phone held
+    // upright) by the width, showing more sky and ground.
     let half_height = MIN_HALF_HEIGHT.max(reach.y + MARGIN).max((reach.x + MARGIN) / FIT_ASPECT);
-    Camera { center, half_height }
+    Camera { center, half_height, half_width: reach.x + MARGIN }
 }
 
 /// The solid below the terrain line across the reachable view, its surface
 /// outlined as a grass edge. It extends past every edge of the view so the
 /// outline shows only along the surface.
 fn ground(terrain: &Terrain, camera: &Camera) -> Item {
-    let reach = GROUND_REACH * camera.half_height;
+    let reach = GROUND_REACH * camera.half_height.max(camera.half_width);
     let (x0, x1) = (camera.center.x - reach, camera.center.x + reach);
     let points = terrain.points();
     let lo = points.partition_point(|p| p.x <= x0);
@@ -401,7 +443,7 @@ fn ground(terrain: &Terrain, camera: &Camera) -> Item {
     surface.extend_from_slice(&points[lo..hi]);
     surface.push(Vec2::new(x1, terrain.height_at(x1)));
     let lowest = surface.iter().map(|p| p.y).fold(camera.center.y, f32::min);
-    let bottom = lowest - 2.0 * camera.half_height;
+    let bottom = lowest - reach;
     surface.push(Vec2::new(x1, bottom));
     surface.push(Vec2::new(x0, bottom));
     Item { primitive: Primitive::Polygon { points: surface }, fill: GROUND, outline: Some(GRASS) }
@@ -467,6 +509,30 @@ mod tests {
     fn two_fighters() -> Arena {
         let spawns = [Spawn::new(-0.8, 1.0), Spawn::new(0.8, -1.0)];
         Arena::new(Terrain::flat(20.0), &spawns)
+    }
+
+    #[test]
+    fn every_aspect_ratio_shows_both_fighters_whole_with_a_margin() {
+        // Fighters 1.6 m and 3 m apart, on outputs from a phone held
+        // upright to a wide desktop: every body inside the output, 0.2 m
+        // clear of its edges.
+        for gap in [1.6, 3.0] {
+            let arena = Arena::new(Terrain::flat(20.0), &[Spawn::new(-gap / 2.0, 1.0), Spawn::new(gap / 2.0, -1.0)]);
+            let camera = Scene::of(&arena).camera;
+            for (w, h) in [(390, 844), (360, 740), (844, 390), (1280, 720), (800, 800), (2560, 720)] {
+                let scale = camera.scale(w, h);
+                let half = Vec2::new(w as f32, h as f32) / (2.0 * scale);
+                for f in arena.fighters() {
+                    for &id in f.bodies() {
+                        let body = arena.world().body(id);
+                        let aabb = body.shape().aabb(body.transform());
+                        let (lo, hi) = (aabb.min - camera.center, aabb.max - camera.center);
+                        let clear = (half - hi.abs().max(lo.abs())).min_element();
+                        assert!(clear > 0.2, "{w}x{h}, gap {gap}: a body only {clear:.2} m from the edge");
+                    }
+                }
+            }
+        }
     }
 
     fn fighter_colors(i: usize) -> [Color; 2] {
