@@ -369,6 +369,12 @@ impl Play {
         }))
     }
 
+    /// An outside shove (N·s) on fighter `fighter`'s link `link`, for
+    /// tests and the soak: replays do not carry it.
+    pub fn push(&mut self, fighter: usize, link: usize, impulse: Vec2) {
+        self.arena.push(fighter, link, impulse);
+    }
+
     /// Player `i` shoves the other fighter away from them.
     fn shove(&mut self, i: usize) {
         let other = 1 - i;

@@ -34,6 +34,9 @@ const USAGE: &str = "usage:
   knockabout levels [--seeds N]          the CPU levels against each other and a walk-in-and-jab player
   knockabout replay FILE [--render DIR [--every N]]  play a replay again: exit 0 if it ends on its hash,
                                          1 if not, 2 if bad (--render: DIR/frame_TICK.png every N ticks)
+  knockabout soak [--minutes M] [--seed S]  CPU against CPU at random levels and stages, shoved at random,
+                                         for M simulated minutes (default 60): one line a minute with the
+                                         process's resident memory, then the worst of everything, as JSON
   knockabout fights [--seeds N]          the figures of N such matches (default 20): hits, blocks, knockdowns, endings
   knockabout script check FILE|-         check a fighter script (exit 2 with FILE:line:col: message)
   knockabout script write                the default fighter's full script
@@ -55,6 +58,7 @@ fn main() -> ExitCode {
         Some("levels") => count(&args[1..], "--seeds", 20)
             .map(|n| knockabout::measure::fight::levels(0..n.clamp(1, 10_000)).trim_end().to_string()),
         Some("replay") => return replay(&args[1..]),
+        Some("soak") => soak(&args[1..]),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -194,6 +198,38 @@ fn replay_checked(args: &[String]) -> Result<(String, bool), String> {
     let same = hash == replay.hash;
     let out = serde_json::json!({"ticks": replay.ticks, "hash": hash, "recorded": replay.hash, "same": same, "frames": frames});
     Ok((out.to_string(), same))
+}
+
+/// `soak`: a line a minute (stderr), the report (stdout).
+fn soak(args: &[String]) -> Result<String, String> {
+    let (mut minutes, mut seed) = (60.0f32, 0u64);
+    for pair in args.chunks(2) {
+        let [flag, v] = pair else { return Err(USAGE.to_string()) };
+        match flag.as_str() {
+            "--minutes" => {
+                minutes = v.parse().ok().filter(|m| (0.0..=10_000.0).contains(m)).ok_or("--minutes: 0 to 10000")?
+            }
+            "--seed" => seed = v.parse().map_err(|_| format!("--seed: {v:?} is not a whole number"))?,
+            _ => return Err(USAGE.to_string()),
+        }
+    }
+    // Resident memory from Linux's /proc (0 elsewhere), KiB.
+    let rss = || {
+        let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
+        statm.split_whitespace().nth(1).and_then(|p| p.parse::<u64>().ok()).unwrap_or(0) * 4
+    };
+    let start = rss();
+    let report = knockabout::measure::soak::soak(seed, minutes, |minute, r| {
+        eprintln!(
+            "minute {minute}: {} matches, resident {} KiB ({:+} since the start), joint gap {:.4} m, overlap {:.3} m",
+            r.matches,
+            rss(),
+            rss() as i64 - start as i64,
+            r.joint_gap,
+            r.overlap
+        );
+    });
+    Ok(serde_json::to_string(&report).expect("a report serialises"))
 }
 
 /// `fights`: the figures of seeds 0..N.

@@ -1,6 +1,7 @@
 //! The measurement harness: `eval` (the controller's figures against their
 //! targets), `robustness` (the same over families of trials, and CPU matches),
-//! `fight` (whole matches under the rules, CPU against CPU)
+//! `fight` (whole matches under the rules, CPU against CPU), `soak` (hours
+//! of them, shoved at random, watched for what must never happen)
 //! and `bench` (the step's cost). It sits above the game and nothing in the
 //! game imports it.
 
@@ -8,3 +9,4 @@ pub mod bench;
 pub mod eval;
 pub mod fight;
 pub mod robustness;
+pub mod soak;

@@ -175,6 +175,15 @@ impl World {
         (!points.is_empty()).then(|| points.iter().map(|p| body.p + p.rb).sum::<Vec2>() / points.len() as f32)
     }
 
+    /// Each current contact's pair of bodies and how deep they overlap now
+    /// at its deepest point, m (0 or less: apart).
+    pub fn contact_depths(&self) -> impl Iterator<Item = (BodyId, BodyId, f32)> + '_ {
+        self.contacts.iter().map(move |c| {
+            let deepest = c.points().iter().map(|p| -c.current_separation(p, &self.bodies)).fold(f32::MIN, f32::max);
+            (c.a, c.b, deepest)
+        })
+    }
+
     /// World-space contact points and normals, for drawing and debugging.
     pub fn contact_points(&self) -> impl Iterator<Item = (Vec2, Vec2)> + '_ {
         self.contacts.iter().flat_map(move |c| {
