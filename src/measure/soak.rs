@@ -94,7 +94,7 @@ pub fn soak(seed: u64, minutes: f32, mut each_minute: impl FnMut(u32, &SoakRepor
             }
             report.watch(&play);
             tick += 1;
-            if tick % ticks(60.0) == 0 {
+            if tick.is_multiple_of(ticks(60.0)) {
                 report.minutes = tick as f32 / (60.0 * HZ as f32);
                 each_minute((tick / ticks(60.0)) as u32, &report);
             }
