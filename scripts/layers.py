@@ -7,7 +7,7 @@ import re
 import sys
 
 # Lowest first; a module may import its own layer or any lower one.
-LAYERS = ["math", "tick", "rng", "snapshot", "physics", "character", "script", "arena", "game",
+LAYERS = ["math", "tick", "rng", "snapshot", "physics", "character", "script", "arena", "input", "game",
           "scenario", "render", "play", "measure", "web"]
 
 src = pathlib.Path(__file__).resolve().parent.parent / "src"

@@ -9,6 +9,7 @@
 pub mod arena;
 pub mod character;
 pub mod game;
+pub mod input;
 pub mod math;
 pub mod measure;
 pub mod physics;

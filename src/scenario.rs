@@ -4,8 +4,11 @@
 
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, link_index, Action, Drive, FighterDef, LINK_NAMES};
+use crate::game::{Referee, Rules};
+use crate::input::{action_for, ask, BUTTON_NAMES};
 use crate::math::Vec2;
 use crate::physics::{MotorModel, TerrainKind, GROUND_HALF_WIDTH};
+use crate::snapshot::{Reader, SnapshotError, Writer};
 use crate::tick::DT_F64;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -99,6 +102,8 @@ struct EventJson {
     force: Option<ForceJson>,
     #[serde(default)]
     action: Option<String>,
+    #[serde(default)]
+    buttons: Option<Vec<String>>,
 }
 
 #[derive(Deserialize)]
@@ -159,6 +164,9 @@ pub enum EventKind {
     },
     /// The fighter is told to do this (`Arena::act`).
     Action(Action),
+    /// From this step the fighter's player holds these buttons (a mask of
+    /// `input::button` bits), until the fighter's next buttons event.
+    Buttons(u32),
 }
 
 fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<f32, ScenarioError> {
@@ -253,12 +261,25 @@ impl Scenario {
             if e.fighter >= spawns.len() {
                 return err(format!("{at}.fighter"), format!("no fighter {} (there are {})", e.fighter, spawns.len()));
             }
-            let (link, kind) = match (&e.push, &e.force, &e.action) {
-                (Some(p), None, None) => (
+            let (link, kind) = match (&e.push, &e.force, &e.action, &e.buttons) {
+                (None, None, None, Some(names)) => {
+                    let mut mask = 0;
+                    for name in names {
+                        let bit = BUTTON_NAMES.iter().position(|b| b == name).ok_or_else(|| {
+                            ScenarioError(format!(
+                                "{at}.buttons: unknown button {name:?}; buttons are {}",
+                                BUTTON_NAMES.join(", ")
+                            ))
+                        })?;
+                        mask |= 1 << bit;
+                    }
+                    (link::TORSO, EventKind::Buttons(mask))
+                }
+                (Some(p), None, None, None) => (
                     link_named(&format!("{at}.push.link"), &p.link)?,
                     EventKind::Push { impulse: vector(&format!("{at}.push.impulse"), p.impulse, 1000.0)? },
                 ),
-                (None, Some(f), None) => {
+                (None, Some(f), None, None) => {
                     let duration = in_range(&format!("{at}.force.duration"), f.duration, DT_F64, 10.0)?;
                     (
                         link_named(&format!("{at}.force.link"), &f.link)?,
@@ -268,14 +289,14 @@ impl Scenario {
                         },
                     )
                 }
-                (None, None, Some(a)) => {
+                (None, None, Some(a), None) => {
                     let names: Vec<&str> = Action::ALL.iter().map(|a| a.name()).collect();
                     let action = Action::from_name(a).ok_or_else(|| {
                         ScenarioError(format!("{at}.action: unknown action {a:?}; actions are {}", names.join(", ")))
                     })?;
                     (link::TORSO, EventKind::Action(action))
                 }
-                _ => return err(&at, "needs exactly one of push, force, action"),
+                _ => return err(&at, "needs exactly one of push, force, action, buttons"),
             };
             events.push(Event { step: step_at(t as f64), fighter: e.fighter, link, kind });
         }
@@ -289,19 +310,61 @@ impl Scenario {
     }
 }
 
-/// Plays a scenario: the arena plus the scenario's inputs, step by step.
+/// Plays a scenario: the arena plus the scenario's inputs, step by step,
+/// with two fighters watched by a referee who counts hits, blocks and
+/// knockdowns under the match's rules for one round, with no intro and no
+/// hit-stop (a scenario's physics is never paused).
 pub struct Run {
     /// What is played.
     pub scenario: Scenario,
     /// Where it is played, at its current step.
     pub arena: Arena,
+    referee: Option<Referee>,
 }
 
 impl Run {
     /// The scenario at its start.
     pub fn new(scenario: Scenario) -> Run {
         let arena = scenario.arena();
-        Run { scenario, arena }
+        let referee = (scenario.spawns.len() == 2).then(|| Referee::new(scenario_rules()));
+        Run { scenario, arena, referee }
+    }
+
+    /// The buttons `fighter` holds on `step`: those of its last buttons
+    /// event at or before it, if it has one.
+    fn held(&self, fighter: usize, step: Option<u64>) -> Option<u32> {
+        let step = step?;
+        self.scenario.events.iter().rev().find_map(|e| match e.kind {
+            EventKind::Buttons(mask) if e.fighter == fighter && e.step <= step => Some(mask),
+            _ => None,
+        })
+    }
+
+    /// The run's state as bytes: the arena and the referee's count.
+    pub fn snapshot(&self) -> Vec<u8> {
+        let mut w = Writer::new();
+        w.header(b"KNKR");
+        if let Some(r) = &self.referee {
+            r.write(&mut w);
+        }
+        w.bytes(&self.arena.snapshot());
+        w.into_bytes()
+    }
+
+    /// Restores a snapshot of a run of the same scenario; on error nothing
+    /// changes.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        let mut r = Reader::new(bytes);
+        r.header(b"KNKR", "scenario run")?;
+        let mut referee = self.referee.clone();
+        if let Some(referee) = referee.as_mut() {
+            referee.read(&mut r)?;
+        }
+        let mut arena = self.arena.clone();
+        arena.restore(r.bytes()?)?;
+        r.finish()?;
+        (self.referee, self.arena) = (referee, arena);
+        Ok(())
     }
 
     /// Whether the arena has taken the scenario's steps.
@@ -323,7 +386,19 @@ impl Run {
                 _ => {}
             }
         }
+        // Held buttons go through the same path as a player's (`input::ask`);
+        // what they asked for last follows from the events, so a restored
+        // arena goes on alike.
+        for i in 0..self.arena.fighters().len() {
+            let Some(mask) = self.held(i, Some(now)) else { continue };
+            let facing = self.arena.fighters()[i].facing();
+            let mut asked = self.held(i, now.checked_sub(1)).map_or(Action::Stand, |b| action_for(b, facing));
+            ask(&mut self.arena, i, action_for(mask, facing), &mut asked);
+        }
         self.arena.step();
+        if let Some(r) = self.referee.as_mut() {
+            r.observe(&self.arena);
+        }
     }
 
     /// Plays the remaining steps and reports the end state.
@@ -331,8 +406,14 @@ impl Run {
         while !self.done() {
             self.step();
         }
-        Report::of(&self.arena)
+        Report::of(&self.arena, self.referee.as_ref())
     }
+}
+
+/// The rules a scenario's referee counts by: one round that starts at once,
+/// with no hit-stop.
+fn scenario_rules() -> Rules {
+    Rules { intro_ticks: 0, hitstop_light: 0, hitstop_heavy: 0, rounds_to_win: 1, max_rounds: 1, ..Rules::default() }
 }
 
 /// A scenario's outcome, as the runner prints it.
@@ -357,8 +438,14 @@ pub struct FighterReport {
     pub com: [f32; 2],
     /// The head's centre at the end, m.
     pub head: [f32; 2],
-    /// Stays 100 until hits land (the match-rules issue).
+    /// Health left under the match's rules (100 with no referee).
     pub health: f32,
+    /// Clean hits it landed.
+    pub hits: u32,
+    /// Hits it blocked.
+    pub blocks: u32,
+    /// Times it was knocked down.
+    pub knockdowns: u32,
     /// Corrective and deliberate steps completed.
     pub steps_taken: u32,
     /// RMS distance of the joints from their servo targets at the end, degrees.
@@ -368,13 +455,15 @@ pub struct FighterReport {
 }
 
 impl Report {
-    /// The report on `arena` as it stands.
-    pub fn of(arena: &Arena) -> Report {
+    /// The report on `arena` as it stands, with `referee`'s tallies.
+    pub fn of(arena: &Arena, referee: Option<&Referee>) -> Report {
         let world = arena.world();
         let fighters = arena
             .fighters()
             .iter()
-            .map(|f| {
+            .enumerate()
+            .map(|(i, f)| {
+                let tally = referee.map(|r| r.tally()[i.min(1)]).unwrap_or_default();
                 let com = f.center_of_mass(world);
                 let head = world.body(f.body(link::HEAD)).position();
                 FighterReport {
@@ -382,7 +471,10 @@ impl Report {
                     falls: f.falls(),
                     com: com.into(),
                     head: head.into(),
-                    health: 100.0,
+                    health: referee.map_or(100.0, |r| r.health()[i.min(1)]),
+                    hits: tally.hits,
+                    blocks: tally.blocks,
+                    knockdowns: tally.knockdowns,
                     steps_taken: f.steps_taken(),
                     pose_error_deg: f.pose_error_deg(world),
                     max_foot_slip_m: f.max_foot_slip(),

@@ -40,19 +40,20 @@ fn restoring_a_snapshot_continues_bit_for_bit() {
         for _ in 0..k {
             straight.step();
         }
-        let snap = straight.arena.snapshot();
+        let snap = straight.snapshot();
         for _ in 0..k {
             straight.step();
         }
 
         let mut resumed = Run::new(s);
-        resumed.arena.restore(&snap).unwrap();
-        assert_eq!(resumed.arena.snapshot(), snap, "{name}: restore then snapshot must give the same bytes");
+        resumed.restore(&snap).unwrap();
+        assert_eq!(resumed.snapshot(), snap, "{name}: restore then snapshot must give the same bytes");
         for _ in 0..k {
             resumed.step();
         }
         assert_eq!(resumed.arena.steps(), 2 * k);
         assert_eq!(resumed.arena.hash(), straight.arena.hash(), "{name}");
+        assert_eq!(resumed.finish(), straight.finish(), "{name}: the whole report, the referee's count too");
     }
 }
 

@@ -27,3 +27,59 @@ fn a_walk_begun_at_the_spawn_stops_when_let_go() {
         }
     }
 }
+
+#[test]
+fn a_scenarios_held_buttons_play_as_a_players() {
+    // Player 1 holds right for 2.2 s, then right + jab (the jab wins) for
+    // 0.4 s, and lets go; player 2 guards from 3 s. The scenario runner and
+    // the page's session (training: no rules, no intro) take the same
+    // buttons to the same bits, tick by tick.
+    use knockabout::play::{Mode, Play};
+    use knockabout::scenario::{EventKind, Run, Scenario};
+    let text = r#"{"seconds": 4, "fighters": [{"x": -0.8, "facing": 1}, {"x": 0.8, "facing": -1}], "events": [
+        {"t": 0.0, "fighter": 0, "buttons": ["right"]},
+        {"t": 2.2, "fighter": 0, "buttons": ["right", "jab"]},
+        {"t": 2.6, "fighter": 0, "buttons": []},
+        {"t": 3.0, "fighter": 1, "buttons": ["protect"]}]}"#;
+    let scenario = Scenario::parse(text).unwrap();
+    let mut run = Run::new(scenario.clone());
+    let mut play = Play::new(Mode::Training);
+    let held = |fighter: usize, step: u64| {
+        scenario.events.iter().rev().find_map(|e| match e.kind {
+            EventKind::Buttons(m) if e.fighter == fighter && e.step <= step => Some(m),
+            _ => None,
+        })
+    };
+    let mut actions = Vec::new();
+    for step in 0..scenario.steps {
+        run.step();
+        play.tick([held(0, step).unwrap_or(0), held(1, step).unwrap_or(0)]);
+        assert_eq!(run.arena.hash(), play.arena().hash(), "step {step}");
+        let now = [0, 1].map(|i| run.arena.fighters()[i].action().name());
+        if actions.last() != Some(&now) {
+            actions.push(now);
+        }
+    }
+    let w = run.arena.world();
+    assert!(run.arena.fighters()[0].center_of_mass(w).x > -0.7, "held right walks in");
+    let p1: Vec<_> = actions.iter().map(|a| a[0]).collect();
+    assert!(p1.windows(3).any(|w| w == ["step_forward", "jab", "stand"]), "{actions:?}");
+    assert_eq!(actions.last().unwrap()[1], "protect");
+}
+
+#[test]
+fn a_scenarios_referee_counts_clean_hits_and_blocks() {
+    // A jab in reach lands; one thrown into a guard is blocked.
+    use knockabout::scenario::run_json;
+    let text = r#"{"seconds": 3, "fighters": [{"x": -0.45, "facing": 1}, {"x": 0.45, "facing": -1}], "events": [
+        {"t": 0.5, "fighter": 0, "buttons": ["jab"]},
+        {"t": 0.8, "fighter": 0, "buttons": []},
+        {"t": 1.4, "fighter": 1, "buttons": ["protect"]},
+        {"t": 2.0, "fighter": 0, "buttons": ["jab"]},
+        {"t": 2.3, "fighter": 0, "buttons": []}]}"#;
+    let report: serde_json::Value = serde_json::from_str(&run_json(text).unwrap()).unwrap();
+    let [p1, p2] = [&report["fighters"][0], &report["fighters"][1]];
+    assert!(p1["hits"].as_u64().unwrap() >= 1 && p2["health"].as_f64().unwrap() < 100.0, "{report}");
+    assert!(p2["blocks"].as_u64().unwrap() >= 1, "{report}");
+    assert_eq!(p1["health"], 100.0);
+}

@@ -53,6 +53,16 @@ fn bad_scenarios_are_refused_with_status_2_naming_the_field() {
             "events[0].push.link",
         ),
         (
+            format!(r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "buttons": ["right", "fire"]}}]}}"#),
+            "events[0].buttons: unknown button \"fire\"",
+        ),
+        (
+            format!(
+                r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 0, "buttons": ["jab"], "action": "jab"}}]}}"#
+            ),
+            "exactly one of push, force, action, buttons",
+        ),
+        (
             format!(
                 r#"{{"seconds": 1, {one}, "events": [{{"t": 0.5, "fighter": 1, "push": {{"link": "torso", "impulse": [1, 0]}}}}]}}"#
             ),

@@ -7,7 +7,7 @@
 //! replays bit for bit.
 
 use crate::arena::Arena;
-use crate::play::button;
+use crate::input::button;
 use crate::rng::Rng;
 use crate::snapshot::{Reader, SnapshotError, Writer};
 
@@ -206,9 +206,10 @@ mod tests {
     use super::*;
     use crate::arena::Spawn;
     use crate::character::{link_index, Action, LINK_COUNT};
+    use crate::input::{action_for, ask};
     use crate::physics::collide::collide_shapes;
     use crate::physics::TerrainKind;
-    use crate::play::{action_for, ask, Mode, Play};
+    use crate::play::{Mode, Play};
 
     /// Whether fighter `a` is striking and the striking limb (a forearm for
     /// punches, a shank or foot for kicks) touches any link of fighter `b`.
