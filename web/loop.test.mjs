@@ -47,3 +47,38 @@ test('time never runs backwards', () => {
   assert.equal(step.advance(50), 0);
   assert.equal(step.advance(60), 1);
 });
+
+test('at rate ¼, 25 ticks per second; back at 1, 100', () => {
+  const step = new FixedStep(TICK_MS);
+  step.setRate(0.25);
+  assert.ok(Math.abs(play(step, 60, 10).ticks - 250) <= 1);
+  step.setRate(1);
+  const { ticks } = play(step, 60, 10, 10_000);
+  assert.ok(Math.abs(ticks - 1000) <= 1, `${ticks} ticks`);
+  assert.throws(() => step.setRate(0), RangeError);
+});
+
+test('held: no ticks however long, one per stepOnce, no burst on letting go', () => {
+  const step = new FixedStep(TICK_MS);
+  play(step, 60, 1);
+  step.hold(true);
+  assert.equal(play(step, 60, 5, 1000).ticks, 0);
+  assert.equal(step.alpha, 1);
+  step.stepOnce();
+  assert.equal(step.advance(7000), 1);
+  assert.equal(step.advance(7016), 0);
+  step.stepOnce();
+  step.stepOnce();
+  assert.equal(step.advance(7032), 2);
+  step.hold(false);
+  assert.equal(step.advance(60_000), 0);
+  assert.equal(step.advance(60_000 + 10), 1);
+  assert.ok(step.alpha < 1);
+});
+
+test('stepOnce while running adds one tick to the next advance', () => {
+  const step = new FixedStep(TICK_MS);
+  step.advance(0);
+  step.stepOnce();
+  assert.equal(step.advance(10), 2);
+});
