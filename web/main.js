@@ -1,17 +1,32 @@
 // The page: starts the wasm core, runs the 100 Hz loop inside
-// requestAnimationFrame, and owns the screens, the HUD's text and input. The
-// game itself (buttons → actions → physics → scene → pixels, the health bars
-// and the CPU opponent) is all in Rust.
+// requestAnimationFrame, and owns the screens and input. The game itself
+// (buttons → actions → physics → scene → pixels, the health bars and the CPU
+// opponent) is all in Rust; the HUD, sound, shake, touch pad, replay bar and
+// tutorial each have their module and only read the core's state and events.
 import init, { Game, button_names, tick_hz } from '../pkg/knockabout.js';
 import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
 import { Fighters } from './fighters.js';
+import { updateHud } from './hud.js';
+import { Sound } from './sound.js';
+import { Shake } from './shake.js';
+import { Touch, coarse, touchOnly } from './touch.js';
+import { WatchBar } from './watchbar.js';
+import { Tutorial, TutorialPanel } from './tutorial.js';
 
 const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
 const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (Canvas 2D)' };
 
 const $ = (id) => document.getElementById(id);
 const params = new URLSearchParams(location.search);
+// localStorage, or null where the page may not have it (a sandboxed frame).
+const storage = (() => {
+  try {
+    return window.localStorage;
+  } catch {
+    return null;
+  }
+})();
 let stopped = false;
 
 function fail(message) {
@@ -31,7 +46,7 @@ function fitCanvas() {
 
 // The tick rate comes from the wasm core once it has loaded (`tick_hz`).
 let TICKS_PER_SECOND, step;
-let game, input, fighters;
+let game, input, fighters, sound, shake, touch, watchBar, tutorial, tutorialPanel;
 // The referee's last 100 events (hits, knockdowns, round ends), for tests.
 let recent = [];
 let screen = 'title';
@@ -45,13 +60,20 @@ function show(name) {
   screen = name;
   for (const id of ['title', 'pause', 'results']) $(id).hidden = id !== name;
   $('hud').hidden = name === 'title';
+  if (name === 'title') tutorial.stop();
+  tutorialPanel.render();
+  const s = state();
+  touch.show(name === 'match' && !s.watching, mode);
+  watchBar.update(s, name);
   input.release();
   step.pause();
 }
 
 function startMatch(m) {
   mode = m;
+  if (mode !== 'training') tutorial.stop();
   game.restart(mode);
+  watchBar.reset();
   kinematic = false;
   $('kinematic-button').classList.remove('on');
   Object.assign(stats, { frames: 0, ticks: 0, simMs: 0, drawMs: 0 });
@@ -73,6 +95,7 @@ async function watchReplay(file) {
   kinematic = false;
   $('kinematic-button').classList.remove('on');
   recent = [];
+  watchBar.reset();
   show('match');
 }
 
@@ -107,8 +130,41 @@ function toggleFighters() {
   if (!$('fighters').hidden) fighters.show();
 }
 
+// The controls over whatever screen is up, which hides under it.
 function toggleHelp() {
   $('help').hidden = !$('help').hidden;
+  document.body.classList.toggle('help-open', !$('help').hidden);
+}
+
+function setMuted(on) {
+  sound.setMuted(on);
+  for (const b of document.querySelectorAll('.mute-button')) {
+    b.textContent = on ? 'Sound off' : 'Sound on';
+    b.setAttribute('aria-pressed', String(on));
+    b.classList.toggle('on', on);
+  }
+}
+
+function setShake(on) {
+  shake.set(on);
+  const reduced = shake.reduced?.matches;
+  $('shake-button').textContent = `Screen shake: ${on ? 'on' : 'off'}${reduced ? ' (none: reduced motion)' : ''}`;
+  $('shake-button').setAttribute('aria-pressed', String(on));
+}
+
+// The tutorial: training against the dummy, one move at a time.
+function startTutorial() {
+  startMatch('training');
+  tutorial.start(state());
+  tutorialPanel.render();
+}
+
+// A tutorial's key or button, as this device shows it: a touch-only one has
+// no keys to name, a touch screen with a keyboard gets both.
+function buttonLabel(name) {
+  const key = keyLabel(KEYS[0][name][0]);
+  if (touchOnly()) return Touch.label(name);
+  return coarse() ? `${key} (${Touch.label(name)})` : key;
 }
 
 function toggleDebug() {
@@ -137,26 +193,6 @@ function checkEnd(s) {
   show('results');
 }
 
-const CALLS = { ko: 'KO', time: 'Time', ring_out: 'Ring out' };
-
-function updateHud(s) {
-  s.fighters.forEach((f, i) => {
-    const label = `Player ${i + 1} · ${f.name}`;
-    const el = document.querySelector(`.label.p${i + 1}`);
-    if (el.textContent !== label) el.textContent = label;
-  });
-  const m = s.match;
-  $('clock').textContent = m ? String(Math.ceil(m.seconds_left)) : `${(s.tick / TICKS_PER_SECOND).toFixed(1)} s`;
-  const vs = mode === 'cpu' ? `vs CPU (${s.cpu_level})` : MODES[mode];
-  const modeText = m ? `${vs} · round ${m.round} · ${m.rounds[0]}–${m.rounds[1]}` : MODES[mode];
-  if ($('mode').textContent !== modeText) $('mode').textContent = modeText;
-  let call = '';
-  if (m?.phase === 'intro') call = `Round ${m.round}`;
-  else if (m?.phase === 'round_over') call = `${CALLS[m.how]}${m.winner === null ? ' — a draw' : ` — player ${m.winner + 1}`}`;
-  if ($('call').textContent !== call) $('call').textContent = call;
-  $('call').hidden = !call;
-}
-
 let padStartWas = false;
 function frame(now) {
   if (stopped) return;
@@ -176,13 +212,21 @@ function frame(now) {
       stats.ticks += ticks;
       stats.simMs += t1 - t0;
       stats.drawMs += t2 - t1;
-      recent = [...recent, ...JSON.parse(game.events())].slice(-100);
+      // Sound and shake hear the events after the ticks that made them.
+      const events = JSON.parse(game.events());
+      recent = [...recent, ...events].slice(-100);
+      sound.play(events);
+      shake.events(events, now);
       const s = state();
-      updateHud(s);
+      const vs = tutorial.active ? 'Tutorial' : mode === 'cpu' ? `vs CPU (${s.cpu_level})` : MODES[mode];
+      updateHud(s, vs, s.tick / TICKS_PER_SECOND);
+      watchBar.update(s, screen);
+      if (tutorial.update(s)) tutorialPanel.render();
       checkEnd(s);
     } else {
       game.draw(1);
     }
+    shake.frame(now);
     stats.firstFrameMs ??= performance.now();
   } catch (e) {
     fail(e?.message ?? String(e));
@@ -198,6 +242,8 @@ function helpTable() {
 }
 
 function wire() {
+  // The first gesture lets sound start (browsers keep audio off until one).
+  for (const ev of ['keydown', 'pointerdown', 'touchend', 'click']) window.addEventListener(ev, () => sound.unlock(), { capture: true });
   window.addEventListener('keydown', (e) => {
     // Typing in the fighters' panel is typing, not playing.
     if (e.target.closest?.('input, textarea, select')) return;
@@ -209,6 +255,7 @@ function wire() {
     if (screen === 'title' && MODES[['cpu', 'versus', 'training'][Number(e.key) - 1]]) {
       return startMatch(['cpu', 'versus', 'training'][Number(e.key) - 1]);
     }
+    if (screen === 'title' && e.key === '4') return startTutorial();
     if (screen === 'results' && e.code === 'Enter') return startMatch(mode);
     if (screen === 'match' && mode === 'training' && e.code === 'KeyR') return startMatch('training');
     if (screen === 'match' && input.keyDown(e.code)) e.preventDefault();
@@ -228,6 +275,12 @@ function wire() {
   $('cpu-level').onchange = () => game.set_cpu_level($('cpu-level').value);
   $('replay-open').onchange = (e) => watchReplay(e.target.files?.[0]);
   $('help-button').onclick = toggleHelp;
+  $('title-help').onclick = toggleHelp;
+  $('tutorial-start').onclick = startTutorial;
+  for (const b of document.querySelectorAll('.mute-button')) b.onclick = () => setMuted(!sound.muted);
+  $('shake-button').onclick = () => setShake(!shake.on);
+  setMuted(sound.muted);
+  setShake(shake.on);
   $('help-close').onclick = toggleHelp;
   $('debug-button').onclick = toggleDebug;
   $('kinematic-button').onclick = toggleKinematic;
@@ -237,16 +290,9 @@ function wire() {
   $('title-fighters').onclick = toggleFighters;
   $('notice-close').onclick = () => { $('notice').hidden = true; };
   fighters.wire();
-
-  if (window.matchMedia('(pointer: coarse)').matches) $('touch').hidden = false;
-  for (const b of document.querySelectorAll('#touch [data-button]')) {
-    const set = (down) => (e) => {
-      e.preventDefault();
-      input.setTouch(b.dataset.button, down);
-    };
-    b.addEventListener('pointerdown', set(true));
-    for (const ev of ['pointerup', 'pointercancel', 'pointerleave']) b.addEventListener(ev, set(false));
-  }
+  touch.wire();
+  watchBar.wire();
+  tutorialPanel.wire(state);
 }
 
 async function start() {
@@ -260,19 +306,31 @@ async function start() {
   canvas = game.canvas();
   $('renderer').textContent = RENDERER_LABELS[game.renderer()];
   fighters = new Fighters(game, () => (screen === 'title' ? game.restart(mode) : startMatch(mode)), notice);
+  sound = new Sound(storage);
+  shake = new Shake(() => canvas, storage);
+  touch = new Touch(input);
+  watchBar = new WatchBar(step, TICKS_PER_SECOND);
+  tutorial = new Tutorial();
+  tutorialPanel = new TutorialPanel(tutorial, buttonLabel, {
+    fightCpu: () => startMatch('cpu'),
+    end: () => { tutorial.stop(); tutorialPanel.render(); },
+  });
   fighters.openLink(location.hash);
   game.restart(mode);
   helpTable();
   wire();
   window.knockabout = {
     state,
-    stats: () => ({ ...stats, screen }),
+    stats: () => ({ ...stats, screen, audio: sound.state, sounds: { ...sound.played }, shakes: shake.count, shakeMaxPx: shake.maxPx }),
     start: startMatch,
     shareLink: () => fighters.shareLink(),
     events: () => recent,
     replay: () => game.replay(),
     hash: () => game.hash(),
-    watch: (text) => { mode = game.watch(text); recent = []; show('match'); },
+    watch: (text) => { mode = game.watch(text); recent = []; watchBar.reset(); show('match'); },
+    // Runs n ticks at once with these buttons, for tests that need a round's
+    // end without waiting a minute; the next frame reads their events.
+    run: (n, p1 = 0, p2 = 0) => { for (let i = 0; i < n; i++) game.tick(p1, p2); return state(); },
   };
   const m = params.get('mode');
   if (MODES[m]) startMatch(m);

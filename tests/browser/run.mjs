@@ -6,9 +6,16 @@
 // ticks pass per second, the debug overlay and the kinematic toggle work.
 // Then, once (renderer-independent): losing focus or the tab pauses, stops
 // the ticks and lets go of held keys; touch buttons on a touch screen; a
-// gamepad; the CPU opponent moves. Screenshots and figures (page weight,
+// gamepad; the CPU opponent moves; the touch layout on phones (upright and
+// on its side), keyboard hints only where there is a keyboard, opaque
+// overlays; sound and screen shake from the referee's events, their
+// settings kept across a reload; the HUD's round pips and calls, and that
+// it fits a phone; the replay bar (pause, step, slow motion); the tutorial
+// driven to its end. Screenshots and figures (page weight,
 // time to first frame, per-frame costs) go to out/browser/, figures also to
-// stdout. With --figures the per-frame costs are averaged over a longer run.
+// stdout. With --figures the per-frame costs are averaged over a longer run;
+// --only a,b runs just those parts (webgpu, webgl2, cpu, input, links,
+// fight, touch, feel, hud, watch, tutorial), for working on one.
 // Prints "N passed, M failed"; exits 1 on any failure. Needs `make build`.
 import fs from 'node:fs';
 import net from 'node:net';
@@ -18,11 +25,14 @@ import zlib from 'node:zlib';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { initSync, script_link } from '../../pkg/knockabout.js';
+import { initSync, button_names, script_link } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const figuresOnly = process.argv.includes('--figures');
 const MEASURE_MS = figuresOnly ? 10_000 : 3_000;
+const onlyArg = process.argv.indexOf('--only');
+const only = onlyArg > 0 ? new Set(process.argv[onlyArg + 1].split(',')) : null;
+const want = (part) => !only || only.has(part);
 
 // Exactly the issue's launch line; Playwright's own defaults are left out.
 const BASE_FLAGS = ['--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
@@ -363,7 +373,6 @@ async function runFight(url) {
 }
 
 async function runLinks(url) {
-  initSync({ module: fs.readFileSync(path.join(dist, 'pkg/knockabout_bg.wasm')) });
   const { browser, close } = await launch({ flags: [] });
   try {
     const context = await browser.newContext({ viewport: { width: 960, height: 540 } });
@@ -464,6 +473,494 @@ async function runLinks(url) {
   }
 }
 
+// Button bits by name, as the page builds its masks (button_names()).
+const BIT = () => Object.fromEntries(button_names().map((n, i) => [n, 1 << i]));
+const PHONE = { hasTouch: true, isMobile: true };
+const SIZES = { portrait: { width: 390, height: 844 }, landscape: { width: 844, height: 390 }, desktop: { width: 1280, height: 720 } };
+
+// Versus, ticked at once through the test hook (window.knockabout.run):
+// player 1 walks in on player 2 and jabs until a clean hit lands (the
+// core's tally), or with `guard` (player 2 holding protect) until one is
+// blocked; the next frame hands the events to the page.
+async function landHit(page, guard = false) {
+  return page.evaluate(({ bit, guard }) => {
+    const k = window.knockabout;
+    k.start('versus');
+    const p2 = guard ? bit.protect : 0;
+    const landed = (s) => (guard ? s.match.blocks[1] : s.match.hits[0]) > 0;
+    let s = k.run(110);
+    for (let i = 0; i < 300 && !landed(s); i++) {
+      if (s.fighters[1].com[0] - s.fighters[0].com[0] > 1.0) s = k.run(20, bit.right, p2);
+      else {
+        k.run(1, bit.jab, p2);
+        s = k.run(40, 0, p2);
+      }
+    }
+    return s;
+  }, { bit: BIT(), guard });
+}
+
+// Fighter-coloured pixels (lit, shaded or outlined) of a screenshot below
+// its top 15 % (the HUD's bars): how many fall inside `rects`, and the
+// lowest row any is on (the feet).
+async function fighterPixels(page, png, rects) {
+  return page.evaluate(async ({ b64, colors, rects }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const { data } = ctx.getImageData(0, 0, img.width, img.height);
+    const scale = img.width / window.innerWidth;
+    let inside = 0;
+    let lowest = -1;
+    let total = 0;
+    for (let y = Math.round(img.height * 0.15); y < img.height; y++) {
+      for (let x = 0; x < img.width; x++) {
+        const i = (y * img.width + x) * 4;
+        const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+        const hit = colors.some(([cr, cg, cb]) => [1, 0.78, 0.55].some((f) =>
+          Math.abs(r - cr * f) + Math.abs(g - cg * f) + Math.abs(b - cb * f) < 40));
+        if (!hit) continue;
+        total += 1;
+        lowest = Math.max(lowest, y / scale);
+        if (rects.some((q) => x / scale >= q.x && x / scale <= q.x + q.width && y / scale >= q.y && y / scale <= q.y + q.height)) inside += 1;
+      }
+    }
+    return { inside, lowest, total };
+  }, { b64: png.toString('base64'), colors: FIGHTER_COLORS, rects });
+}
+
+// How many pixels differ (by more than 16 in a channel) between two screenshots.
+async function pixelDiff(page, a, b) {
+  return page.evaluate(async ([a, b]) => {
+    const read = async (b64) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = new OffscreenCanvas(img.width, img.height);
+      c.getContext('2d').drawImage(img, 0, 0);
+      return c.getContext('2d').getImageData(0, 0, img.width, img.height).data;
+    };
+    const [x, y] = [await read(a), await read(b)];
+    let differ = 0;
+    for (let i = 0; i < x.length; i += 4) {
+      if (Math.abs(x[i] - y[i]) > 16 || Math.abs(x[i + 1] - y[i + 1]) > 16 || Math.abs(x[i + 2] - y[i + 2]) > 16) differ += 1;
+    }
+    return { differ, share: differ / (x.length / 4) };
+  }, [a.toString('base64'), b.toString('base64')]);
+}
+
+const rectsOf = (page, selector) => page.$$eval(selector, (els) => els.filter((e) => e.checkVisibility())
+  .map((e) => { const r = e.getBoundingClientRect(); return { x: r.x, y: r.y, width: r.width, height: r.height }; }));
+
+// The touch layout on phones, upright and on its side: a d-pad on the left,
+// the strikes on the right, none of it over the fighters' feet; Push only
+// in training; no keyboard hints on a touch-only device (but on a desktop);
+// the controls overlay hides what it was opened over.
+async function runTouch(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    for (const size of ['portrait', 'landscape']) {
+      const ctx = await browser.newContext({ viewport: SIZES[size], ...PHONE });
+      const { page, errors } = await open(ctx, `${url}?mode=training&renderer=cpu`);
+      const box = async (name) => (await rectsOf(page, `#touch [data-button=${name}]`))[0];
+      const [l, u, d, r] = [await box('left'), await box('up'), await box('down'), await box('right')];
+      const strikes = await Promise.all(['jab', 'upper', 'kick', 'protect'].map(box));
+      const { width, height } = SIZES[size];
+      const dpad = l && u && d && r && l.x + l.width <= u.x && u.x + u.width <= r.x && Math.abs(u.x - d.x) < 1
+        && u.y + u.height <= d.y && l.y <= u.y + 1 && l.y + l.height >= d.y + d.height - 1
+        && r.y <= u.y + 1 && r.x + r.width < width / 2;
+      const right = strikes.every((q) => q && q.x > width / 2 && q.x + q.width <= width && q.y + q.height <= height);
+      check(`[touch] ${size}: a d-pad on the left (◀ ▶ either side of ▲ over ▼), Jab Upper Kick Guard on the right`, dpad && right,
+        JSON.stringify({ l, u, d, r }));
+      const pushShown = (await rectsOf(page, '#touch .push')).length === 1;
+
+      // The fighters' pixels with the pad hidden, against the pad's buttons.
+      const walk = async (button, ms) => {
+        const b = page.locator(`#touch [data-button=${button}]`);
+        await b.dispatchEvent('pointerdown');
+        await page.waitForTimeout(ms);
+        await b.dispatchEvent('pointerup');
+        await page.waitForTimeout(400);
+      };
+      const feet = async (label) => {
+        const rects = await rectsOf(page, '#touch button');
+        await page.evaluate(() => { document.getElementById('touch').style.visibility = 'hidden'; });
+        const bare = await page.screenshot();
+        await page.evaluate(() => { document.getElementById('touch').style.visibility = ''; });
+        const px = await fighterPixels(page, bare, rects);
+        check(`[touch] ${size}${label}: the fighters' feet in view, clear of the pad`, px.inside === 0 && px.lowest > height * 0.75
+          && px.lowest < height - 2 && rects.length === 9,
+          `${px.inside} fighter pixels under ${rects.length} buttons, feet at ${px.lowest.toFixed(0)} of ${height} px`);
+      };
+      await feet('');
+      await page.screenshot({ path: shotPath(`touch-${size}`) });
+      await walk('left', 1500);
+      await feet(', after walking back');
+      await page.evaluate(() => window.knockabout.start('cpu'));
+      await page.waitForTimeout(200);
+      const pushInCpu = (await rectsOf(page, '#touch .push')).length;
+      check(`[touch] ${size}: Push only in training`, pushShown && pushInCpu === 0, `training ${pushShown}, vs CPU ${pushInCpu}`);
+      check(`[touch] ${size}: no console error`, errors.length === 0, errors.join(' | '));
+      await ctx.close();
+    }
+
+    // Keyboard hints: none on a phone, there on a desktop; the controls hide
+    // the title they were opened over.
+    const HINTS = /\((Esc|O|\?|Enter)\)|\d · |Press \?/;
+    for (const [size, device] of [['portrait', PHONE], ['desktop', {}]]) {
+      const ctx = await browser.newContext({ viewport: SIZES[size], ...device });
+      const { page, errors } = await open(ctx, `${url}?renderer=cpu`);
+      const phone = size === 'portrait';
+      await page.screenshot({ path: shotPath(`title-${size}`) });
+      const titleText = await page.locator('#title').innerText();
+      const padOnTitle = await page.locator('#touch').isVisible();
+      await page.evaluate(() => window.knockabout.start('cpu'));
+      await page.locator('#pause-button').click();
+      const pauseText = await page.locator('#pause').innerText();
+      const hints = HINTS.test(titleText) || HINTS.test(pauseText);
+      check(`[touch] ${size}: keyboard hints ${phone ? 'hidden on a touch-only device' : 'shown with a keyboard'}`,
+        hints === !phone && !padOnTitle, `${titleText.replace(/\s+/g, ' ').slice(0, 120)} | ${pauseText.replace(/\s+/g, ' ')}`);
+      await page.locator('#pause .to-title').click();
+
+      await page.locator('#title-help').click();
+      const covered = await page.screenshot({ path: shotPath(`help-${size}`) });
+      await page.evaluate(() => { document.getElementById('title').hidden = true; });
+      const alone = await page.screenshot();
+      const diff = await pixelDiff(page, covered, alone);
+      const titleHidden = !(await page.evaluate(() => { const t = document.getElementById('title'); t.hidden = false; return t.checkVisibility({ visibilityProperty: true }); }));
+      check(`[touch] ${size}: the controls overlay hides the title under it`, diff.differ === 0 && titleHidden,
+        `${diff.differ} pixels differ with the title gone, title hidden ${titleHidden}`);
+      await page.locator('#help-close').click();
+      check(`[touch] ${size}: closing the controls shows the title again`, await page.locator('#title').isVisible());
+      check(`[touch] ${size} title: no console error`, errors.length === 0, errors.join(' | '));
+      await ctx.close();
+    }
+  } finally {
+    await close();
+  }
+}
+
+// Sound and shake: the AudioContext only after a gesture, the referee's
+// events played as sounds (counted by the sound module), a clean hit shakes
+// the canvas a few px and it settles; mute and shake-off are kept across a
+// reload and silence or still them, and reduced motion never shakes.
+async function runFeel(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const ctx = await browser.newContext({ viewport: SIZES.desktop });
+    const { page, errors } = await open(ctx, `${url}?renderer=cpu`);
+    const stats = () => page.evaluate(() => window.knockabout.stats());
+    const before = (await stats()).audio;
+    await page.keyboard.press('Shift');
+    const after = (await stats()).audio;
+    check('[feel] the AudioContext starts on the first gesture, not before', before === 'none' && after === 'running', `${before} → ${after}`);
+
+    // Every transform the canvas is given, as it is given.
+    await page.evaluate(() => {
+      const canvas = document.querySelector('canvas');
+      window.transforms = [];
+      new MutationObserver(() => window.transforms.push(canvas.style.transform)).observe(canvas, { attributeFilter: ['style'] });
+    });
+    // A match with a clean hit, then one with a blocked one: every event of
+    // the two (hits, blocks, any knockdown) has its sound.
+    const kinds = async () => {
+      const events = await page.evaluate(() => window.knockabout.events());
+      return {
+        hit: events.filter((e) => e.kind === 'hit' && !e.blocked).length,
+        block: events.filter((e) => e.kind === 'hit' && e.blocked).length,
+        knockdown: events.filter((e) => e.kind === 'knockdown').length,
+      };
+    };
+    const s = await landHit(page);
+    await becomes(page, () => window.knockabout.stats().sounds.hit > 0, null, 2_000);
+    await page.waitForTimeout(400);
+    const transforms = await page.evaluate(() => window.transforms);
+    const transform = transforms.find((t) => t) ?? '';
+    const st = await stats();
+    const first = await kinds();
+    const guarded = await landHit(page, true);
+    await becomes(page, () => window.knockabout.stats().sounds.block > 0, null, 2_000);
+    await page.waitForTimeout(200);
+    const second = await kinds();
+    const want = Object.fromEntries(Object.keys(first).map((k) => [k, first[k] + second[k]]));
+    const played = (await stats()).sounds;
+    check('[feel] each hit, block and knockdown event plays its sound', s.match.hits[0] > 0 && guarded.match.blocks[1] > 0
+      && want.hit > 0 && want.block > 0 && JSON.stringify(played) === JSON.stringify(want),
+      `played ${JSON.stringify(played)}, events ${JSON.stringify(want)}`);
+    const settled = await page.evaluate(() => document.querySelector('canvas').style.transform);
+    check('[feel] a clean hit shakes the canvas a few px, then it settles', st.shakes >= 1 && st.shakeMaxPx > 1 && st.shakeMaxPx <= 6.01
+      && transform.startsWith('translate(') && settled === '',
+    `${st.shakes} shakes, at most ${st.shakeMaxPx.toFixed(2)} px, ${transforms.length} transforms ("${transform}" first), then "${settled}"`);
+
+    // Mute, from the HUD: remembered, and no sound while the events go on.
+    await page.locator('#hud .mute-button').click();
+    const stored = await page.evaluate(() => localStorage.getItem('knockabout.muted'));
+    const heard = (await stats()).sounds.hit;
+    await landHit(page);
+    await becomes(page, () => window.knockabout.events().some((e) => e.kind === 'hit'));
+    await page.waitForTimeout(300);
+    const mutedPlayed = (await stats()).sounds.hit - heard;
+    await page.reload();
+    await page.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null);
+    const label = await page.locator('#title .mute-button').textContent();
+    const pressed = await page.locator('#title .mute-button').getAttribute('aria-pressed');
+    await page.keyboard.press('Shift');
+    await landHit(page);
+    await becomes(page, () => window.knockabout.stats().shakes > 0);
+    const reloaded = await stats();
+    check('[feel] mute is kept across a reload and plays nothing', stored === '1' && mutedPlayed === 0 && label === 'Sound off'
+      && pressed === 'true' && reloaded.sounds.hit === 0 && reloaded.shakes > 0,
+      `stored ${stored}, ${mutedPlayed} played muted, after reload "${label}", ${reloaded.sounds.hit} sounds, ${reloaded.shakes} shakes`);
+
+    // Shake off, from the pause screen: remembered, the canvas stays put.
+    await page.locator('#hud .mute-button').click();
+    await page.keyboard.press('Escape');
+    await page.locator('#shake-button').click();
+    const shakeStored = await page.evaluate(() => localStorage.getItem('knockabout.shake'));
+    await page.reload();
+    await page.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null);
+    await page.keyboard.press('Shift');
+    const shakeLabel = await page.locator('#shake-button').textContent();
+    await landHit(page);
+    await becomes(page, () => window.knockabout.stats().sounds.hit > 0);
+    await page.waitForTimeout(200);
+    const still = await stats();
+    check('[feel] shake off is kept across a reload and stops the shake', shakeStored === 'off' && shakeLabel.includes('off')
+      && still.shakes === 0 && still.sounds.hit > 0 && (await page.evaluate(() => localStorage.getItem('knockabout.muted'))) === '0',
+      `stored ${shakeStored}, "${shakeLabel}", ${still.shakes} shakes, ${still.sounds.hit} sounds`);
+    check('[feel] no console error', errors.length === 0, errors.join(' | '));
+    await ctx.close();
+
+    const calm = await browser.newContext({ viewport: SIZES.desktop, reducedMotion: 'reduce' });
+    const r = await open(calm, `${url}?renderer=cpu`);
+    await r.page.keyboard.press('Shift');
+    await landHit(r.page);
+    await becomes(r.page, () => window.knockabout.stats().sounds.hit > 0);
+    await r.page.waitForTimeout(200);
+    const rs = await r.page.evaluate(() => window.knockabout.stats());
+    check('[feel] prefers-reduced-motion: hits, but no shake', rs.sounds.hit > 0 && rs.shakes === 0 && rs.shakeMaxPx === 0,
+      `${rs.sounds.hit} sounds, ${rs.shakes} shakes`);
+    await calm.close();
+  } finally {
+    await close();
+  }
+}
+
+// The HUD: round pips filled from the core's rounds, the call at a round's
+// end and the next round's intro; the text fits, clear of the health bars
+// and of itself, on a desktop and on phones.
+async function runHud(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const ctx = await browser.newContext({ viewport: SIZES.desktop });
+    const { page, errors } = await open(ctx, `${url}?renderer=cpu`);
+    await landHit(page);
+    // Run out round 1's clock at once, then read the HUD.
+    const over = await page.evaluate(() => {
+      let s = window.knockabout.state();
+      for (let i = 0; i < 200 && s.match.phase === 'fight'; i++) s = window.knockabout.run(50);
+      return s;
+    });
+    await page.waitForTimeout(200);
+    const pips = async () => page.evaluate(() => [1, 2].map((p) => document.querySelectorAll(`.side.p${p} .pips i.won`).length));
+    const won = await pips();
+    const callText = await page.locator('#call').textContent();
+    const CALLS = { ko: 'KO', time: 'Time', ring_out: 'Ring out' };
+    await page.screenshot({ path: shotPath('hud-round-over') });
+    check('[hud] round pips show the rounds won, the call how the round ended', over.match.phase === 'round_over'
+      && over.match.rounds[0] + over.match.rounds[1] === 1 && JSON.stringify(won) === JSON.stringify(over.match.rounds)
+      && callText === `${CALLS[over.match.how]} — player ${over.match.winner + 1}`,
+      `rounds ${over.match.rounds}, pips ${won}, call "${callText}"`);
+    await page.evaluate(() => {
+      for (let i = 0; i < 50 && window.knockabout.state().match.phase !== 'intro'; i++) window.knockabout.run(20);
+    });
+    await page.waitForTimeout(200);
+    const intro = await page.locator('#call').textContent();
+    check('[hud] the next round opens with its call', intro === 'Round 2' && JSON.stringify(await pips()) === JSON.stringify(over.match.rounds), intro);
+    check('[hud] no console error', errors.length === 0, errors.join(' | '));
+    await ctx.close();
+
+    for (const size of ['desktop', 'portrait', 'landscape']) {
+      const phone = await browser.newContext({ viewport: SIZES[size], ...(size === 'desktop' ? {} : PHONE) });
+      const p = await open(phone, `${url}?mode=cpu&renderer=cpu`);
+      await p.page.waitForTimeout(300);
+      await p.page.screenshot({ path: shotPath(`hud-${size}`) });
+      const layout = await p.page.evaluate(() => {
+        const rect = (el) => { const r = el.getBoundingClientRect(); return { x: r.x, y: r.y, w: r.width, h: r.height }; };
+        const W = innerWidth;
+        const H = innerHeight;
+        // The canvas's health bars (scene.rs: BAR_X, BAR_Y).
+        const bars = [{ name: 'bar 1', x: 0.0125 * W, y: 0.05 * H, w: 0.3475 * W, h: 0.025 * H },
+          { name: 'bar 2', x: 0.64 * W, y: 0.05 * H, w: 0.3475 * W, h: 0.025 * H }];
+        const parts = [['label 1', '.p1 .label'], ['pips 1', '.p1 .pips'], ['label 2', '.p2 .label'], ['pips 2', '.p2 .pips'],
+          ['clock', '#clock-box'], ['nav', '#hud nav'], ['call', '#call']]
+          .map(([name, sel]) => ({ name, el: document.querySelector(sel) })).filter((p) => p.el.checkVisibility())
+          .map((p) => ({ name: p.name, ...rect(p.el), clipped: p.el.scrollWidth > p.el.clientWidth + 1 }));
+        const all = [...parts, ...bars];
+        const overlaps = [];
+        for (let i = 0; i < all.length; i++) {
+          for (let j = i + 1; j < all.length; j++) {
+            const [a, b] = [all[i], all[j]];
+            if (a.name === 'call' || b.name === 'call') continue;
+            if (a.x < b.x + b.w - 0.5 && b.x < a.x + a.w - 0.5 && a.y < b.y + b.h - 0.5 && b.y < a.y + a.h - 0.5) overlaps.push(`${a.name}/${b.name}`);
+          }
+        }
+        const outside = parts.filter((p) => p.x < 0 || p.y < 0 || p.x + p.w > W + 0.5 || p.y + p.h > H + 0.5).map((p) => p.name);
+        const clipped = parts.filter((p) => p.clipped).map((p) => p.name);
+        return { overlaps, outside, clipped, shown: parts.map((p) => p.name), label: document.querySelector('.p1 .label').textContent };
+      });
+      check(`[hud] ${size}: the HUD's text fits, clear of the bars and itself`, !layout.overlaps.length && !layout.outside.length
+        && !layout.clipped.length && layout.shown.length === 7,
+        `shown ${layout.shown.join(', ')}; overlaps ${layout.overlaps.join(' ') || 'none'}; outside ${layout.outside.join(' ') || 'none'}; clipped ${layout.clipped.join(' ') || 'none'}; "${layout.label}"`);
+      await phone.close();
+    }
+  } finally {
+    await close();
+  }
+}
+
+// The replay bar: a replay file opened from the title screen, paused (the
+// tick stays), stepped (one tick a click), slowed to a quarter (about 25
+// ticks/s), back to full speed, and back to the title.
+async function runWatch(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const ctx = await browser.newContext({ viewport: SIZES.desktop });
+    const rec = await open(ctx, `${url}?renderer=cpu`);
+    // 20 s of versus, ticked at once: walking and jabbing.
+    const replay = await rec.page.evaluate((bit) => {
+      const k = window.knockabout;
+      k.start('versus');
+      for (let i = 0; i < 40; i++) { k.run(25, bit.right); k.run(1, bit.jab); k.run(24); }
+      return k.replay();
+    }, BIT());
+    const barInMatch = await rec.page.locator('#watch').isVisible();
+    await rec.page.close();
+
+    for (const size of ['desktop', 'portrait']) {
+      const view = await ctx.newPage();
+      await view.setViewportSize(SIZES[size]);
+      const errors = watchErrors(view);
+      await view.goto(`${url}?renderer=cpu`);
+      await view.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null);
+      await view.setInputFiles('#replay-open', { name: 'fight.json', mimeType: 'application/json', buffer: Buffer.from(replay) });
+      const shown = await becomes(view, () => !document.getElementById('watch').hidden && window.knockabout.state().watching);
+      const tick = async () => (await state(view)).tick;
+      const rate = async (ms) => {
+        const [t0, a] = await view.evaluate(() => [performance.now(), window.knockabout.state().tick]);
+        await view.waitForTimeout(ms);
+        const [t1, b] = await view.evaluate(() => [performance.now(), window.knockabout.state().tick]);
+        return ((b - a) * 1000) / (t1 - t0);
+      };
+      await view.waitForTimeout(300);
+      await view.click('#watch-play');
+      const t1 = await tick();
+      await view.waitForTimeout(600);
+      const t2 = await tick();
+      await view.screenshot({ path: shotPath(`watch-${size}`) });
+      check(`[watch] ${size}: the bar shows for a replay (not in a match); pause holds the tick`, shown && !barInMatch && t1 > 0 && t2 === t1,
+        `shown ${shown}, in a match ${barInMatch}, tick ${t1} → ${t2}`);
+      await view.click('#watch-step');
+      const one = await becomes(view, (t) => window.knockabout.state().tick === t + 1, t2);
+      await view.waitForTimeout(300);
+      const t3 = await tick();
+      await view.click('#watch-step');
+      await view.click('#watch-step');
+      const two = await becomes(view, (t) => window.knockabout.state().tick === t + 2, t3);
+      await view.waitForTimeout(200);
+      check(`[watch] ${size}: each step is one tick`, one && two && t3 === t2 + 1 && (await tick()) === t3 + 2, `${t2} → ${t3} → ${await tick()}`);
+      await view.click('#watch-slow');
+      await view.click('#watch-play');
+      const stepOff = await view.locator('#watch-step').isDisabled();
+      const slow = await rate(2_000);
+      await view.click('#watch-slow');
+      const full = await rate(1_500);
+      check(`[watch] ${size}: ¼ speed runs about 25 ticks/s, then back to 100`, Math.abs(slow - 25) <= 5 && Math.abs(full - 100) <= 12 && stepOff,
+        `${slow.toFixed(1)} then ${full.toFixed(1)} ticks/s, step disabled while playing ${stepOff}`);
+      await view.click('#watch .to-title');
+      check(`[watch] ${size}: Title leaves the replay`, (await view.evaluate(() => window.knockabout.stats().screen)) === 'title'
+        && !(await view.locator('#watch').isVisible()));
+      check(`[watch] ${size}: no console error`, errors.length === 0, errors.join(' | '));
+      await view.close();
+    }
+  } finally {
+    await close();
+  }
+}
+
+// The tutorial, from the title screen, driven by keys to its end: each
+// lesson names its key and moves on only once done (another strike does not
+// count); on a phone it names the on-screen buttons, and Skip skips.
+async function runTutorial(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const ctx = await browser.newContext({ viewport: SIZES.desktop });
+    const { page, errors } = await open(ctx, `${url}?renderer=cpu`);
+    await page.click('#tutorial-start');
+    const lesson = async () => ({
+      count: await page.locator('#tutorial-count').textContent(),
+      keys: await page.$$eval('#tutorial-text kbd', (ks) => ks.map((k) => k.textContent)),
+    });
+    const standing = () => becomes(page, () => window.knockabout.state().fighters[0].action === 'stand', null, 4_000);
+    const first = await lesson();
+    const s0 = await state(page);
+    await page.keyboard.down('KeyD');
+    const walked = await becomes(page, () => document.getElementById('tutorial-count').textContent === '2 of 6', null, 8_000);
+    await page.keyboard.up('KeyD');
+    const s1 = await state(page);
+    await page.screenshot({ path: shotPath('tutorial-desktop') });
+    check('[tutorial] walking toward the dummy (D) passes the first lesson', s0.match === null && first.count === '1 of 6'
+      && first.keys.join() === 'D' && walked && s1.fighters[0].com[0] - s0.fighters[0].com[0] >= 0.3,
+      `${JSON.stringify(first)}, moved ${(s1.fighters[0].com[0] - s0.fighters[0].com[0]).toFixed(2)} m`);
+    await standing();
+    await page.keyboard.press('KeyG');
+    await becomes(page, () => window.knockabout.state().fighters[0].action === 'upper');
+    await standing();
+    const still = await lesson();
+    check('[tutorial] an uppercut does not pass the jab lesson', still.count === '2 of 6' && still.keys.join() === 'F', JSON.stringify(still));
+    const seen = [];
+    for (const [keys, next] of [[['KeyF'], '3 of 6'], [['KeyG'], '4 of 6'], [['KeyV'], '5 of 6'], [['KeyC'], '6 of 6'], [['KeyS', 'KeyC'], 'Done']]) {
+      await standing();
+      seen.push((await lesson()).keys.join('+'));
+      for (const k of keys) await page.keyboard.down(k);
+      const passed = await becomes(page, (n) => document.getElementById('tutorial-count').textContent === n, next, 4_000);
+      for (const k of keys) await page.keyboard.up(k);
+      if (!passed) seen.push(`stuck before ${next}`);
+    }
+    const done = await page.locator('#tutorial-text').textContent();
+    await page.screenshot({ path: shotPath('tutorial-done') });
+    check('[tutorial] jab, upper, kick, guard and duck, each with its key, to the finish', seen.join(' ') === 'F G V C S+C'
+      && done.startsWith('You can walk') && (await page.locator('#tutorial-cpu').isVisible()) && !(await page.locator('#tutorial-skip').isVisible()),
+      `${seen.join(' ')}; "${done}"`);
+    await page.click('#tutorial-end');
+    check('[tutorial] its box closes', !(await page.locator('#tutorial').isVisible()));
+    check('[tutorial] no console error', errors.length === 0, errors.join(' | '));
+    await ctx.close();
+
+    const phone = await browser.newContext({ viewport: SIZES.portrait, ...PHONE });
+    const p = await open(phone, `${url}?renderer=cpu`);
+    await p.page.click('#tutorial-start');
+    const keys = async () => p.page.$$eval('#tutorial-text kbd', (ks) => ks.map((k) => k.textContent).join('+'));
+    const walk = await keys();
+    await p.page.screenshot({ path: shotPath('tutorial-portrait') });
+    await p.page.click('#tutorial-skip');
+    const jab = await keys();
+    const b = p.page.locator('#touch [data-button=jab]');
+    await b.dispatchEvent('pointerdown');
+    const passed = await becomes(p.page, () => document.getElementById('tutorial-count').textContent === '3 of 6');
+    await b.dispatchEvent('pointerup');
+    check('[tutorial] on a phone it names the on-screen buttons; Skip skips; the Jab button passes', walk === '▶' && jab === 'Jab' && passed,
+      `${walk}, ${jab}, passed ${passed}`);
+    check('[tutorial] phone: no console error', p.errors.length === 0, p.errors.join(' | '));
+    await phone.close();
+  } finally {
+    await close();
+  }
+}
+
 function pageWeight() {
   // Everything dist/ holds: what a host serves.
   const files = fs.readdirSync(dist, { recursive: true }).filter((f) => fs.statSync(path.join(dist, f)).isFile()).sort();
@@ -477,10 +974,11 @@ function pageWeight() {
 
 async function main() {
   fs.mkdirSync(path.join(root, 'out/browser'), { recursive: true });
+  initSync({ module: fs.readFileSync(path.join(dist, 'pkg/knockabout_bg.wasm')) });
   const figures = { date: new Date().toISOString().slice(0, 10), chromium: '', pageWeight: pageWeight(), renderers: {} };
   const { server, url } = await serve();
   try {
-    for (const mode of MODES) {
+    for (const mode of MODES.filter((m) => want(m.name))) {
       try {
         await runMode(mode, url, figures);
       } catch (e) {
@@ -488,9 +986,11 @@ async function main() {
       }
     }
     if (!figuresOnly) {
-      await runInput(url).catch((e) => check('[input] ran', false, e.message.split('\n')[0]));
-      await runLinks(url).catch((e) => check('[links] ran', false, e.message.split('\n')[0]));
-      await runFight(url).catch((e) => check('[fight] ran', false, e.message.split('\n')[0]));
+      const parts = { input: runInput, links: runLinks, fight: runFight, touch: runTouch, feel: runFeel, hud: runHud,
+        watch: runWatch, tutorial: runTutorial };
+      for (const [name, run] of Object.entries(parts).filter(([name]) => want(name))) {
+        await run(url).catch((e) => check(`[${name}] ran`, false, e.message.split('\n')[0]));
+      }
     }
   } finally {
     server.kill();
