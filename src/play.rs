@@ -8,9 +8,8 @@ pub mod replay;
 
 use crate::arena::{Arena, Spawn};
 use crate::character::{link, Action, Drive, FighterDef};
-use crate::game::{Event, Referee, Rules};
+use crate::game::{Event, Referee, Rules, Stage};
 use crate::math::Vec2;
-use crate::physics::TerrainKind;
 use crate::render::Scene;
 use crate::snapshot::{fnv1a64, Reader, SnapshotError, Writer};
 pub use button::BUTTON_NAMES;
@@ -19,8 +18,14 @@ use std::sync::Arc;
 
 /// The training shove (N·s on the torso): 1 m/s to a 60 kg fighter.
 const PUSH_IMPULSE: f32 = 60.0;
-/// Where a session starts: two fighters face to face on flat ground.
+/// Where a session starts: two fighters face to face.
 const START: [(f32, f32); 2] = [(-0.8, 1.0), (0.8, -1.0)];
+/// How long a hit's spark shows (shrinking) and its health bar flashes, ticks.
+const SPARK_TICKS: u64 = 25;
+const FLASH_TICKS: u64 = 12;
+/// A spark's width: this much, and this much more per point of damage, m.
+const SPARK_SIZE: f32 = 0.08;
+const SPARK_PER_DAMAGE: f32 = 0.02;
 /// The CPU opponent's seed unless told otherwise (the page's).
 pub const CPU_SEED: u64 = 1;
 
@@ -55,6 +60,7 @@ impl Mode {
 pub struct Play {
     arena: Arena,
     mode: Mode,
+    stage: Stage,
     cpu: Cpu,
     /// Ticks since the session started (the arena is rebuilt when the drive
     /// changes, so its own step count restarts).
@@ -71,6 +77,9 @@ pub struct Play {
     referee: Option<Referee>,
     /// What the referee saw since the page last took them.
     events: Vec<Event>,
+    /// The last hits, to draw (presentation, never in a snapshot): where,
+    /// how hard, blocked or not, on whom, and the tick they landed.
+    sparks: Vec<Spark>,
     prev: Scene,
     current: Scene,
 }
@@ -84,11 +93,12 @@ impl Play {
     /// A session in `mode` between fighters `defs` (player 1's, player 2's):
     /// a match under the default rules, except in training.
     pub fn with_defs(mode: Mode, defs: [Arc<FighterDef>; 2]) -> Play {
-        let arena = at_marks(defs, Drive::Servos);
+        let arena = at_marks(Stage::Flat, defs, Drive::Servos);
         let current = Scene::of(&arena);
         Play {
             arena,
             mode,
+            stage: Stage::Flat,
             cpu: Cpu::new(CPU_SEED),
             ticks: 0,
             kinematic: false,
@@ -97,9 +107,28 @@ impl Play {
             last_buttons: [0; 2],
             referee: (mode != Mode::Training).then(|| Referee::new(Rules::default())),
             events: Vec::new(),
+            sparks: Vec::new(),
             prev: current.clone(),
             current,
         }
+    }
+
+    /// The same session on `stage`, from the start.
+    pub fn on_stage(mut self, stage: Stage) -> Play {
+        self.stage = stage;
+        self.back_to_marks();
+        self.prev = self.current.clone();
+        self
+    }
+
+    /// Who plays player 2, and whether the training buttons work.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// The stage the session is played on.
+    pub fn stage(&self) -> Stage {
+        self.stage
     }
 
     /// The same session with no match rules: play goes on whatever happens
@@ -127,6 +156,7 @@ impl Play {
         let mut w = Writer::new();
         w.header(b"KNKP");
         w.u8(self.mode as u8);
+        w.u8(self.stage.index());
         w.u64(self.ticks);
         w.bool(self.kinematic);
         for i in 0..2 {
@@ -147,13 +177,16 @@ impl Play {
         fnv1a64(&self.snapshot())
     }
 
-    /// Restores a snapshot of a session of the same mode, fighters and
-    /// rules; on error nothing changes.
+    /// Restores a snapshot of a session of the same mode, stage, fighters
+    /// and rules; on error nothing changes.
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
         let mut r = Reader::new(bytes);
         r.header(b"KNKP", "session")?;
         if r.u8()? != self.mode as u8 {
             return Err(SnapshotError("the snapshot is of a session in another mode".into()));
+        }
+        if r.u8()? != self.stage.index() {
+            return Err(SnapshotError("the snapshot is of a session on another stage".into()));
         }
         let ticks = r.u64()?;
         let kinematic = r.bool()?;
@@ -178,6 +211,7 @@ impl Play {
         r.finish()?;
         (self.ticks, self.asked, self.last_buttons, self.cpu, self.referee, self.arena) =
             (ticks, asked, last_buttons, cpu, referee, arena);
+        self.sparks.clear();
         self.current = self.scene_now();
         self.prev = self.current.clone();
         Ok(())
@@ -237,7 +271,7 @@ impl Play {
             .iter()
             .map(|f| Spawn { def: f.def().clone(), drive, ..Spawn::new(f.center_of_mass(world).x, f.facing()) })
             .collect();
-        self.arena = arena(spawns);
+        self.arena = arena(self.stage, spawns);
         for (i, &action) in self.asked.iter().enumerate() {
             self.arena.act(i, action);
         }
@@ -282,11 +316,20 @@ impl Play {
         self.last_buttons = buttons;
         self.arena.step();
         if let Some(r) = self.referee.as_mut() {
-            self.events.extend(r.observe(&self.arena));
-            if r.new_round_begun() {
+            let seen = r.observe(&self.arena);
+            let begun = r.new_round_begun();
+            for e in &seen {
+                if let Event::Hit { defender, point, damage, blocked, .. } = *e {
+                    self.sparks.push(Spark { point, damage, blocked, defender, tick: self.ticks });
+                }
+            }
+            self.events.extend(seen);
+            if begun {
                 self.back_to_marks();
             }
         }
+        let now = self.ticks;
+        self.sparks.retain(|s| now - s.tick < SPARK_TICKS);
         let now = self.scene_now();
         self.prev = std::mem::replace(&mut self.current, now);
     }
@@ -303,9 +346,10 @@ impl Play {
     /// Both fighters built anew at their starting marks (a new round).
     fn back_to_marks(&mut self) {
         let defs = [0, 1].map(|i| self.arena.fighters()[i].def().clone());
-        self.arena = at_marks(defs, self.drive());
+        self.arena = at_marks(self.stage, defs, self.drive());
         self.asked = [Action::Stand; 2];
         self.last_buttons = [0; 2];
+        self.sparks.clear();
         self.current = self.scene_now();
     }
 
@@ -316,12 +360,13 @@ impl Play {
 
     fn scene_now(&self) -> Scene {
         let health = self.referee.as_ref().map_or([1.0; 2], |r| r.health().map(|h| h / r.rules().health));
-        let scene = Scene::of(&self.arena).with_health_bars(health);
-        if self.debug {
-            scene.with_debug(&self.arena)
-        } else {
-            scene
-        }
+        let flash = [0, 1].map(|i| self.sparks.iter().any(|s| s.defender == i && self.ticks - s.tick < FLASH_TICKS));
+        let scene = Scene::of(&self.arena).with_health_bars(health, flash);
+        let scene = if self.debug { scene.with_debug(&self.arena) } else { scene };
+        scene.with_sparks(self.sparks.iter().map(|s| {
+            let left = 1.0 - (self.ticks - s.tick) as f32 / SPARK_TICKS as f32;
+            (s.point, (SPARK_SIZE + SPARK_PER_DAMAGE * s.damage) * left, s.blocked)
+        }))
     }
 
     /// Player `i` shoves the other fighter away from them.
@@ -333,6 +378,16 @@ impl Play {
         let dir = if away < 0.0 { -1.0 } else { 1.0 };
         self.arena.push(other, link::TORSO, Vec2::new(dir * PUSH_IMPULSE, 0.0));
     }
+}
+
+/// A hit as drawn: a spark at `point` sized by `damage`, and a flash of
+/// the `defender`'s health bar.
+struct Spark {
+    point: Vec2,
+    damage: f32,
+    blocked: bool,
+    defender: usize,
+    tick: u64,
 }
 
 /// Passes what fighter `i`'s buttons ask for on to it when it changes
@@ -349,15 +404,15 @@ fn ask(arena: &mut Arena, i: usize, action: Action, asked: &mut Action) {
     }
 }
 
-/// Two fighters on the session's flat ground.
-fn arena<S: AsRef<[Spawn]>>(spawns: S) -> Arena {
-    Arena::new(TerrainKind::Flat.build(), spawns.as_ref())
+/// Two fighters on `stage`.
+fn arena<S: AsRef<[Spawn]>>(stage: Stage, spawns: S) -> Arena {
+    Arena::new(stage.terrain().build(), spawns.as_ref())
 }
 
-/// Fighters `defs` (player 1's, player 2's) at their starting marks.
-fn at_marks(defs: [Arc<FighterDef>; 2], drive: Drive) -> Arena {
+/// Fighters `defs` (player 1's, player 2's) at their starting marks on `stage`.
+fn at_marks(stage: Stage, defs: [Arc<FighterDef>; 2], drive: Drive) -> Arena {
     let mut defs = defs.into_iter();
-    arena(START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), drive, ..Spawn::new(x, facing) }))
+    arena(stage, START.map(|(x, facing)| Spawn { def: defs.next().expect("two defs"), drive, ..Spawn::new(x, facing) }))
 }
 
 /// Held buttons to an action, for a fighter facing `facing`: an attack wins,
@@ -400,6 +455,7 @@ pub fn action_for(b: u32, facing: f32) -> Action {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::{Item, Primitive};
 
     #[test]
     fn every_action_has_a_chord_and_directions_follow_facing() {
@@ -412,6 +468,41 @@ mod tests {
         assert_eq!(action_for(LEFT, -1.0), Action::StepForward);
         assert_eq!(action_for(JAB | LEFT | DOWN, 1.0), Action::Jab);
         assert_eq!(BUTTON_NAMES.len(), (PUSH.trailing_zeros() + 1) as usize);
+    }
+
+    #[test]
+    fn a_hit_shows_a_spark_where_it_landed_and_flashes_the_bar_then_both_go() {
+        // Player 1 walks in and jabs until a clean hit lands.
+        let mut play = Play::new(Mode::Versus);
+        let hit = (0..3000).find_map(|t| {
+            let w = play.arena().world();
+            let gap = play.arena().fighters()[1].center_of_mass(w).x - play.arena().fighters()[0].center_of_mass(w).x;
+            let b = if gap > 0.95 {
+                button::RIGHT
+            } else if t % 50 < 5 {
+                button::JAB
+            } else {
+                0
+            };
+            play.tick([b, 0]);
+            play.take_events().into_iter().find_map(|e| match e {
+                Event::Hit { point, blocked: false, defender: 1, .. } => Some(point),
+                _ => None,
+            })
+        });
+        let point = hit.expect("a jab lands within 30 s");
+        let is_spark = |it: &Item| matches!(&it.primitive, Primitive::Polygon { points } if points.len() == 12);
+        let spark = |play: &Play| play.scene(1.0).items.into_iter().find(|it| is_spark(it));
+        let Some(Item { primitive: Primitive::Polygon { points }, .. }) = spark(&play) else { panic!("no spark") };
+        let center = points.iter().sum::<Vec2>() / 12.0;
+        assert!(center.distance(point) < 1e-3 && point.y > 0.5, "at the hit, above the floor: {point:?}");
+        let bar = |play: &Play| play.scene(1.0).hud[3].fill;
+        let flashed = bar(&play);
+        for _ in 0..SPARK_TICKS {
+            play.tick([0, 0]);
+        }
+        assert!(spark(&play).is_none(), "the spark goes");
+        assert_ne!(bar(&play), flashed, "the bar stops flashing");
     }
 
     #[test]
