@@ -3,7 +3,7 @@
 // (buttons → actions → physics → scene → pixels, the health bars and the CPU
 // opponent) is all in Rust; the HUD, sound, shake, touch pad, replay bar and
 // tutorial each have their module and only read the core's state and events.
-import init, { Game, button_names, tick_hz } from '../pkg/knockabout.js';
+import init, { Game, button_names, stage_names, tick_hz } from '../pkg/knockabout.js';
 import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
 import { Fighters } from './fighters.js';
@@ -13,6 +13,7 @@ import { Shake } from './shake.js';
 import { Touch, coarse, touchOnly } from './touch.js';
 import { WatchBar } from './watchbar.js';
 import { Tutorial, TutorialPanel } from './tutorial.js';
+import { Replays } from './replays.js';
 
 const MODES = { cpu: 'vs CPU', versus: 'Two players', training: 'Training' };
 const RENDERER_LABELS = { webgpu: 'WebGPU', webgl2: 'WebGL2', cpu: 'CPU (Canvas 2D)' };
@@ -46,7 +47,7 @@ function fitCanvas() {
 
 // The tick rate comes from the wasm core once it has loaded (`tick_hz`).
 let TICKS_PER_SECOND, step;
-let game, input, fighters, sound, shake, touch, watchBar, tutorial, tutorialPanel;
+let game, input, fighters, replays, sound, shake, touch, watchBar, tutorial, tutorialPanel;
 // The referee's last 100 events (hits, knockdowns, round ends), for tests.
 let recent = [];
 let screen = 'title';
@@ -83,34 +84,16 @@ function startMatch(m) {
   show('match');
 }
 
-// Watches a replay file: the core re-simulates it tick by tick.
-async function watchReplay(file) {
-  if (!file) return;
-  if (file.size > 4 * 1024 * 1024) return notice('That file is over 4 MiB: not a replay.');
-  try {
-    mode = game.watch(await file.text());
-  } catch (e) {
-    return notice(`That replay cannot be played: ${e?.message ?? e}`);
-  }
+// Watches a replay (its JSON text; throws why it cannot be played, changing
+// nothing): the core re-simulates it tick by tick.
+function watch(text) {
+  mode = game.watch(text);
+  tutorial.stop();
   kinematic = false;
   $('kinematic-button').classList.remove('on');
   recent = [];
   watchBar.reset();
   show('match');
-}
-
-function saveReplay() {
-  let text;
-  try {
-    text = game.replay();
-  } catch (e) {
-    return notice(e?.message ?? String(e));
-  }
-  const a = document.createElement('a');
-  a.href = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
-  a.download = `knockabout-${mode}-replay.json`;
-  a.click();
-  URL.revokeObjectURL(a.href);
 }
 
 function togglePause() {
@@ -190,6 +173,7 @@ function checkEnd(s) {
   const [a, b] = s.match.rounds;
   const w = s.match.winner;
   $('result-text').textContent = w === null ? `A draw, ${a}–${b}` : `Player ${w + 1} wins, ${Math.max(a, b)}–${Math.min(a, b)}`;
+  replays.reset();
   show('results');
 }
 
@@ -271,9 +255,18 @@ function wire() {
   $('resume').onclick = togglePause;
   for (const b of document.querySelectorAll('.to-title')) b.onclick = () => show('title');
   $('rematch').onclick = () => startMatch(mode);
-  $('replay-save').onclick = saveReplay;
+  replays.wire(() => mode);
   $('cpu-level').onchange = () => game.set_cpu_level($('cpu-level').value);
-  $('replay-open').onchange = (e) => watchReplay(e.target.files?.[0]);
+  // The stage applies from the next restart: at once behind the title.
+  $('stage').replaceChildren(...stage_names().map((name) => {
+    const o = document.createElement('option');
+    o.textContent = name;
+    return o;
+  }));
+  $('stage').onchange = () => {
+    game.set_stage($('stage').value);
+    if (screen === 'title') game.restart(mode);
+  };
   $('help-button').onclick = toggleHelp;
   $('title-help').onclick = toggleHelp;
   $('tutorial-start').onclick = startTutorial;
@@ -306,6 +299,7 @@ async function start() {
   canvas = game.canvas();
   $('renderer').textContent = RENDERER_LABELS[game.renderer()];
   fighters = new Fighters(game, () => (screen === 'title' ? game.restart(mode) : startMatch(mode)), notice);
+  replays = new Replays(game, watch, notice);
   sound = new Sound(storage);
   shake = new Shake(() => canvas, storage);
   touch = new Touch(input);
@@ -326,15 +320,19 @@ async function start() {
     shareLink: () => fighters.shareLink(),
     events: () => recent,
     replay: () => game.replay(),
+    replayLink: () => game.replay_link(),
     hash: () => game.hash(),
-    watch: (text) => { mode = game.watch(text); recent = []; watchBar.reset(); show('match'); },
+    watch,
     // Runs n ticks at once with these buttons, for tests that need a round's
     // end without waiting a minute; the next frame reads their events.
     run: (n, p1 = 0, p2 = 0) => { for (let i = 0; i < n; i++) game.tick(p1, p2); return state(); },
   };
+  // A replay link plays at once; else ?mode= skips the title.
   const m = params.get('mode');
-  if (MODES[m]) startMatch(m);
-  else show('title');
+  if (!replays.openLink(location.hash)) {
+    if (MODES[m]) startMatch(m);
+    else show('title');
+  }
   requestAnimationFrame(frame);
 }
 

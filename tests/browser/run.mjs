@@ -11,11 +11,11 @@
 // overlays; sound and screen shake from the referee's events, their
 // settings kept across a reload; the HUD's round pips and calls, and that
 // it fits a phone; the replay bar (pause, step, slow motion); the tutorial
-// driven to its end. Screenshots and figures (page weight,
+// driven to its end; stages, and replay links (good, too long and hostile). Screenshots and figures (page weight,
 // time to first frame, per-frame costs) go to out/browser/, figures also to
 // stdout. With --figures the per-frame costs are averaged over a longer run;
 // --only a,b runs just those parts (webgpu, webgl2, cpu, input, links,
-// fight, touch, feel, hud, watch, tutorial), for working on one.
+// fight, touch, feel, hud, watch, tutorial, replays), for working on one.
 // Prints "N passed, M failed"; exits 1 on any failure. Needs `make build`.
 import fs from 'node:fs';
 import net from 'node:net';
@@ -25,7 +25,7 @@ import zlib from 'node:zlib';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { initSync, button_names, script_link } from '../../pkg/knockabout.js';
+import { initSync, button_names, script_link, stage_names } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const figuresOnly = process.argv.includes('--figures');
@@ -591,14 +591,25 @@ async function runTouch(url) {
         const bare = await page.screenshot();
         await page.evaluate(() => { document.getElementById('touch').style.visibility = ''; });
         const px = await fighterPixels(page, bare, rects);
-        check(`[touch] ${size}${label}: the fighters' feet in view, clear of the pad`, px.inside === 0 && px.lowest > height * 0.75
-          && px.lowest < height - 2 && rects.length === 9,
+        check(`[touch] ${size}${label}: the fighters' feet in view, clear of the pad`, px.inside === 0 && px.total > 2000
+          && px.lowest > height * 0.15 && px.lowest < height - 2 && rects.length === 9,
           `${px.inside} fighter pixels under ${rects.length} buttons, feet at ${px.lowest.toFixed(0)} of ${height} px`);
       };
       await feet('');
       await page.screenshot({ path: shotPath(`touch-${size}`) });
       await walk('left', 1500);
       await feet(', after walking back');
+      // The other stages' ground (a slope, bumps), picked as the title's select would.
+      for (const stage of stage_names().filter((n) => n !== 'flat')) {
+        await page.evaluate((name) => {
+          const select = document.getElementById('stage');
+          select.value = name;
+          select.dispatchEvent(new Event('change'));
+          window.knockabout.start('training');
+        }, stage);
+        await page.waitForTimeout(500);
+        await feet(` on the ${stage}`);
+      }
       await page.evaluate(() => window.knockabout.start('cpu'));
       await page.waitForTimeout(200);
       const pushInCpu = (await rectsOf(page, '#touch .push')).length;
@@ -961,6 +972,130 @@ async function runTutorial(url) {
   }
 }
 
+// Plays the current versus match to its end at once (the referee's clock
+// run out), so that the results screen shows.
+const finishMatch = (page) => page.evaluate(() => {
+  const k = window.knockabout;
+  let s = k.state();
+  for (let i = 0; i < 400 && s.match.phase !== 'match_over'; i++) s = k.run(50);
+  return s;
+});
+
+// Stages and replay links: the title's stage select reaches the core and
+// the replay; the results screen copies a link on the page's own address
+// that a fresh page watches to the same hash; a replay too long for a link
+// says so and offers Save replay (which downloads); a bad link leaves a
+// message, the title screen and the saved scripts as they were, and a
+// fighter's HTML name in a link stays text.
+async function runReplays(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const context = await browser.newContext({ viewport: SIZES.desktop, acceptDownloads: true });
+    const { page, errors } = await open(context, `${url}?renderer=cpu`);
+    const offered = await page.$$eval('#stage option', (os) => os.map((o) => o.textContent));
+    await page.selectOption('#stage', 'slope');
+    await page.click('[data-mode="versus"]');
+    const onSlope = (await state(page)).stage;
+    check('[replays] the title offers the core\'s stages and the one picked is played', JSON.stringify(offered) === JSON.stringify(stage_names())
+      && onSlope === 'slope', `${offered.join(', ')}; playing ${onSlope}`);
+
+    await landHit(page);
+    const end = await finishMatch(page);
+    const results = await becomes(page, () => window.knockabout.stats().screen === 'results');
+    await page.screenshot({ path: shotPath('results-desktop') });
+    await page.click('#replay-share');
+    await becomes(page, () => !document.getElementById('replay-link').hidden);
+    const link = await page.inputValue('#replay-link');
+    const note = await page.locator('#replay-link-note').textContent();
+    const recorded = JSON.parse(await page.evaluate(() => window.knockabout.replay()));
+    await page.screenshot({ path: shotPath('results-link') });
+    check('[replays] the results screen copies a replay link on the page\'s own address', results && end.match.phase === 'match_over'
+      && link.startsWith(`${url}#r=1.`) && note.startsWith(`${link.length} characters`) && recorded.stage === 'slope',
+      `${link.slice(0, 90)}… (${note}), stage ${recorded.stage}`);
+
+    const fresh = await open(context, link);
+    const watching = await fresh.page.evaluate(() => window.knockabout.state());
+    const last = await fresh.page.evaluate((ticks) => {
+      const k = window.knockabout;
+      k.run(ticks - k.state().tick);
+      return { tick: k.state().tick, hash: k.hash() };
+    }, recorded.ticks);
+    check('[replays] a fresh page opened on the link watches it, on its stage, to the same hash', watching.watching !== null
+      && watching.stage === 'slope' && last.hash === recorded.hash && last.tick === recorded.ticks,
+      `${last.hash} vs ${recorded.hash} at ${last.tick} of ${recorded.ticks} ticks, stage ${watching.stage}`);
+    check('[replays] no console error watching the link', fresh.errors.length === 0, fresh.errors.join(' | '));
+    await fresh.page.close();
+
+    // Buttons mashed at random for 90 s: a replay far over 8000 characters.
+    await page.evaluate(() => {
+      const k = window.knockabout;
+      k.start('versus');
+      let x = 12345;
+      const next = () => { x = (x * 1103515245 + 12345) >>> 0; return (x >>> 8) & 0x1ff; };
+      for (let i = 0; i < 9000; i++) k.run(1, next(), next());
+    });
+    await finishMatch(page);
+    await becomes(page, () => window.knockabout.stats().screen === 'results');
+    await page.click('#replay-share');
+    const long = await page.locator('#replay-link-note').textContent();
+    const suggested = await page.locator('#replay-save').evaluate((b) => b.classList.contains('suggest') && document.activeElement === b);
+    const noBox = await page.locator('#replay-link').isHidden();
+    const [download] = await Promise.all([page.waitForEvent('download', { timeout: 5_000 }), page.click('#replay-save')]);
+    const saved = JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
+    await page.screenshot({ path: shotPath('results-too-long') });
+    check('[replays] a replay too long for a link says so and offers Save replay, which saves it', /over 8000/.test(long)
+      && suggested && noBox && saved.ticks >= 9000 && download.suggestedFilename() === 'knockabout-versus-replay.json',
+      `"${long}", Save replay suggested ${suggested}, saved ${saved.ticks} ticks as ${download.suggestedFilename()}`);
+    check('[replays] no console error', errors.length === 0, errors.join(' | '));
+
+    // A fighter named in HTML, in a replay link.
+    await page.evaluate(() => window.knockabout.start('training'));
+    await page.keyboard.press('KeyO');
+    await page.fill('#script-text', 'name = "<img src=x onerror=alert(1)>"\n');
+    await page.click('#script-apply');
+    await page.keyboard.press('KeyO');
+    await page.evaluate(() => { window.knockabout.start('versus'); window.knockabout.run(150); });
+    const htmlLink = await page.evaluate(() => window.knockabout.replayLink());
+    await page.evaluate(() => localStorage.setItem('knockabout.scripts', JSON.stringify({ mine: 'name = "Mine"\n' })));
+    const before = await page.evaluate(() => localStorage.getItem('knockabout.scripts'));
+    await page.close();
+
+    const good = htmlLink.slice(3);
+    const hostile = {
+      'garbage': 'garbage',
+      'an unknown version': `9.${good.slice(2)}`,
+      'a truncated link': good.slice(0, -12),
+      'an oversized link': `1.${'A'.repeat(9000)}`,
+      'not a replay': `1.${zlib.deflateRawSync(Buffer.from('{"format":2,"mode":"cpu"}')).toString('base64url')}`,
+      'an HTML name': good,
+    };
+    for (const [what, value] of Object.entries(hostile)) {
+      const tab = await context.newPage();
+      const tabErrors = watchErrors(tab);
+      let dialogs = 0;
+      tab.on('dialog', (d) => { dialogs += 1; d.dismiss(); });
+      await tab.goto(`${url}?renderer=cpu#r=${value}`);
+      await tab.waitForFunction(() => window.knockabout?.stats().firstFrameMs != null, null, { timeout: 30_000 });
+      await tab.waitForTimeout(300);
+      const s = await tab.evaluate(() => ({ ...window.knockabout.state(), screen: window.knockabout.stats().screen }));
+      const text = await tab.locator('#notice').isVisible() ? await tab.locator('#notice-text').textContent() : '';
+      const kept = (await tab.evaluate(() => localStorage.getItem('knockabout.scripts'))) === before;
+      const clean = dialogs === 0 && (await tab.locator('img').count()) === 0 && !(await tab.locator('#banner').isVisible());
+      if (what === 'an HTML name') {
+        const label = await tab.locator('.p1 .label').textContent();
+        check('[replays] a link with an HTML fighter name plays, the name as text', s.watching !== null && s.screen === 'match'
+          && label.endsWith('<img src=x onerror=alert(1)>') && clean && kept && !text, label);
+      } else {
+        check(`[replays] ${what}: a message, the title screen, saved scripts intact`, text.startsWith('The replay in this link cannot be played: ')
+          && s.screen === 'title' && s.watching === null && kept && clean && tabErrors.length === 0, text.split('\n')[0].slice(0, 150));
+      }
+      await tab.close();
+    }
+  } finally {
+    await close();
+  }
+}
+
 function pageWeight() {
   // Everything dist/ holds: what a host serves.
   const files = fs.readdirSync(dist, { recursive: true }).filter((f) => fs.statSync(path.join(dist, f)).isFile()).sort();
@@ -987,7 +1122,7 @@ async function main() {
     }
     if (!figuresOnly) {
       const parts = { input: runInput, links: runLinks, fight: runFight, touch: runTouch, feel: runFeel, hud: runHud,
-        watch: runWatch, tutorial: runTutorial };
+        watch: runWatch, tutorial: runTutorial, replays: runReplays };
       for (const [name, run] of Object.entries(parts).filter(([name]) => want(name))) {
         await run(url).catch((e) => check(`[${name}] ran`, false, e.message.split('\n')[0]));
       }
