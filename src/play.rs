@@ -3,6 +3,7 @@
 //! the last two scenes so that drawing can interpolate between steps.
 
 mod cpu;
+pub mod history;
 pub mod replay;
 
 use crate::arena::{Arena, Spawn};

@@ -6,6 +6,7 @@ use std::sync::Arc;
 
 use crate::character::FighterDef;
 use crate::game::{Event, Phase, Stage};
+use crate::play::history::{History, Rewind};
 use crate::play::replay::{Recorder, Replay};
 use crate::play::{Level, Mode, Play, BUTTON_NAMES, CPU_SEED};
 use crate::render::{draw_2d, Gpu};
@@ -144,6 +145,10 @@ pub struct Game {
     level: Level,
     /// The stage of the next `restart`.
     stage: Stage,
+    /// The live session's last seconds, and a stretch of them being shown
+    /// again (the live session waits meanwhile).
+    history: History,
+    rewind: Option<Rewind>,
     canvas: HtmlCanvasElement,
     renderer: Renderer,
 }
@@ -192,6 +197,8 @@ impl Game {
             watching: None,
             level: Level::NORMAL,
             stage: Stage::Flat,
+            history: History::new(),
+            rewind: None,
             canvas,
             renderer,
         };
@@ -231,6 +238,7 @@ impl Game {
         self.play.set_cpu(CPU_SEED, self.level);
         self.play.set_debug(debug);
         self.watching = None;
+        (self.history, self.rewind) = (History::new(), None);
         self.record();
         Ok(())
     }
@@ -255,6 +263,12 @@ impl Game {
     /// Exactly one 0.01 s step with the players' held buttons (ignored
     /// while a replay is watched: it holds its own).
     pub fn tick(&mut self, p1: u32, p2: u32) {
+        if let Some(r) = self.rewind.as_mut() {
+            if !r.tick() {
+                self.rewind = None;
+            }
+            return;
+        }
         let mut buttons = [p1, p2];
         if let Some((replay, run, done)) = self.watching.as_mut() {
             let Some(&[n, a, b]) = replay.inputs.get(*run) else { return };
@@ -265,8 +279,24 @@ impl Game {
             }
         } else if let Some(r) = self.recorder.as_mut() {
             r.push(buttons);
+            self.history.record(&self.play, buttons);
         }
         self.play.tick(buttons);
+    }
+
+    /// Shows the live session's last `seconds` (at most 3) again: from then
+    /// on `tick` plays them (the live session waiting) until they are done.
+    /// False, changing nothing, when they cannot be: watching a replay,
+    /// under kinematic control, or not that far in.
+    pub fn instant_replay(&mut self, seconds: f32) -> bool {
+        if self.watching.is_some() || self.recorder.is_none() || self.rewind.is_some() {
+            return false;
+        }
+        let defs = [0, 1].map(|i| self.play.arena().fighters()[i].def().clone());
+        let mut fresh = Play::with_defs(self.play.mode(), defs).on_stage(self.play.stage());
+        fresh.set_debug(self.play.debug());
+        self.rewind = self.history.rewind(&self.play, fresh, crate::tick::ticks(seconds.clamp(0.0, 3.0)));
+        self.rewind.is_some()
     }
 
     /// The session so far as a replay (JSON); throws when it cannot be
@@ -298,6 +328,7 @@ impl Game {
         play.set_debug(self.play.debug());
         self.play = play;
         self.recorder = None;
+        (self.history, self.rewind) = (History::new(), None);
         let mode = replay.mode.clone();
         self.watching = Some((replay, 0, 0));
         Ok(mode)
@@ -311,13 +342,14 @@ impl Game {
     pub fn set_kinematic(&mut self, on: bool) {
         self.play.set_kinematic(on);
         self.recorder = None;
+        (self.history, self.rewind) = (History::new(), None);
     }
 
     /// Draws the moment `alpha` (0–1) of the way from the previous step to
     /// the last, at the canvas's current pixel size.
     pub fn draw(&mut self, alpha: f32) -> Result<(), JsError> {
         let (w, h) = (self.canvas.width().max(1), self.canvas.height().max(1));
-        let scene = self.play.scene(alpha);
+        let scene = self.rewind.as_ref().map_or(&self.play, |r| &r.play).scene(alpha);
         match &mut self.renderer {
             Renderer::Cpu(ctx) => draw_2d(ctx, &scene, w, h),
             Renderer::Gpu(target) => {
@@ -343,7 +375,8 @@ impl Game {
     }
 
     /// For the page's HUD and tests: `{tick, renderer, kinematic, match,
-    /// fighters: [{name, def (its hash), action, fallen, health, com}]}` as
+    /// fighters: [{name, def (its hash), action, fallen, health, com}], stage,
+    /// rewind: null or {left: ticks} while an instant replay shows}` as
     /// JSON; `match` is null in training, else `{phase, round,
     /// seconds_left, winner, how, rounds: [won, won], hits, blocks,
     /// knockdowns}` (winner and how: the round's or the match's, when over).
@@ -386,6 +419,7 @@ impl Game {
         serde_json::json!({
             "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
             "fighters": fighters, "watching": watching, "stage": self.play.stage().name(),
+            "rewind": self.rewind.as_ref().map(|r| serde_json::json!({"left": r.left()})),
             "cpu_level": self.play.cpu_level().name
         })
         .to_string()

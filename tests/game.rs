@@ -335,3 +335,33 @@ fn the_stage_is_part_of_the_match() {
     same.restore(&slope.snapshot()).unwrap();
     assert_eq!(same.hash(), slope.hash());
 }
+
+#[test]
+fn a_rewind_plays_the_last_two_seconds_again_bit_for_bit() {
+    use knockabout::play::history::History;
+    let mut play = Play::new(Mode::Cpu);
+    let mut history = History::new();
+    let mut hashes = Vec::new();
+    for t in 0..700u64 {
+        let w = play.arena().world();
+        let gap = play.arena().fighters()[1].center_of_mass(w).x - play.arena().fighters()[0].center_of_mass(w).x;
+        let b = if gap > 0.95 {
+            knockabout::play::button::RIGHT
+        } else if t % 50 < 5 {
+            knockabout::play::button::JAB
+        } else {
+            0
+        };
+        history.record(&play, [b, 0]);
+        play.tick([b, 0]);
+        hashes.push(play.hash());
+    }
+    assert!(history.reach(&play) >= 250, "reaches back {} ticks", history.reach(&play));
+    let mut rewind = history.rewind(&play, Play::new(Mode::Cpu), 200).expect("two seconds back");
+    assert_eq!((rewind.play.ticks(), rewind.play.hash()), (500, hashes[499]), "it starts 2 s back");
+    assert_eq!(rewind.left(), 200);
+    while rewind.tick() {}
+    assert_eq!(rewind.play.hash(), play.hash(), "and ends where the session is");
+    assert!(history.rewind(&play, Play::new(Mode::Cpu), 600).is_none(), "not further than it keeps");
+    assert!(history.rewind(&play, Play::new(Mode::Versus), 100).is_none(), "nor into another setup");
+}

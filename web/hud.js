@@ -32,7 +32,7 @@ export function updateHud(s, vs, seconds) {
   });
   text($('clock'), m ? String(Math.ceil(m.seconds_left)) : `${seconds.toFixed(1)} s`);
   text($('mode'), m ? `${vs} · round ${m.round}` : vs);
-  const c = call(m);
+  const c = s.rewind ? 'KO — replay' : call(m);
   text($('call'), c);
   $('call').hidden = !c;
 }

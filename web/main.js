@@ -54,6 +54,10 @@ let screen = 'title';
 let mode = 'training';
 let debug = false;
 let kinematic = false;
+// A KO is shown again at a quarter of the speed (the core's instant replay).
+const KO_REPLAY_SECONDS = 2;
+const KO_REPLAY_RATE = 0.25;
+let koReplay = false;
 // Cumulative since the match started, for the HUD-free figures in stats().
 const stats = { frames: 0, ticks: 0, simMs: 0, drawMs: 0, firstFrameMs: null };
 
@@ -201,12 +205,21 @@ function frame(now) {
       recent = [...recent, ...events].slice(-100);
       sound.play(events);
       shake.events(events, now);
+      if (events.some((e) => e.kind === 'round_end' && e.how === 'ko') && game.instant_replay(KO_REPLAY_SECONDS)) {
+        koReplay = true;
+        step.setRate(KO_REPLAY_RATE);
+      }
       const s = state();
+      if (koReplay && !s.rewind) {
+        koReplay = false;
+        step.setRate(1);
+      }
       const vs = tutorial.active ? 'Tutorial' : mode === 'cpu' ? `vs CPU (${s.cpu_level})` : MODES[mode];
       updateHud(s, vs, s.tick / TICKS_PER_SECOND);
       watchBar.update(s, screen);
       if (tutorial.update(s)) tutorialPanel.render();
-      checkEnd(s);
+      // The results wait for the KO's replay to end.
+      if (!s.rewind) checkEnd(s);
     } else {
       game.draw(1);
     }

@@ -763,6 +763,48 @@ async function runFeel(url) {
 // The HUD: round pips filled from the core's rounds, the call at a round's
 // end and the next round's intro; the text fits, clear of the health bars
 // and of itself, on a desktop and on phones.
+// A KO shows its last 2 s again at a quarter of the speed, then the match
+// goes on. Versus through the test hook: player 1 walks in and jabs until
+// a round ends by KO, then the page's own frames take over.
+async function runKoReplay(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const ctx = await browser.newContext({ viewport: SIZES.desktop });
+    const { page, errors } = await open(ctx, `${url}?renderer=cpu`);
+    const ko = await page.evaluate(({ bit }) => {
+      const k = window.knockabout;
+      k.start('versus');
+      let s = k.run(110);
+      for (let t = 0; t < 18000 && !(s.match.phase === 'round_over' && s.match.how === 'ko'); t++) {
+        const gap = s.fighters[1].com[0] - s.fighters[0].com[0];
+        s = k.run(1, gap > 1.0 ? bit.right : t % 50 < 5 ? bit.jab : 0, 0);
+      }
+      return s;
+    }, { bit: BIT() });
+    check('[ko] a jabbing player 1 knocks out an idle player 2', ko.match.how === 'ko', `${ko.match.phase} ${ko.match.how}`);
+    const during = await becomes(page, () => window.knockabout.state().rewind !== null, null, 2000);
+    const t0 = await page.evaluate(() => [performance.now(), window.knockabout.state().rewind.left]);
+    await page.waitForTimeout(1000);
+    const t1 = await page.evaluate(() => [performance.now(), window.knockabout.state().rewind?.left ?? 0]);
+    const rate = ((t0[1] - t1[1]) * 1000) / (t1[0] - t0[0]);
+    const callText = await page.locator('#call').textContent();
+    await page.screenshot({ path: shotPath('ko-replay') });
+    check('[ko] the KO plays again at a quarter of the speed, called a replay',
+      during && t0[1] > 150 && rate > 15 && rate < 35 && callText === 'KO — replay',
+      `rewind ${during}, ${t0[1]} ticks to show, ${rate.toFixed(1)} ticks/s, call "${callText}"`);
+    // The rest of it at once; then the live match goes on where it was.
+    const after = await page.evaluate(() => { window.knockabout.run(400); return window.knockabout.state(); });
+    const resumed = await becomes(page, () => {
+      const s = window.knockabout.state();
+      return s.rewind === null && s.match.round === 2;
+    }, null, 6000);
+    check('[ko] then the match goes on to round 2', after.rewind === null && resumed, `round ${after.match.round}`);
+    check('[ko] no console error', errors.length === 0, errors.join(' | '));
+  } finally {
+    await close();
+  }
+}
+
 async function runHud(url) {
   const { browser, close } = await launch({ flags: [] });
   try {
@@ -1121,7 +1163,7 @@ async function main() {
       }
     }
     if (!figuresOnly) {
-      const parts = { input: runInput, links: runLinks, fight: runFight, touch: runTouch, feel: runFeel, hud: runHud,
+      const parts = { input: runInput, links: runLinks, fight: runFight, touch: runTouch, feel: runFeel, hud: runHud, ko: runKoReplay,
         watch: runWatch, tutorial: runTutorial, replays: runReplays };
       for (const [name, run] of Object.entries(parts).filter(([name]) => want(name))) {
         await run(url).catch((e) => check(`[${name}] ran`, false, e.message.split('\n')[0]));
