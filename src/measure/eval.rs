@@ -220,6 +220,46 @@ impl Lab {
         (3..=6).flat_map(|n| (5..=12).map(move |k| (n, k))).filter(|&(n, k)| fell(n, k)).count()
     }
 
+    /// A lone fighter's 16 steps forward, each followed `delay` s later by
+    /// `strike` (None: jab, upper and kick in turn), the pairs `every` s
+    /// apart from 1 s on flat ground: how many falls (watched 3 s past the
+    /// last), and how many strikes were thrown.
+    pub fn strike_chain(&self, strike: Option<Action>, delay: f32, every: f32) -> (u32, u32) {
+        let turn = [Action::Jab, Action::Upper, Action::Kick];
+        let events = (0..16)
+            .flat_map(|k| {
+                let t = 1.0 + every * k as f32;
+                let strike = strike.unwrap_or(turn[k % 3]);
+                [at(t, EventKind::Action(Action::StepForward)), at(t + delay, EventKind::Action(strike))]
+            })
+            .collect();
+        thrown(self.solo(TerrainKind::Flat, 1.0 + 16.0 * every + 3.0, events))
+    }
+
+    /// The same through the buttons, as a player does it: 16 times, forward
+    /// held 0.3 s (a walk), let go, and `delay` s after the release `strike`'s
+    /// button (None: jab, upper and kick in turn) tapped for 0.1 s, the
+    /// pairs `every` s apart from 1 s: falls and strikes thrown, as
+    /// `strike_chain`.
+    pub fn walk_strike_chain(&self, strike: Option<Action>, delay: f32, every: f32) -> (u32, u32) {
+        use crate::input::button;
+        let turn = [button::JAB, button::UPPER, button::KICK];
+        let bit = |a: Action| match a {
+            Action::Jab => button::JAB,
+            Action::Upper => button::UPPER,
+            _ => button::KICK,
+        };
+        let events = (0..16)
+            .flat_map(|k| {
+                let t = 1.0 + every * k as f32;
+                let strike = strike.map_or(turn[k % 3], bit);
+                [(t, button::RIGHT), (t + 0.3, 0), (t + 0.3 + delay, strike), (t + 0.4 + delay, 0)]
+            })
+            .map(|(t, mask)| at(t, EventKind::Buttons(mask)))
+            .collect();
+        thrown(self.solo(TerrainKind::Flat, 1.0 + 16.0 * every + 3.0, events))
+    }
+
     /// Does a kick from guard at a standing opponent `gap` m away (between the
     /// centres of mass) floor the kicker within `seconds` of it?
     pub fn kick_floors_kicker(&self, gap: f32, seconds: f32) -> bool {
@@ -433,6 +473,16 @@ impl Lab {
 
 fn at(t: f32, kind: EventKind) -> Event {
     Event { step: ticks(t), fighter: 0, link: link::TORSO, kind }
+}
+
+/// Plays a lone fighter's scenario: its falls, and the strikes it began.
+fn thrown(scenario: Scenario) -> (u32, u32) {
+    let (mut strikes, mut last) = (0, Action::Stand);
+    let run = play(scenario, |_, f, _| {
+        strikes += (f.action().is_strike() && f.action() != last) as u32;
+        last = f.action();
+    });
+    (run.arena.fighters()[0].falls(), strikes)
 }
 
 /// Plays a scenario, calling `watch` after every step.

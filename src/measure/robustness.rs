@@ -83,6 +83,39 @@ fn steps(lab: &Lab) -> String {
     out
 }
 
+/// Chains of a step forward and a strike 0.2, 0.4 or 0.6 s after it, 16
+/// pairs 0.8, 1.05 or 1.3 s apart; and of a 0.3 s walk through the buttons
+/// and a strike's button 0.2, 0.4 or 0.6 s after the release, pairs 1.0,
+/// 1.15 or 1.3 s apart: falls in each of the nine timings, per strike (and
+/// the three in turn), the total, and how many of the 144 strikes were
+/// thrown (one still waiting for the feet when the next step is asked for
+/// is not).
+pub fn chains(lab: &Lab) -> String {
+    let strikes =
+        [("jab", Some(Action::Jab)), ("upper", Some(Action::Upper)), ("kick", Some(Action::Kick)), ("in turn", None)];
+    let mut out = String::new();
+    for (what, gaps) in [("step", [0.8, 1.05, 1.3]), ("walk", [1.0, 1.15, 1.3])] {
+        for (name, strike) in strikes {
+            let mut row = format!("{what} + {name:<8} falls in 16 pairs, by delay/every:");
+            let (mut total, mut thrown) = (0, 0);
+            for delay in [0.2, 0.4, 0.6] {
+                for every in gaps {
+                    let (falls, strikes) = if what == "step" {
+                        lab.strike_chain(strike, delay, every)
+                    } else {
+                        lab.walk_strike_chain(strike, delay, every)
+                    };
+                    total += falls;
+                    thrown += strikes;
+                    row += &format!(" {falls}");
+                }
+            }
+            out += &format!("{row}  (total {total}; {thrown} of 144 thrown)\n");
+        }
+    }
+    out
+}
+
 /// Kicks at 30 start times per terrain (how many fell, and how many more
 /// are not standing tall and still 6 s after), how high the lead foot
 /// rises in a kick at 1 s on each of seven slopes, and into a standing
@@ -258,5 +291,5 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
 
 /// The whole report, as printed by `knockabout robustness`.
 pub fn report(lab: &Lab) -> String {
-    [pushes(lab), blows(lab), steps(lab), kicks(lab), buttons(lab), matches(lab, 0..40)].concat()
+    [pushes(lab), blows(lab), steps(lab), kicks(lab), chains(lab), buttons(lab), matches(lab, 0..40)].concat()
 }
