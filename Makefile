@@ -15,11 +15,14 @@ WASM := target/wasm32-unknown-unknown/wasm/knockabout.wasm
 PORT ?= 8000
 # Bench runs as FIGHTERS:SECONDS of simulated time; override with e.g. make bench BENCH="100:10".
 BENCH ?= 2:20 100:5 1000:1
+# The peer bench (bench/peers): FIGHTERS:STEPS timed after 1 s of warm-up, in PEER_ROUNDS interleaved rounds.
+PEERS ?= 2:2000 100:500 400:200 1000:100
+PEER_ROUNDS ?= 5
 
 # The suites `make test` runs, in this order (each is also a target of its own).
 TEST_STEPS := lint test-native test-determinism test-js test-browser
 
-.PHONY: help tools test-deps build build-native build-wasm dist play test $(TEST_STEPS) fuzz bless bench bench-web report clean
+.PHONY: help tools test-deps build build-native build-wasm dist play test $(TEST_STEPS) fuzz bless bench bench-peers bench-web report clean
 
 help: ## List the targets
 	@echo "usage: make TARGET   (variables: PORT=$(PORT), BENCH=\"$(BENCH)\")"
@@ -78,6 +81,9 @@ bless: build-native ## Rewrite tests/golden/*.hash from the native runner (on pu
 
 bench: build ## Native vs wasm (Node) step times for BENCH runs, with the ratio
 	bash scripts/bench.sh $(BENCH)
+
+bench-peers: ## Knockabout's step against Box2D v3 and rapier2d on one ragdoll crowd (PEERS, PEER_ROUNDS); writes docs/peers.md
+	CARGO=$(CARGO) bash scripts/bench-peers.sh $(PEER_ROUNDS) $(PEERS)
 
 bench-web: build dist test-deps ## Browser figures: page weight, time to first frame, per-frame simulation and drawing cost
 	node tests/browser/run.mjs --figures
