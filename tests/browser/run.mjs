@@ -760,9 +760,6 @@ async function runFeel(url) {
   }
 }
 
-// The HUD: round pips filled from the core's rounds, the call at a round's
-// end and the next round's intro; the text fits, clear of the health bars
-// and of itself, on a desktop and on phones.
 // A KO shows its last 2 s again at a quarter of the speed, then the match
 // goes on. Versus through the test hook: player 1 walks in and jabs until
 // a round ends by KO, then the page's own frames take over.
@@ -805,6 +802,9 @@ async function runKoReplay(url) {
   }
 }
 
+// The HUD: round pips filled from the core's rounds, the call at a round's
+// end and the next round's intro; the text fits, clear of the health bars
+// and of itself, on a desktop and on phones.
 async function runHud(url) {
   const { browser, close } = await launch({ flags: [] });
   try {
