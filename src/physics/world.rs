@@ -319,9 +319,24 @@ impl World {
                 pairs.push((World::GROUND.0, i as u32));
             }
         }
-        order.clear();
-        order.extend(1..self.bodies.len() as u32);
-        order.sort_unstable_by(|&i, &j| aabbs[i as usize].min.x.total_cmp(&aabbs[j as usize].min.x).then(i.cmp(&j)));
+        // Last step's order is nearly this one's: an insertion sort finishes
+        // it in about one pass. The order is total (ties by index), so the
+        // result is the same whatever the sort.
+        if order.len() != self.bodies.len() - 1 {
+            order.clear();
+            order.extend(1..self.bodies.len() as u32);
+        }
+        let before =
+            |i: u32, j: u32| (aabbs[i as usize].min.x.total_cmp(&aabbs[j as usize].min.x).then(i.cmp(&j))).is_lt();
+        for k in 1..order.len() {
+            let item = order[k];
+            let mut at = k;
+            while at > 0 && before(item, order[at - 1]) {
+                order[at] = order[at - 1];
+                at -= 1;
+            }
+            order[at] = item;
+        }
         for (k, &i) in order.iter().enumerate() {
             let box_i = &aabbs[i as usize];
             for &j in &order[k + 1..] {
