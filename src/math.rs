@@ -49,7 +49,13 @@ pub fn cross_sv(s: f32, v: Vec2) -> Vec2 {
 #[inline]
 pub fn wrap_angle(a: f32) -> f32 {
     let two_pi = 2.0 * PI;
-    a - two_pi * libm::floorf((a + PI) / two_pi)
+    let turns = (a + PI) / two_pi;
+    // Most angles are already in range: the floor would be 0 (bit for bit
+    // the same result), so it is skipped.
+    if (0.0..1.0).contains(&turns) {
+        return a;
+    }
+    a - two_pi * libm::floorf(turns)
 }
 
 /// A rotation stored as its cosine and sine, as in Box2D v3: composing and
@@ -153,6 +159,16 @@ mod tests {
         for k in -20..20 {
             let a = wrap_angle(k as f32 * 0.9);
             assert!((-PI..PI).contains(&a), "{a}");
+        }
+    }
+
+    #[test]
+    fn wrap_angles_short_cut_gives_the_full_formulas_bits() {
+        let full = |a: f32| a - 2.0 * PI * libm::floorf((a + PI) / (2.0 * PI));
+        let near_pi = [PI, -PI, PI.next_down(), (-PI).next_up(), (-PI).next_down(), 0.0, -0.0, 1e-30, -1e-30];
+        let sweep = (-40_000..40_000).map(|k| k as f32 * 3.1e-4);
+        for a in near_pi.into_iter().chain(sweep) {
+            assert_eq!(wrap_angle(a).to_bits(), full(a).to_bits(), "{a:e}");
         }
     }
 }
