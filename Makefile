@@ -67,7 +67,7 @@ fuzz: ## Fuzz the script parser and the share-link decoder longer (FUZZ_ITERS mu
 test-native: test-deps ## Native cargo tests (the wgpu one on lavapipe)
 	$(CARGO) test --release
 
-test-determinism: build ## Native vs wasm reports and golden hashes over tests/scenarios/
+test-determinism: build ## Native vs wasm reports and golden hashes over tests/scenarios/, and whole matches recorded natively replayed in wasm
 	node tests/wasm/determinism.mjs
 
 test-js: ## The page's own JS modules (node --test)

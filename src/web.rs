@@ -98,6 +98,15 @@ pub fn replay_from_link(value: &str) -> Result<String, JsError> {
     Replay::from_link(value).map(|r| r.to_json()).map_err(|e| JsError::new(&e))
 }
 
+/// Plays a replay (its JSON text) headless and gives the hash it ends on,
+/// hex: a match recorded natively ends on the same bits here. Throws why a
+/// replay cannot be played.
+#[wasm_bindgen]
+pub fn replay_hash(text: &str) -> Result<String, JsError> {
+    let play = Replay::parse(text).and_then(|r| r.play()).map_err(|e| JsError::new(&e))?;
+    Ok(format!("{:016x}", play.hash()))
+}
+
 /// Every number of a script's fighter, as JSON `[{key, value, lo, hi}]`;
 /// throws the parser's message for a bad script.
 #[wasm_bindgen]

@@ -5,13 +5,17 @@
 //     run_scenario (twice, in the same instance, to catch leaked state);
 //   - require all reports to be byte-identical;
 //   - require the report's hash to equal tests/golden/NAME.hash.
-// Prints one line per scenario, then "N passed, M failed"; exits 1 on any failure.
+// Then whole matches under the rules (the CPU, the referee, hit-stop, rounds,
+// stages): each recorded natively (knockabout match --record) must end on
+// its recorded hash when wasm replays it (replay_hash).
+// Prints one line per scenario and match, then "N passed, M failed"; exits 1 on any failure.
 // Needs `make build` first. No npm dependencies.
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
-import { initSync, run_scenario } from '../../pkg/knockabout.js';
+import os from 'node:os';
+import { initSync, replay_hash, run_scenario } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const native = path.join(root, 'target/release/knockabout');
@@ -79,6 +83,34 @@ for (const file of files) {
         failed++;
         console.log(`FAIL  ${name}: ${e.message}`);
     }
+}
+// Whole matches: the runner records them, wasm plays them again.
+const MATCHES = [
+    ['--seed', '3'],
+    ['--seed', '5', '--p1', 'cpu:hard', '--p2', 'cpu:easy', '--stage', 'bumps'],
+    ['--seed', '8', '--p1', 'jabber', '--p2', 'cpu:hard', '--stage', 'slope'],
+];
+if (process.argv.length <= 2) {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'knockabout-replays-'));
+    for (const args of MATCHES) {
+        const name = `match ${args.join(' ')}`;
+        try {
+            const file = path.join(dir, 'replay.json');
+            const r = spawnSync(native, ['match', ...args, '--record', file], { encoding: 'utf8' });
+            if (r.status !== 0) throw new Error(`native match exited ${r.status}: ${r.stderr.trim()}`);
+            const recorded = JSON.parse(r.stdout).hash;
+            const text = fs.readFileSync(file, 'utf8');
+            const wasm = replay_hash(text);
+            if (wasm !== recorded) throw new Error(`wasm replays it to ${wasm}, native recorded ${recorded}`);
+            if (JSON.parse(text).hash !== recorded) throw new Error('the replay file holds another hash than the report');
+            passed++;
+            console.log(`ok    ${name}  ${wasm} (${JSON.parse(text).ticks} ticks)`);
+        } catch (e) {
+            failed++;
+            console.log(`FAIL  ${name}: ${e.message}`);
+        }
+    }
+    fs.rmSync(dir, { recursive: true, force: true });
 }
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);
