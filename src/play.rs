@@ -7,7 +7,7 @@ pub mod history;
 pub mod replay;
 
 use crate::arena::{Arena, Spawn};
-use crate::character::{link, Action, Drive, FighterDef};
+use crate::character::{link, Action, Drive, FighterDef, Moves, PoseName};
 use crate::game::{Event, Referee, Rules, Stage};
 use crate::input::ask;
 pub use crate::input::{action_for, button, BUTTON_NAMES};
@@ -70,8 +70,11 @@ pub struct Play {
     /// forward kinematics, with no physics feedback.
     kinematic: bool,
     debug: bool,
+    /// The fighter whose target pose is drawn as a ghost over its body
+    /// (the script editor's), if any.
+    ghost: Option<usize>,
     /// What each player's buttons last asked for, so that `Arena::act` is
-    /// told only about changes.
+    /// told only about changes, or what `act` asked since.
     asked: [Action; 2],
     last_buttons: [u32; 2],
     /// The match's rules and state (vs CPU and two players; training has none).
@@ -104,6 +107,7 @@ impl Play {
             ticks: 0,
             kinematic: false,
             debug: false,
+            ghost: None,
             asked: [Action::Stand; 2],
             last_buttons: [0; 2],
             referee: (mode != Mode::Training).then(|| Referee::new(Rules::default())),
@@ -264,17 +268,56 @@ impl Play {
             return;
         }
         self.kinematic = on;
+        let defs = [0, 1].map(|i| self.arena.fighters()[i].def().clone());
+        self.rebuild(defs);
+    }
+
+    /// Fighter `i` from now on is `def` (the script editor's live change,
+    /// in training): built anew where it stands as `set_kinematic` builds
+    /// it, on the same drive, going on with the action asked of it. The
+    /// arena cannot swap one fighter's bodies, so the other fighter is
+    /// rebuilt where it stands too, with its own def. The session's tick
+    /// count goes on.
+    pub fn set_def(&mut self, i: usize, def: Arc<FighterDef>) {
+        let mut defs = [0, 1].map(|k| self.arena.fighters()[k].def().clone());
+        defs[i] = def;
+        self.rebuild(defs);
+    }
+
+    /// Fighter `i` does `action` now, as though its buttons had asked for
+    /// it (the script editor's "Do it", in training): buttons held
+    /// meanwhile do not cancel it, the next change of them does, and a
+    /// rebuild (`set_kinematic`, `set_def`) carries it on. Replays do not
+    /// carry it.
+    pub fn act(&mut self, i: usize, action: Action) {
+        self.arena.act(i, action);
+        self.asked[i] = action;
+    }
+
+    /// Both fighters built anew from `defs` where they stand (each centre
+    /// of mass above the same x, facing the same way), upright in the key
+    /// pose, on the current drive; each goes on with the action asked of
+    /// it, except a strike already over. Velocities and a fall are not
+    /// carried over.
+    fn rebuild(&mut self, defs: [Arc<FighterDef>; 2]) {
         let drive = self.drive();
         let world = self.arena.world();
-        let spawns: Vec<Spawn> = self
-            .arena
-            .fighters()
-            .iter()
-            .map(|f| Spawn { def: f.def().clone(), drive, ..Spawn::new(f.center_of_mass(world).x, f.facing()) })
-            .collect();
-        self.arena = arena(self.stage, spawns);
-        for (i, &action) in self.asked.iter().enumerate() {
-            self.arena.act(i, action);
+        let at = [0, 1].map(|i| {
+            let f = &self.arena.fighters()[i];
+            (f.center_of_mass(world).x, f.facing())
+        });
+        let build = |xs: [f32; 2]| {
+            arena(self.stage, [0, 1].map(|i| Spawn { def: defs[i].clone(), drive, ..Spawn::new(xs[i], at[i].1) }))
+        };
+        // A spawn's x is its hips', and the centre of mass lies off them by
+        // the pose: built once to see by how much, then shifted back.
+        let first = build(at.map(|(x, _)| x));
+        let off = [0, 1].map(|i| first.fighters()[i].center_of_mass(first.world()).x - at[i].0);
+        let fresh = build([0, 1].map(|i| at[i].0 - off[i]));
+        let over = [0, 1].map(|i| self.asked[i].is_strike() && self.arena.fighters()[i].action() != self.asked[i]);
+        self.arena = fresh;
+        for i in (0..2).filter(|&i| !over[i]) {
+            self.arena.act(i, self.asked[i]);
         }
         self.current = self.scene_now();
         self.prev = self.current.clone();
@@ -288,6 +331,19 @@ impl Play {
     /// Shows or hides the debug overlay from the next scene on.
     pub fn set_debug(&mut self, on: bool) {
         self.debug = on;
+        self.current = self.scene_now();
+    }
+
+    /// The fighter whose target pose is drawn as a ghost, if any.
+    pub fn ghost(&self) -> Option<usize> {
+        self.ghost
+    }
+
+    /// Draws fighter `i`'s target pose as a ghost over its body (the
+    /// script editor's key-pose view; `None`: no ghost) from the next scene
+    /// on, without the rest of the debug overlay (which has every ghost).
+    pub fn set_ghost(&mut self, i: Option<usize>) {
+        self.ghost = i;
         self.current = self.scene_now();
     }
 
@@ -307,8 +363,13 @@ impl Play {
             buttons[1] = self.cpu.buttons(&self.arena, 1, self.ticks - 1);
         }
         for (i, &b) in buttons.iter().enumerate() {
-            let action = action_for(b, self.arena.fighters()[i].facing());
-            ask(&mut self.arena, i, action, &mut self.asked[i]);
+            let facing = self.arena.fighters()[i].facing();
+            let (action, held) = (action_for(b, facing), action_for(self.last_buttons[i], facing));
+            // What `act` asked for goes on until the buttons change their
+            // request (otherwise `asked` is always what they held).
+            if action != held || self.asked[i] == held {
+                ask(&mut self.arena, i, action, &mut self.asked[i]);
+            }
             let pressed = b & !self.last_buttons[i];
             if self.mode == Mode::Training && pressed & button::PUSH != 0 {
                 self.shove(i);
@@ -363,7 +424,11 @@ impl Play {
         let health = self.referee.as_ref().map_or([1.0; 2], |r| r.health().map(|h| h / r.rules().health));
         let flash = [0, 1].map(|i| self.sparks.iter().any(|s| s.defender == i && self.ticks - s.tick < FLASH_TICKS));
         let scene = Scene::of(&self.arena).with_health_bars(health, flash);
-        let scene = if self.debug { scene.with_debug(&self.arena) } else { scene };
+        let scene = match (self.debug, self.ghost) {
+            (true, _) => scene.with_debug(&self.arena),
+            (false, Some(i)) => scene.with_ghost(&self.arena, i),
+            (false, None) => scene,
+        };
         scene.with_sparks(self.sparks.iter().map(|s| {
             let left = 1.0 - (self.ticks - s.tick) as f32 / SPARK_TICKS as f32;
             (s.point, (SPARK_SIZE + SPARK_PER_DAMAGE * s.damage) * left, s.blocked)
@@ -385,6 +450,15 @@ impl Play {
         let dir = if away < 0.0 { -1.0 } else { 1.0 };
         self.arena.push(other, link::TORSO, Vec2::new(dir * PUSH_IMPULSE, 0.0));
     }
+}
+
+/// The action a key pose is for: the one whose move is about it (its
+/// peak; the guard, `stand`, is the stand's), else the first whose keys
+/// pass through it (`jump_push`: the jump). `None` for the get-up's poses,
+/// which no action plays.
+pub fn action_for_pose(moves: &Moves, pose: PoseName) -> Option<Action> {
+    let peak = Action::ALL.into_iter().find(|&a| moves.of(a).peak == pose);
+    peak.or_else(|| Action::ALL.into_iter().find(|&a| moves.of(a).keys.iter().any(|&(_, p)| p == pose)))
 }
 
 /// A hit as drawn: a spark at `point` sized by `damage`, and a flash of
@@ -520,6 +594,50 @@ mod tests {
             play.tick([0, 0]);
         }
         assert!(play.arena().fighters().iter().all(|f| !f.fallen()), "back under physics, both stand");
+    }
+
+    #[test]
+    fn each_pose_plays_in_the_action_that_uses_it_and_its_ghost_is_drawn_alone() {
+        let moves = Moves::default();
+        let of = |name: &str| {
+            let pose = PoseName::ALL.into_iter().find(|p| p.name() == name).unwrap();
+            action_for_pose(&moves, pose).map(Action::name)
+        };
+        assert_eq!(
+            [of("stand"), of("jab"), of("crouch"), of("jump_push")],
+            [Some("stand"), Some("jab"), Some("crouch"), Some("jump")]
+        );
+        assert_eq!(of("kneel").or(of("brace")), None, "get-up poses belong to no action");
+        // The editor's ghost: player 2's target pose only, and it follows
+        // the pose edited live.
+        let mut play = Play::new(Mode::Training);
+        let ghosts = |play: &Play| {
+            let scene = play.scene(1.0);
+            let plain = Scene::of(play.arena()).with_health_bars([1.0; 2], [false; 2]);
+            scene.items[plain.items.len()..].to_vec()
+        };
+        assert!(ghosts(&play).is_empty());
+        play.set_ghost(Some(1));
+        assert_eq!(
+            ghosts(&play),
+            Scene::of(play.arena()).with_ghost(play.arena(), 1).items[Scene::of(play.arena()).items.len()..]
+        );
+        play.act(1, Action::Protect);
+        for _ in 0..30 {
+            play.tick([0, 0]);
+        }
+        let held = ghosts(&play);
+        let mut def = (**play.arena().fighters()[1].def()).clone();
+        def.moves.poses.protect[2] += 40.0;
+        play.set_def(1, Arc::new(def));
+        for _ in 0..30 {
+            play.tick([0, 0]);
+        }
+        assert_eq!(play.arena().fighters()[1].action(), Action::Protect, "the rebuilt fighter holds the pose still");
+        assert_eq!(ghosts(&play).len(), held.len());
+        assert_ne!(ghosts(&play), held, "the ghost shows the edited shoulder");
+        play.set_ghost(None);
+        assert!(ghosts(&play).is_empty());
     }
 
     #[test]

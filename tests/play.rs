@@ -83,3 +83,82 @@ fn a_scenarios_referee_counts_clean_hits_and_blocks() {
     assert!(p2["blocks"].as_u64().unwrap() >= 1, "{report}");
     assert_eq!(p1["health"], 100.0);
 }
+
+#[test]
+fn a_live_def_change_rebuilds_the_fighter_where_it_stands() {
+    // The script editor in training: player 1 walks in, then gets a heavier
+    // torso and stiffer knees. Both keep their place (within 5 mm: a spawn
+    // at the centre of mass's x alone is 1.5 cm off), the other fighter its
+    // def, the session its tick count; the snapshot names the new def, and
+    // the fighter stands on for 3 s.
+    use knockabout::play::{Mode, Play};
+    use knockabout::script;
+    use std::sync::Arc;
+    let mut play = Play::new(Mode::Training);
+    for t in 0..260 {
+        play.tick([if t < 120 { button::RIGHT } else { 0 }, 0]);
+    }
+    let xs = |play: &Play| [0, 1].map(|i| play.arena().fighters()[i].center_of_mass(play.arena().world()).x);
+    let (before, hashes) = (xs(&play), play.arena().def_hashes().to_vec());
+    assert!(before[0] > -0.6, "player 1 walked in: {before:?}");
+    let def = script::parse("name = \"Heavy\"\n[body]\ntorso = { mass = 25 }\n[joints.knee_l]\nkp = 1800\n").unwrap();
+    let hash = script::def_hash(&def);
+    assert_ne!(hash, hashes[0]);
+    play.set_def(0, Arc::new(def));
+    let after = xs(&play);
+    for i in 0..2 {
+        assert!((after[i] - before[i]).abs() < 0.005, "fighter {i}: {before:?} → {after:?}");
+    }
+    assert_eq!(play.arena().def_hashes(), [hash, hashes[1]]);
+    assert_eq!(play.arena().fighters()[0].def().name, "Heavy");
+    assert_eq!(play.ticks(), 260);
+    for _ in 0..300 {
+        play.tick([0, 0]);
+        assert!(play.arena().fighters().iter().all(|f| !f.fallen()), "both stand at tick {}", play.ticks());
+    }
+    let moved = (xs(&play)[0] - after[0]).abs();
+    assert!(moved < 0.1, "and stay put: {moved} m");
+}
+
+#[test]
+fn an_action_asked_by_the_page_goes_on_until_the_buttons_change() {
+    // `Play::act` (the editor's "Do it"): a kick plays while the buttons
+    // stay as they were, a protect holds with nothing held, and pressing a
+    // button takes over at once.
+    use knockabout::character::Action;
+    use knockabout::play::{Mode, Play};
+    let mut play = Play::new(Mode::Training);
+    let action = |play: &Play| play.arena().fighters()[0].action();
+    for _ in 0..50 {
+        play.tick([0, 0]);
+    }
+    play.act(0, Action::Kick);
+    let kicked = (0..30).all(|_| {
+        play.tick([0, 0]);
+        action(&play) == Action::Kick
+    });
+    assert!(kicked, "the kick goes on with nothing held");
+    for _ in 0..100 {
+        play.tick([0, 0]);
+    }
+    assert_eq!(action(&play), Action::Stand, "a kick is a timed move: back to the guard");
+    play.act(0, Action::Protect);
+    for _ in 0..100 {
+        play.tick([0, 0]);
+    }
+    assert_eq!(action(&play), Action::Protect, "a hold holds");
+    play.tick([button::JAB, 0]);
+    assert_eq!(action(&play), Action::Jab, "a button pressed takes over");
+    // Held buttons: player 2 holds protect, is told to crouch, and crouches
+    // until protect is let go.
+    for _ in 0..20 {
+        play.tick([0, button::PROTECT]);
+    }
+    play.act(1, Action::Crouch);
+    for _ in 0..20 {
+        play.tick([0, button::PROTECT]);
+    }
+    assert_eq!(play.arena().fighters()[1].action(), Action::Crouch);
+    play.tick([0, 0]);
+    assert_eq!(play.arena().fighters()[1].action(), Action::Stand);
+}

@@ -65,7 +65,8 @@ const AT_LIMIT: f32 = 0.035;
 const ARC_STEP: f32 = 0.15;
 /// The HUD's health bars, in fractions of the output (x of its width, y of
 /// its height from the top): player 1's on the left, player 2's mirrored on
-/// the right. The page places its labels in the same units (vw, vh).
+/// the right. The page places its labels in the same units (cqw, cqh: of
+/// the arena the canvas fills).
 const BAR_X: (f32, f32) = (0.0125, 0.36);
 const BAR_Y: (f32, f32) = (0.05, 0.075);
 const BAR_BACK: Color = Color { r: 51, g: 65, b: 77, a: 85 };
@@ -321,13 +322,8 @@ impl Scene {
                 }
             }
         }
-        for fighter in arena.fighters() {
-            let torso = world.body(fighter.body(0)).position();
-            let plan = fighter.plan();
-            for (link, local) in forward_kinematics(plan, fighter.target(), Vec2::ZERO).into_iter().enumerate() {
-                let xf = facing_to_world(local, fighter.facing(), torso);
-                self.items.push(Item { primitive: primitive(&plan.links[link].shape, xf), fill: GHOST, outline: None });
-            }
+        for i in 0..arena.fighters().len() {
+            self = self.with_ghost(arena, i);
         }
         for fighter in arena.fighters() {
             push_joint_limits(&mut self.items, world, fighter);
@@ -337,6 +333,21 @@ impl Scene {
             self.items.push(Item { primitive: line, fill: CONTACT, outline: None });
             let dot = Primitive::Circle { center: point, radius: CONTACT_RADIUS };
             self.items.push(Item { primitive: dot, fill: CONTACT, outline: Some(MARKER_OUTLINE) });
+        }
+        self
+    }
+
+    /// Adds fighter `i`'s target pose (the servos' targets, by forward
+    /// kinematics) as a translucent ghost at its torso, over everything so
+    /// far; nothing for a fighter the arena does not have. The debug
+    /// overlay draws one per fighter; the script editor one alone.
+    pub fn with_ghost(mut self, arena: &Arena, i: usize) -> Scene {
+        let Some(fighter) = arena.fighters().get(i) else { return self };
+        let torso = arena.world().body(fighter.body(0)).position();
+        let plan = fighter.plan();
+        for (link, local) in forward_kinematics(plan, fighter.target(), Vec2::ZERO).into_iter().enumerate() {
+            let xf = facing_to_world(local, fighter.facing(), torso);
+            self.items.push(Item { primitive: primitive(&plan.links[link].shape, xf), fill: GHOST, outline: None });
         }
         self
     }
@@ -630,6 +641,22 @@ mod tests {
             let (a, b) = supports[i];
             assert!(a.x < x && x < b.x, "fighter {i}: COM x {x} outside {a}..{b}");
         }
+    }
+
+    #[test]
+    fn a_ghost_alone_is_one_fighters_target_pose_and_nothing_else() {
+        let arena = two_fighters();
+        let plain = Scene::of(&arena);
+        let debug = Scene::of(&arena).with_debug(&arena);
+        let ghosts = |s: &Scene| s.items.iter().filter(|it| it.fill == GHOST).cloned().collect::<Vec<_>>();
+        for i in 0..2 {
+            let ghost = Scene::of(&arena).with_ghost(&arena, i);
+            assert_eq!(ghost.items.len(), plain.items.len() + LINK_COUNT, "fighter {i}: its 12 links, no overlay");
+            assert_eq!(ghost.items[..plain.items.len()], plain.items[..]);
+            // The same ghost as the debug overlay draws for that fighter.
+            assert_eq!(ghosts(&ghost)[..], ghosts(&debug)[i * LINK_COUNT..(i + 1) * LINK_COUNT]);
+        }
+        assert_eq!(Scene::of(&arena).with_ghost(&arena, 2), plain, "no third fighter, no ghost");
     }
 
     #[test]
