@@ -4,11 +4,11 @@
 
 use std::sync::Arc;
 
-use crate::character::FighterDef;
+use crate::character::{Action, FighterDef, PoseName};
 use crate::game::{Event, Phase, Stage};
 use crate::play::history::{History, Rewind};
 use crate::play::replay::{Recorder, Replay};
-use crate::play::{Level, Mode, Play, BUTTON_NAMES, CPU_SEED};
+use crate::play::{action_for_pose, Level, Mode, Play, BUTTON_NAMES, CPU_SEED};
 use crate::render::{draw_2d, Gpu};
 use crate::scenario::run_json;
 use crate::script;
@@ -59,6 +59,12 @@ pub fn tick_hz() -> u32 {
 #[wasm_bindgen]
 pub fn button_names() -> Vec<String> {
     BUTTON_NAMES.iter().map(|s| s.to_string()).collect()
+}
+
+/// The twelve actions' names, in the core's order (`Game::act` takes them).
+#[wasm_bindgen]
+pub fn action_names() -> Vec<String> {
+    Action::ALL.iter().map(|a| a.name().to_string()).collect()
 }
 
 /// Checks a fighter script: "" when it is good, else "line:col: message".
@@ -136,8 +142,9 @@ pub struct Game {
     play: Play,
     /// Player 1's and player 2's fighters, from their scripts.
     defs: [Arc<FighterDef>; 2],
-    /// The session being recorded (none once kinematic control was used,
-    /// which a replay cannot carry).
+    /// The session being recorded (none once kinematic control, a live
+    /// script change or an action on demand was used: a replay carries
+    /// only buttons, and fighters fixed at its start).
     recorder: Option<Recorder>,
     /// A replay being watched: its runs of buttons, and the next tick's place.
     watching: Option<(Replay, usize, u64)>,
@@ -229,14 +236,80 @@ impl Game {
         Ok(())
     }
 
+    /// Player `player`'s fighter becomes the one `text` describes at once,
+    /// rebuilt where it stands (`Play::set_def`; the next `restart` keeps
+    /// it too): the script editor's live change, in training only. Throws
+    /// the parser's message on a bad script, and outside training (or
+    /// while a replay is watched), changing nothing. The session is no
+    /// longer recorded: a replay's fighters are fixed at its start.
+    pub fn set_script_live(&mut self, player: usize, text: &str) -> Result<(), JsError> {
+        self.training_player(player, "live changes are for training; apply and restart")?;
+        let def = Arc::new(script::parse(text).map_err(|e| JsError::new(&e.to_string()))?);
+        self.play.set_def(player, def.clone());
+        self.defs[player] = def;
+        self.unrecorded();
+        Ok(())
+    }
+
+    /// Player `player`'s fighter does the action `name` (one of
+    /// `action_names()`) now, until its buttons ask for something else
+    /// (`Play::act`): training only. Throws outside training, or for an
+    /// unknown name, changing nothing. The session is no longer recorded.
+    pub fn act(&mut self, player: usize, name: &str) -> Result<(), JsError> {
+        self.training_player(player, "actions on demand are for training")?;
+        let action = Action::from_name(name).ok_or_else(|| JsError::new(&format!("no action is called {name:?}")))?;
+        self.play.act(player, action);
+        self.unrecorded();
+        Ok(())
+    }
+
+    /// The action that plays key pose `pose` of player `player`'s fighter
+    /// (`play::action_for_pose`: `stand` for the guard); `undefined` for a
+    /// get-up pose, which no action plays. Throws for an unknown pose.
+    pub fn pose_action(&self, player: usize, pose: &str) -> Result<Option<String>, JsError> {
+        let fighter = self.play.arena().fighters().get(player).ok_or_else(|| JsError::new("player is 0 or 1"))?;
+        let pose = PoseName::ALL
+            .into_iter()
+            .find(|p| p.name() == pose)
+            .ok_or_else(|| JsError::new(&format!("no key pose is called {pose:?}")))?;
+        Ok(action_for_pose(&fighter.def().moves, pose).map(|a| a.name().to_string()))
+    }
+
+    /// Draws player `player`'s target pose as a ghost over its body
+    /// (nothing when `undefined`): drawing only, kept across restarts like
+    /// the debug overlay.
+    pub fn set_ghost(&mut self, player: Option<usize>) {
+        self.play.set_ghost(player);
+    }
+
+    /// Ok for player 0 or 1 in a live training session; else `why` (or
+    /// the player's range) as the error.
+    fn training_player(&self, player: usize, why: &str) -> Result<(), JsError> {
+        if player > 1 {
+            return Err(JsError::new("player is 0 or 1"));
+        }
+        if self.play.mode() != Mode::Training || self.watching.is_some() || self.rewind.is_some() {
+            return Err(JsError::new(why));
+        }
+        Ok(())
+    }
+
+    /// The session stops being recorded, and its history with it: a
+    /// replay could not carry what was just done.
+    fn unrecorded(&mut self) {
+        self.recorder = None;
+        (self.history, self.rewind) = (History::new(), None);
+    }
+
     /// Starts over in `mode` with both fighters (the scripts' last set)
     /// back at their marks, under physics control, recording.
     pub fn restart(&mut self, mode: String) -> Result<(), JsError> {
         let mode = parse_mode(&mode)?;
-        let debug = self.play.debug();
+        let (debug, ghost) = (self.play.debug(), self.play.ghost());
         self.play = Play::with_defs(mode, self.defs.clone()).on_stage(self.stage);
         self.play.set_cpu(CPU_SEED, self.level);
         self.play.set_debug(debug);
+        self.play.set_ghost(ghost);
         self.watching = None;
         (self.history, self.rewind) = (History::new(), None);
         self.record();
@@ -295,17 +368,19 @@ impl Game {
         let defs = [0, 1].map(|i| self.play.arena().fighters()[i].def().clone());
         let mut fresh = Play::with_defs(self.play.mode(), defs).on_stage(self.play.stage());
         fresh.set_debug(self.play.debug());
+        fresh.set_ghost(self.play.ghost());
         self.rewind = self.history.rewind(&self.play, fresh, crate::tick::ticks(seconds.clamp(0.0, 3.0)));
         self.rewind.is_some()
     }
 
     /// The session so far as a replay (JSON); throws when it cannot be
-    /// replayed (kinematic control was used).
+    /// replayed (kinematic control, a live change or an action on demand
+    /// was used).
     pub fn replay(&self) -> Result<String, JsError> {
         match (&self.recorder, &self.watching) {
             (_, Some((replay, ..))) => Ok(replay.to_json()),
             (Some(r), None) => Ok(r.snapshot(&self.play).to_json()),
-            (None, None) => Err(JsError::new("kinematic control was used: this session has no replay")),
+            (None, None) => Err(JsError::new(NO_REPLAY)),
         }
     }
 
@@ -315,7 +390,7 @@ impl Game {
         let replay = match (&self.recorder, &self.watching) {
             (_, Some((replay, ..))) => replay.clone(),
             (Some(r), None) => r.snapshot(&self.play),
-            (None, None) => return Err(JsError::new("kinematic control was used: this session has no replay")),
+            (None, None) => return Err(JsError::new(NO_REPLAY)),
         };
         Ok(format!("#r={}", replay.to_link().map_err(|e| JsError::new(&e))?))
     }
@@ -326,6 +401,7 @@ impl Game {
         let replay = Replay::parse(text).map_err(|e| JsError::new(&e))?;
         let mut play = replay.session().map_err(|e| JsError::new(&e))?;
         play.set_debug(self.play.debug());
+        play.set_ghost(self.play.ghost());
         self.play = play;
         self.recorder = None;
         (self.history, self.rewind) = (History::new(), None);
@@ -334,6 +410,7 @@ impl Game {
         Ok(mode)
     }
 
+    /// Shows or hides the debug overlay (it stays across restarts).
     pub fn set_debug(&mut self, on: bool) {
         self.play.set_debug(on);
     }
@@ -341,8 +418,7 @@ impl Game {
     /// Physics control (false) or the seed's kinematic comparison (true).
     pub fn set_kinematic(&mut self, on: bool) {
         self.play.set_kinematic(on);
-        self.recorder = None;
-        (self.history, self.rewind) = (History::new(), None);
+        self.unrecorded();
     }
 
     /// Draws the moment `alpha` (0–1) of the way from the previous step to
@@ -374,10 +450,10 @@ impl Game {
         Ok(())
     }
 
-    /// For the page's HUD and tests: `{tick, renderer, kinematic, match,
-    /// fighters: [{name, def (its hash), action, fallen, health, com}], stage,
-    /// rewind: null or {left: ticks} while an instant replay shows}` as
-    /// JSON; `match` is null in training, else `{phase, round,
+    /// For the page's HUD and tests: `{tick, mode, renderer, kinematic,
+    /// ghost (the player whose ghost is drawn, or null), match, fighters:
+    /// [{name, def (its hash), action, fallen, health, com}], stage, rewind:
+    /// null or {left: ticks} while an instant replay shows}` as JSON; `match` is null in training, else `{phase, round,
     /// seconds_left, winner, how, rounds: [won, won], hits, blocks,
     /// knockdowns}` (winner and how: the round's or the match's, when over).
     pub fn state(&self) -> String {
@@ -417,7 +493,8 @@ impl Game {
             .as_ref()
             .map(|(r, ..)| serde_json::json!({"ticks": r.ticks, "hash": r.hash, "done": self.play.ticks() >= r.ticks}));
         serde_json::json!({
-            "tick": self.play.ticks(), "renderer": self.renderer(), "kinematic": kinematic, "match": game,
+            "tick": self.play.ticks(), "mode": self.play.mode().name(), "renderer": self.renderer(),
+            "kinematic": kinematic, "ghost": self.play.ghost(), "match": game,
             "fighters": fighters, "watching": watching, "stage": self.play.stage().name(),
             "rewind": self.rewind.as_ref().map(|r| serde_json::json!({"left": r.left()})),
             "cpu_level": self.play.cpu_level().name
@@ -455,6 +532,10 @@ impl Game {
         serde_json::Value::Array(events).to_string()
     }
 }
+
+/// Why `Game::replay` and `replay_link` have nothing to give.
+const NO_REPLAY: &str =
+    "kinematic control, a live script change or an action on demand was used: this session has no replay";
 
 fn parse_mode(name: &str) -> Result<Mode, JsError> {
     Mode::from_name(name).ok_or_else(|| JsError::new(&format!("unknown mode {name:?}: want cpu, versus or training")))
