@@ -3,10 +3,14 @@
 // link encoding are the wasm core's (the same code as `knockabout script`);
 // this file only moves text between it, the page and local storage. Text
 // from a script or a link reaches the page as text only (textContent,
-// input values), never as HTML.
-import { check_script, default_script, script_fields, script_link, script_from_link, script_set } from '../pkg/knockabout.js';
+// input values), never as HTML. In training, edits reach the live fighter
+// as they are made (Game.set_script_live); elsewhere Apply restarts.
+import { action_names, check_script, default_script, script_fields, script_link, script_from_link, script_set } from '../pkg/knockabout.js';
+import { Debounce, poseOf } from './editing.js';
 
 const STORE = 'knockabout.scripts';
+// A run of edits settles this long before it reaches the live fighter, ms.
+const LIVE_MS = 150;
 const $ = (id) => document.getElementById(id);
 
 // Saved scripts, {name: text}; an unreadable store reads as empty and is
@@ -31,23 +35,33 @@ function store(all) {
 
 export class Fighters {
   // `game` is the wasm Game; `restart()` starts the current mode over with
-  // the scripts set; `notice(text)` shows a message that does not stop play.
-  constructor(game, restart, notice) {
+  // the scripts set; `notice(text)` shows a message that does not stop play;
+  // `live()` says whether edits reach the fighter at once (training).
+  constructor(game, restart, notice, live) {
     this.game = game;
     this.restart = restart;
     this.notice = notice;
+    this.live = live;
     // The text each player's fighter came from (null: the default fighter).
     this.texts = [null, null];
-    // The editor's earlier and undone texts.
+    // The editor's earlier and undone texts, and the number the last edit
+    // set (a run of edits to one number is one step to undo).
     this.undone = [];
     this.history = [];
+    this.lastKey = null;
+    // The live change waiting for a run of edits to settle.
+    this.pending = new Debounce(LIVE_MS);
+    // The key pose whose angles are being edited (its ghost shown), or null.
+    this.pose = null;
   }
 
-  // Replaces the editor's text, keeping the old one to undo.
-  setText(text) {
+  // Replaces the editor's text, keeping the old one to undo; `key` names
+  // the number set, if that is all that changed.
+  setText(text, key = null) {
     const old = $('script-text').value;
     if (old === text) return;
-    this.history.push(old);
+    if (key === null || key !== this.lastKey) this.history.push(old);
+    this.lastKey = key;
     this.undone = [];
     $('script-text').value = text;
     this.check();
@@ -55,12 +69,67 @@ export class Fighters {
 
   // Applies the editor's text to the chosen player: the session restarts with it.
   apply() {
+    this.pending.cancel();
     if (!this.check()) return false;
     const text = $('script-text').value;
     this.game.set_script(this.player(), text);
     this.texts[this.player()] = text;
     this.restart();
     return true;
+  }
+
+  // The editor's text to `player`'s fighter at once, rebuilt where it
+  // stands (training only): true when it got there.
+  applyLive(player = this.player()) {
+    if (!this.live() || !this.check()) return false;
+    const text = $('script-text').value;
+    try {
+      this.game.set_script_live(player, text);
+    } catch (e) {
+      $('script-live').textContent = e?.message ?? String(e);
+      return false;
+    }
+    this.texts[player] = text;
+    // A strike's pose shows only while it is thrown: throw it again.
+    if (this.pose && player === this.player()) this.showPose(this.pose);
+    return true;
+  }
+
+  // After an edit: in training the chosen player's fighter takes it once
+  // the edits pause; elsewhere it waits for Apply and restart.
+  edited() {
+    const player = this.player();
+    if (this.live()) this.pending.later(() => this.applyLive(player));
+  }
+
+  // Key pose `pose` being edited: in training the chosen fighter plays the
+  // action that uses it (holds it, or throws the strike) with its target
+  // pose drawn as a ghost over the body.
+  showPose(pose) {
+    this.pose = pose;
+    const note = $('pose-note');
+    if (!this.live()) {
+      this.game.set_ghost(undefined);
+      note.textContent = 'In training the fighter takes this pose, its target drawn over it.';
+      return;
+    }
+    const player = this.player();
+    const action = this.game.pose_action(player, pose);
+    if (!action) {
+      this.game.set_ghost(undefined);
+      note.textContent = `${pose} is a get-up pose: no action plays it.`;
+      return;
+    }
+    this.game.act(player, action);
+    this.game.set_ghost(player);
+    note.textContent = `Player ${player + 1} plays ${action}; the pale ghost is its target pose.`;
+  }
+
+  // No pose being edited: the ghost goes, and its note.
+  hidePose() {
+    this.pose = null;
+    this.game.set_ghost(undefined);
+    $('pose-note').textContent = '';
   }
 
   // Sliders and number fields for the numbers whose key has the filter in it.
@@ -77,6 +146,7 @@ export class Fighters {
     }
     const filter = $('number-filter').value.trim();
     const shown = fields.filter((f) => f.key.includes(filter)).slice(0, 60);
+    if (this.pose && !shown.some((f) => poseOf(f.key) === this.pose)) this.hidePose();
     list.replaceChildren(...shown.flatMap((f) => {
       const label = document.createElement('label');
       label.textContent = f.key;
@@ -87,18 +157,37 @@ export class Fighters {
       const number = document.createElement('input');
       Object.assign(number, { type: 'number', min: f.lo, max: f.hi, step: 'any', value: f.value });
       number.setAttribute('aria-label', `${f.key}, ${f.lo} to ${f.hi}`);
+      // The number into the script; false (the list redrawn) when refused.
       const set = (value) => {
         try {
-          this.setText(script_set($('script-text').value, f.key, Number(value)));
-          this.apply();
+          this.setText(script_set($('script-text').value, f.key, Number(value)), f.key);
+          return true;
         } catch (e) {
           this.notice(e?.message ?? String(e));
+          this.showNumbers();
+          return false;
         }
-        this.showNumbers();
       };
-      slider.addEventListener('input', () => { number.value = slider.value; });
-      slider.addEventListener('change', () => set(slider.value));
-      number.addEventListener('change', () => set(number.value));
+      // Live: into the script at once, and the fighter takes it once the
+      // moves pause (the list stays as it is, keeping the focus); else
+      // Apply and restart's path when the move ends.
+      const changed = (value, done) => {
+        if (this.live()) {
+          if (set(value)) this.edited();
+        } else if (done && set(value)) {
+          this.apply();
+        }
+      };
+      slider.addEventListener('input', () => { number.value = slider.value; changed(slider.value, false); });
+      slider.addEventListener('change', () => changed(slider.value, true));
+      number.addEventListener('change', () => { slider.value = number.value; changed(number.value, true); });
+      const pose = poseOf(f.key);
+      if (pose) {
+        for (const input of [slider, number]) {
+          input.dataset.pose = pose;
+          input.addEventListener('focus', () => pose !== this.pose && this.showPose(pose));
+        }
+      }
       return [label, slider, number];
     }));
   }
@@ -137,9 +226,26 @@ export class Fighters {
   // Shows player's script in the editor (the default fighter written out
   // in full when it has none).
   show() {
+    this.pending.flush();
+    this.hidePose();
     $('script-text').value = this.texts[this.player()] ?? default_script();
     this.check();
     this.showNumbers();
+    this.update();
+  }
+
+  // The panel closes: a waiting edit lands, the ghost goes.
+  hide() {
+    this.pending.flush();
+    this.hidePose();
+  }
+
+  // Says whether edits are live (the session may have changed mode).
+  update() {
+    $('script-live').textContent = this.live()
+      ? `Live: edits reach player ${this.player() + 1}'s fighter as you make them.`
+      : 'Edits apply when you press Apply and restart (live in training).';
+    if (this.pose && !this.live()) this.hidePose();
   }
 
   // The parser's verdict on the editor's text, as it is typed.
@@ -161,26 +267,53 @@ export class Fighters {
     if (select !== undefined) list.value = select;
   }
 
+  // A text from elsewhere (Default, Load, Import) into the editor.
+  replaceText(text) {
+    this.setText(text);
+    this.showNumbers();
+    this.edited();
+  }
+
   wire() {
+    // A waiting edit lands on the player it was made for, before the switch.
     $('script-player').onchange = () => this.show();
-    $('script-text').addEventListener('input', () => this.check());
+    $('script-text').addEventListener('input', () => {
+      this.lastKey = null;
+      if (this.check()) this.edited();
+    });
     $('script-apply').onclick = () => this.apply();
-    $('script-default').onclick = () => this.setText(default_script());
+    $('script-default').onclick = () => this.replaceText(default_script());
     $('numbers').addEventListener('toggle', () => this.showNumbers());
     $('number-filter').addEventListener('input', () => this.showNumbers());
-    $('script-undo').onclick = () => {
-      if (!this.history.length) return;
-      this.undone.push($('script-text').value);
-      $('script-text').value = this.history.pop();
-      if (this.apply()) this.showNumbers();
+    // Leaving the pose fields hides the ghost.
+    $('number-list').addEventListener('focusout', (e) => {
+      if (!e.relatedTarget?.dataset?.pose) this.hidePose();
+    });
+    $('script-action').replaceChildren(...action_names().map((name) => {
+      const option = document.createElement('option');
+      option.textContent = name;
+      return option;
+    }));
+    $('script-act').onclick = () => {
+      try {
+        this.game.act(this.player(), $('script-action').value);
+        this.update();
+      } catch (e) {
+        $('script-live').textContent = e?.message ?? String(e);
+      }
     };
-    $('script-redo').onclick = () => {
-      if (!this.undone.length) return;
-      this.history.push($('script-text').value);
-      $('script-text').value = this.undone.pop();
-      if (this.apply()) this.showNumbers();
+    const step = (from, to) => {
+      this.pending.flush();
+      if (!from.length) return;
+      this.lastKey = null;
+      to.push($('script-text').value);
+      $('script-text').value = from.pop();
+      if (this.live() ? this.applyLive() : this.apply()) this.showNumbers();
     };
+    $('script-undo').onclick = () => step(this.history, this.undone);
+    $('script-redo').onclick = () => step(this.undone, this.history);
     $('script-share').onclick = async () => {
+      this.pending.flush();
       const link = this.shareLink();
       $('script-link').value = link;
       let copied = false;
@@ -192,6 +325,7 @@ export class Fighters {
         + (link.length > 2000 ? ' — longer than some chat apps keep' : '');
     };
     $('script-save').onclick = () => {
+      this.pending.flush();
       const name = $('script-name').value.trim();
       if (!name) return this.notice('Give the script a name to save it under.');
       const all = saved();
@@ -201,7 +335,7 @@ export class Fighters {
     };
     $('script-load').onclick = () => {
       const text = saved()[$('script-saved').value];
-      if (text !== undefined) this.setText(text);
+      if (text !== undefined) this.replaceText(text);
     };
     $('script-rename').onclick = () => {
       const from = $('script-saved').value;
@@ -220,6 +354,7 @@ export class Fighters {
       if (store(all)) this.refreshSaved();
     };
     $('script-export').onclick = () => {
+      this.pending.flush();
       const blob = new Blob([$('script-text').value], { type: 'text/plain' });
       const a = document.createElement('a');
       a.href = URL.createObjectURL(blob);
@@ -231,7 +366,7 @@ export class Fighters {
       const file = e.target.files?.[0];
       if (!file) return;
       if (file.size > 64 * 1024) return this.notice('That file is over 64 KiB: not a fighter script.');
-      this.setText(await file.text());
+      this.replaceText(await file.text());
     };
     this.refreshSaved();
   }

@@ -85,6 +85,7 @@ function startMatch(m) {
   recent = [];
   game.events();
   $('mode').textContent = MODES[mode];
+  fighters.update();
   show('match');
 }
 
@@ -97,6 +98,7 @@ function watch(text) {
   $('kinematic-button').classList.remove('on');
   recent = [];
   watchBar.reset();
+  fighters.update();
   show('match');
 }
 
@@ -111,10 +113,14 @@ function notice(text) {
   $('notice').hidden = false;
 }
 
+// The fighters' panel; the arena makes room for it (style.css: .editing).
 function toggleFighters() {
   $('fighters').hidden = !$('fighters').hidden;
-  $('fighters-button').classList.toggle('on', !$('fighters').hidden);
-  if (!$('fighters').hidden) fighters.show();
+  const open = !$('fighters').hidden;
+  $('fighters-button').classList.toggle('on', open);
+  document.body.classList.toggle('editing', open);
+  if (open) fighters.show();
+  else fighters.hide();
 }
 
 // The controls over whatever screen is up, which hides under it.
@@ -262,7 +268,8 @@ function wire() {
   // may never arrive).
   document.addEventListener('visibilitychange', () => document.hidden && screen === 'match' && show('pause'));
   window.addEventListener('blur', () => (screen === 'match' ? show('pause') : input.release()));
-  window.addEventListener('resize', fitCanvas);
+  // The canvas follows the arena's size: the window's, or what the panel leaves.
+  new ResizeObserver(fitCanvas).observe($('arena'));
 
   for (const b of document.querySelectorAll('[data-mode]')) b.onclick = () => startMatch(b.dataset.mode);
   $('resume').onclick = togglePause;
@@ -311,7 +318,13 @@ async function start() {
   game = await Game.create(canvas, want, 'training');
   canvas = game.canvas();
   $('renderer').textContent = RENDERER_LABELS[game.renderer()];
-  fighters = new Fighters(game, () => (screen === 'title' ? game.restart(mode) : startMatch(mode)), notice);
+  // Live editing wherever the session is training's (behind the title too),
+  // not a replay: the core refuses it elsewhere.
+  const live = () => {
+    const s = state();
+    return s.mode === 'training' && !s.watching;
+  };
+  fighters = new Fighters(game, () => (screen === 'title' ? game.restart(mode) : startMatch(mode)), notice, live);
   replays = new Replays(game, watch, notice);
   sound = new Sound(storage);
   shake = new Shake(() => canvas, storage);

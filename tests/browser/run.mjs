@@ -11,11 +11,13 @@
 // overlays; sound and screen shake from the referee's events, their
 // settings kept across a reload; the HUD's round pips and calls, and that
 // it fits a phone; the replay bar (pause, step, slow motion); the tutorial
-// driven to its end; stages, and replay links (good, too long and hostile). Screenshots and figures (page weight,
+// driven to its end; stages, and replay links (good, too long and hostile);
+// the fighters' editor (live edits in training, actions on demand, the pose
+// ghost, its layout beside or under the arena, keyboard and names). Screenshots and figures (page weight,
 // time to first frame, per-frame costs) go to out/browser/, figures also to
 // stdout. With --figures the per-frame costs are averaged over a longer run;
 // --only a,b runs just those parts (webgpu, webgl2, cpu, input, links,
-// fight, touch, feel, hud, watch, tutorial, replays), for working on one.
+// fight, touch, feel, hud, watch, tutorial, replays, editor), for working on one.
 // Prints "N passed, M failed"; exits 1 on any failure. Needs `make build`.
 import fs from 'node:fs';
 import net from 'node:net';
@@ -25,7 +27,7 @@ import zlib from 'node:zlib';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { initSync, button_names, script_link, stage_names } from '../../pkg/knockabout.js';
+import { initSync, action_names, button_names, script_link, stage_names } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const figuresOnly = process.argv.includes('--figures');
@@ -407,9 +409,10 @@ async function runLinks(url) {
     check('[links] and shows the same script text', (await fresh.page.inputValue('#script-text')) === text);
     await fresh.page.close();
 
-    // Sliders and number fields: set a gain, see it in the script and the
-    // fighter, undo and redo it.
-    const edit = await open(context, `${url}?mode=training&renderer=cpu`);
+    // Sliders and number fields outside training (Apply and restart's path;
+    // training's live path is the editor part's): set a gain, see it in the
+    // script and the fighter, undo and redo it.
+    const edit = await open(context, `${url}?mode=versus&renderer=cpu`);
     await edit.page.keyboard.press('KeyO');
     await edit.page.click('#numbers summary');
     await edit.page.fill('#number-filter', 'joints.knee_l.kp');
@@ -1138,6 +1141,261 @@ async function runReplays(url) {
   }
 }
 
+// The editor's target-pose ghost (scene.rs: GHOST, white at alpha 110) as
+// the Canvas 2D renderer blends it over the sky, player 1's lit and shaded
+// links and the ground.
+const GHOST_OVER = [[228, 241, 249], [232, 149, 145], [205, 141, 137], [190, 180, 163]];
+
+// Ghost-coloured pixels inside `rect` (CSS px, the canvas) below its top
+// 15 % (the HUD) in each screenshot, and between each shot and the first
+// how many pixels are ghost in one and not the other, the two laid over
+// each other where they match best (shifted up to 12 px either way: the
+// body sways, and the ghost with it).
+async function ghostPixels(page, shots, rect) {
+  return page.evaluate(async ({ shots, colors, rect }) => {
+    const masks = [];
+    let w = 0;
+    for (const b64 of shots) {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = new OffscreenCanvas(img.width, img.height);
+      const ctx = c.getContext('2d');
+      ctx.drawImage(img, 0, 0);
+      const s = img.width / window.innerWidth;
+      const [x0, y0] = [Math.round(rect.x * s), Math.round((rect.y + rect.height * 0.15) * s)];
+      w = Math.round(rect.width * s);
+      const { data } = ctx.getImageData(x0, y0, w, Math.round(rect.height * 0.85 * s));
+      const mask = new Uint8Array(data.length / 4);
+      for (let i = 0; i < mask.length; i++) {
+        const [r, g, b] = [data[4 * i], data[4 * i + 1], data[4 * i + 2]];
+        mask[i] = colors.some(([cr, cg, cb]) => Math.abs(r - cr) + Math.abs(g - cg) + Math.abs(b - cb) <= 9) ? 1 : 0;
+      }
+      masks.push(mask);
+    }
+    const R = 12;
+    const h = masks[0].length / w;
+    const changed = (a, b) => {
+      // Only the rows and columns either mask has ghost in (and R around).
+      let [x0, x1, y0, y1] = [w, 0, h, 0];
+      for (let i = 0; i < a.length; i++) {
+        if (!a[i] && !b[i]) continue;
+        const [x, y] = [i % w, Math.floor(i / w)];
+        [x0, x1, y0, y1] = [Math.min(x0, x), Math.max(x1, x), Math.min(y0, y), Math.max(y1, y)];
+      }
+      if (x1 < x0) return 0;
+      [x0, x1, y0, y1] = [Math.max(R, x0 - R), Math.min(w - R - 1, x1 + R), Math.max(R, y0 - R), Math.min(h - R - 1, y1 + R)];
+      let best = Infinity;
+      for (let dy = -R; dy <= R; dy++) {
+        for (let dx = -R; dx <= R; dx++) {
+          let n = 0;
+          for (let y = y0; y <= y1; y++) {
+            for (let x = x0; x <= x1; x++) n += a[y * w + x] !== b[(y + dy) * w + x + dx] ? 1 : 0;
+          }
+          best = Math.min(best, n);
+        }
+      }
+      return best;
+    };
+    return { counts: masks.map((m) => m.reduce((n, v) => n + v, 0)), changed: masks.map((m) => changed(masks[0], m)) };
+  }, { shots: shots.map((b) => b.toString('base64')), colors: GHOST_OVER, rect });
+}
+
+// The fighters' editor in training, on the CPU renderer: edits reach the
+// live fighter without a restart (a slider moved by arrow keys, a number
+// typed), and a later restart keeps them; Do it plays any action; a pose
+// field shows that fighter's target pose as a ghost that follows the edited
+// angle; the panel sits beside the arena on a desktop and under it on a
+// phone, the fighters in view; every control has a name and Tab reaches
+// each.
+async function runEditor(url) {
+  const { browser, close } = await launch({ flags: [] });
+  try {
+    const ctx = await browser.newContext({ viewport: SIZES.desktop });
+    const { page, errors } = await open(ctx, `${url}?mode=training&renderer=cpu`);
+    await page.keyboard.press('KeyO');
+    await page.click('#numbers summary');
+    await page.fill('#number-filter', 'joints.knee_l.kp');
+    const live = await page.locator('#script-live').textContent();
+    const slider = page.locator('[id="n-joints.knee_l.kp"]');
+    const s0 = await state(page);
+    await slider.focus();
+    for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+    const moved = Number(await slider.inputValue());
+    const t0 = Date.now();
+    const changed = await becomes(page, (def) => window.knockabout.state().fighters[0].def !== def, s0.fighters[0].def, 500);
+    const took = Date.now() - t0;
+    const s1 = await state(page);
+    const text = await page.inputValue('#script-text');
+    check('[editor] in training a slider moved by arrow keys reaches the fighter within 0.5 s, no restart', live.startsWith('Live')
+      && changed && s1.tick > s0.tick && s1.fighters[1].def === s0.fighters[1].def && moved > 1000 && text.includes(`kp = ${moved},`),
+      `"${live}", def ${s0.fighters[0].def} → ${s1.fighters[0].def} in ${took} ms, tick ${s0.tick} → ${s1.tick}, slider ${moved}`);
+
+    await page.fill('#number-filter', 'body.torso.mass');
+    const mass = page.locator('#number-list input[type=number]').first();
+    await mass.fill('25');
+    await mass.dispatchEvent('change');
+    const heavier = await becomes(page, (def) => window.knockabout.state().fighters[0].def !== def, s1.fighters[0].def, 500);
+    const s2 = await state(page);
+    await page.waitForTimeout(2_000);
+    const s3 = await state(page);
+    check('[editor] a torso mass typed in reaches the fighter, which keeps its place and stands', heavier && s2.tick > s1.tick
+      && Math.abs(s2.fighters[0].com[0] - s1.fighters[0].com[0]) < 0.05 && !s3.fighters[0].fallen && s3.tick > s2.tick,
+      `def ${s1.fighters[0].def} → ${s2.fighters[0].def}, x ${s1.fighters[0].com[0].toFixed(3)} → ${s2.fighters[0].com[0].toFixed(3)}`);
+    const noReplay = await page.evaluate(() => { try { window.knockabout.replay(); return false; } catch { return true; } });
+    await page.evaluate(() => window.knockabout.start('training'));
+    const restarted = await state(page);
+    check('[editor] the session is no longer recorded; a restart keeps the live fighter', noReplay
+      && restarted.tick < s3.tick && restarted.fighters[0].def === s3.fighters[0].def, `def after restart ${restarted.fighters[0].def}`);
+
+    // Do it: any of the core's twelve actions, now.
+    const offered = await page.$$eval('#script-action option', (os) => os.map((o) => o.textContent));
+    await page.waitForTimeout(500);
+    await page.selectOption('#script-action', 'kick');
+    await page.click('#script-act');
+    const kicks = await becomes(page, () => window.knockabout.state().fighters[0].action === 'kick', null, 1_000);
+    check('[editor] the action select offers the core\'s twelve and Do it kicks', kicks && offered.length === 12
+      && JSON.stringify(offered) === JSON.stringify(action_names()), offered.join(' '));
+    await becomes(page, () => window.knockabout.state().fighters[0].action === 'stand', null, 2_000);
+
+    // The pose ghost: none before; a protect field focused holds protect
+    // and draws player 1's target pose; a new shoulder angle moves it.
+    const arena = (await rectsOf(page, '#view'))[0];
+    await page.fill('#number-filter', 'poses.protect.shoulder_l');
+    await page.waitForTimeout(300);
+    const bare = await page.screenshot();
+    await page.locator('[id="n-poses.protect.shoulder_l"]').focus();
+    const held = await becomes(page, () => {
+      const s = window.knockabout.state();
+      return s.ghost === 0 && s.fighters[0].action === 'protect';
+    });
+    await page.waitForTimeout(600);
+    const ghost = await page.screenshot({ path: shotPath('editor-ghost') });
+    // Paused (its screen out of sight), each angle is set live, which
+    // rebuilds the fighter, then 0.8 s is ticked: a pose set twice gives the
+    // same picture, another angle another ghost.
+    await page.evaluate(() => document.getElementById('pause-button').click());
+    await page.evaluate(() => { document.getElementById('pause').style.visibility = 'hidden'; });
+    const angle = page.locator('#number-list input[type=number]').first();
+    const base = Number(await angle.inputValue());
+    const at = async (deg, name) => {
+      const was = (await state(page)).fighters[0].def;
+      await angle.fill(String(deg));
+      await angle.dispatchEvent('change');
+      await becomes(page, (def) => window.knockabout.state().fighters[0].def !== def, was, 1_000);
+      const s = await page.evaluate(() => window.knockabout.run(80));
+      await page.waitForTimeout(200);
+      return { s, shot: await page.screenshot(name ? { path: shotPath(name) } : {}) };
+    };
+    const first = await at(base + 1);
+    const bent = await at(base + 61, 'editor-ghost-bent');
+    const again = await at(base + 1);
+    await page.evaluate(() => { document.getElementById('pause').style.visibility = ''; document.getElementById('resume').click(); });
+    const g = await ghostPixels(page, [first.shot, bare, ghost, bent.shot, again.shot], arena);
+    // Player 1's ghost alone: none over player 2 (blue), no contacts or joint wedges.
+    const overlay = [CONTACT_COLOR, LIMIT_COLOR, [145, 180, 231]];
+    const [contacts, wedges, blueGhost] = (await analyse(page, ghost, overlay)).counts;
+    const overBlue = blueGhost - (await analyse(page, bare, overlay)).counts[2];
+    const [, , , bentBy, back] = g.changed;
+    const defs = [first, bent, again].map((x) => x.s.fighters[0].def);
+    check('[editor] a pose field focused holds the pose and shows its ghost, which follows the edited angle', held
+      && g.counts[1] < 100 && g.counts[2] > 1500 && g.counts[0] > 1500 && bentBy > 1000 && back < bentBy / 5
+      && defs[0] === defs[2] && defs[0] !== defs[1] && bent.s.fighters[0].action === 'protect' && contacts < 20 && wedges < 50 && overBlue < 100,
+      `ghost pixels: ${g.counts[1]} before, ${g.counts[2]} focused; from ${base + 1}° to ${base + 61}° ${bentBy} change, back to `
+      + `${base + 1}° ${back}; over player 2 ${overBlue}, contact ${contacts}, joint-limit ${wedges}`);
+    await page.focus('#number-filter');
+    const gone = await becomes(page, () => window.knockabout.state().ghost === null);
+    check('[editor] leaving the pose fields hides the ghost', gone);
+
+    // Layout: beside the arena on a desktop.
+    const desk = await layout(page);
+    await page.screenshot({ path: shotPath('editor-desktop') });
+    check('[editor] 1280×720: the panel beside the arena, the fighters in view', desk.canvas.x + desk.canvas.width <= desk.panel.x + 1
+      && desk.canvas.width > 600 && desk.px.total > 2000 && desk.px.inside === 0, JSON.stringify(desk));
+
+    // Every control in the panel has an accessible name (Chromium's own),
+    // and Tab from the first reaches each of them in turn.
+    await page.fill('#number-filter', 'knee_l');
+    const names = await controlNames(page);
+    const unnamed = names.filter((c) => !c.name.trim());
+    check('[editor] every input, select, textarea and button in the panel has an accessible name', names.length > 25 && unnamed.length === 0,
+      `${names.length} controls; unnamed: ${unnamed.map((c) => c.what).join(', ')}`);
+    const order = await page.evaluate(() => {
+      const all = [...document.querySelectorAll('#fighters :is(input, select, textarea, button, summary)')].filter((e) => e.checkVisibility());
+      all.forEach((e, i) => { e.dataset.tabCheck = String(i); });
+      all[0].focus();
+      return all.length;
+    });
+    const reached = new Set(['0']);
+    for (let i = 0; i < order + 5; i++) {
+      await page.keyboard.press('Tab');
+      const at = await page.evaluate(() => document.activeElement?.dataset?.tabCheck ?? null);
+      if (at === null) break;
+      reached.add(at);
+    }
+    check('[editor] Tab reaches every control in the panel', reached.size === order, `${reached.size} of ${order}`);
+    check('[editor] no console error', errors.length === 0, errors.join(' | '));
+    await ctx.close();
+
+    // A phone held upright: the arena above, the panel under it, both usable.
+    const phone = await browser.newContext({ viewport: SIZES.portrait, ...PHONE });
+    const p = await open(phone, `${url}?mode=training&renderer=cpu`);
+    await p.page.click('#fighters-button');
+    await p.page.waitForTimeout(500);
+    const fold = await layout(p.page);
+    const hud = await rectsOf(p.page, '#hud .side, #hud nav');
+    const inArena = hud.every((r) => r.y + r.height <= fold.canvas.y + fold.canvas.height);
+    await p.page.screenshot({ path: shotPath('editor-portrait') });
+    check('[editor] 390×844: the arena shrinks above the panel, the fighters whole in it, the HUD on it',
+      fold.canvas.y + fold.canvas.height <= fold.panel.y + 1
+      && fold.canvas.height > 300 && fold.panel.y + fold.panel.height <= 844 + 1 && fold.px.total > 1000 && fold.px.inside === 0
+      && fold.px.lowest < fold.panel.y && inArena && !(await p.page.locator('#touch').isVisible()), JSON.stringify(fold));
+    await p.page.selectOption('#script-action', 'crouch');
+    await p.page.click('#script-act');
+    const crouches = await becomes(p.page, () => window.knockabout.state().fighters[0].action === 'crouch');
+    await p.page.click('#fighters-close');
+    const whole = (await rectsOf(p.page, '#view'))[0];
+    check('[editor] 390×844: the panel\'s Do it works; closed, the arena fills the screen again', crouches
+      && whole.height === 844 && (await p.page.locator('#touch').isVisible()), JSON.stringify(whole));
+    check('[editor] phone: no console error', p.errors.length === 0, p.errors.join(' | '));
+    await phone.close();
+  } finally {
+    await close();
+  }
+}
+
+// The canvas's and the open panel's rects, and the fighters' pixels with
+// the panel hidden: how many, how many where the panel is, how low.
+async function layout(page) {
+  const canvas = (await rectsOf(page, '#view'))[0];
+  const panel = (await rectsOf(page, '#fighters'))[0];
+  await page.evaluate(() => { document.getElementById('fighters').style.visibility = 'hidden'; });
+  const bare = await page.screenshot();
+  await page.evaluate(() => { document.getElementById('fighters').style.visibility = ''; });
+  return { canvas, panel, px: await fighterPixels(page, bare, [panel]) };
+}
+
+// Each visible control in the fighters' panel with its accessible name as
+// Chromium computes it (the DevTools protocol's accessibility tree).
+async function controlNames(page) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Accessibility.enable');
+  const { root } = await cdp.send('DOM.getDocument', { depth: 0 });
+  const { nodeIds } = await cdp.send('DOM.querySelectorAll', { nodeId: root.nodeId,
+    selector: '#fighters input, #fighters select, #fighters textarea, #fighters button' });
+  const out = [];
+  for (const nodeId of nodeIds) {
+    const { node } = await cdp.send('DOM.describeNode', { nodeId });
+    const { nodes } = await cdp.send('Accessibility.getPartialAXTree', { nodeId, fetchRelatives: false });
+    const ax = nodes[0];
+    if (ax.ignored) continue;
+    const id = node.attributes[node.attributes.indexOf('id') + 1];
+    out.push({ what: `${node.localName}${node.attributes.includes('id') ? `#${id}` : ''} (${ax.role?.value})`, name: ax.name?.value ?? '' });
+  }
+  await cdp.detach();
+  return out;
+}
+
 function pageWeight() {
   // Everything dist/ holds: what a host serves.
   const files = fs.readdirSync(dist, { recursive: true }).filter((f) => fs.statSync(path.join(dist, f)).isFile()).sort();
@@ -1164,7 +1422,7 @@ async function main() {
     }
     if (!figuresOnly) {
       const parts = { input: runInput, links: runLinks, fight: runFight, touch: runTouch, feel: runFeel, hud: runHud, ko: runKoReplay,
-        watch: runWatch, tutorial: runTutorial, replays: runReplays };
+        watch: runWatch, tutorial: runTutorial, replays: runReplays, editor: runEditor };
       for (const [name, run] of Object.entries(parts).filter(([name]) => want(name))) {
         await run(url).catch((e) => check(`[${name}] ran`, false, e.message.split('\n')[0]));
       }
