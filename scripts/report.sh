@@ -107,6 +107,13 @@ row each:
   that never left the ground;
 - **steps in mid-kick**: steps forward and back asked for 0.05–0.8 s into
   a kick (16 each): falls;
+- **step + strike, walk + strike**: a lone fighter's 16 steps forward, each
+  followed 0.2, 0.4 or 0.6 s later by the strike (jab, upper, kick, or the
+  three in turn), the pairs 0.8, 1.05 or 1.3 s apart; and the same through
+  the buttons, forward held 0.3 s and the strike's button 0.2–0.6 s after
+  the release, pairs 1.0–1.3 s apart: falls in each of the nine timings,
+  the total, and how many of the 144 strikes were thrown (the movement
+  issue asks for no fall);
 - **taps, walks**: the game's step buttons tapped (12 lengths each way) and
   held 0.5–4 s (36 lengths, walks either way started 0, 0.5 and 1 s after
   the spawn): how many take one step, or stop when let go; and how far a
