@@ -7,14 +7,12 @@
 
 use std::sync::Arc;
 
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
-use base64::Engine;
 use serde::{Deserialize, Serialize};
 
 use crate::game::Stage;
 use crate::play::{button, Level, Mode, Play};
 use crate::script;
-use crate::script::url::{pack, unpack, Unpacked};
+use crate::script::url::LinkFormat;
 
 /// The replay format's version (2: the stage).
 pub const REPLAY_FORMAT: u32 = 2;
@@ -167,8 +165,7 @@ impl Replay {
     /// The replay as a link value (`1.<base64url>`, after `#r=`), or why
     /// it is too long for one.
     pub fn to_link(&self) -> Result<String, String> {
-        let packed = pack(&link_dictionary(), self.to_json().as_bytes());
-        let value = format!("{REPLAY_LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(packed));
+        let value = link_format(&link_dictionary()).seal(&self.to_json());
         if value.len() > MAX_REPLAY_LINK {
             return Err(format!(
                 "this replay would make a link of {} characters, over {MAX_REPLAY_LINK}: save it as a file",
@@ -181,25 +178,23 @@ impl Replay {
     /// The replay a link value carries, checked as `parse` checks a file,
     /// or why it cannot be read.
     pub fn from_link(value: &str) -> Result<Replay, String> {
-        if value.len() > MAX_REPLAY_LINK {
-            return Err(format!("the replay link is {} characters; at most {MAX_REPLAY_LINK}", value.len()));
-        }
-        let (version, data) = value.split_once('.').ok_or("the replay link has no version")?;
-        if version != REPLAY_LINK_VERSION {
-            return Err(format!("a replay link of format {version:?}; this page reads {REPLAY_LINK_VERSION:?}"));
-        }
-        let packed = URL_SAFE_NO_PAD.decode(data).map_err(|_| "the replay link is not valid base64url (cut short?)")?;
-        let text = unpack(&link_dictionary(), &packed, MAX_LINK_INFLATED).map_err(|e| match e {
-            Unpacked::TooLarge => format!("the replay link inflates to over {MAX_LINK_INFLATED} bytes"),
-            Unpacked::Damaged => "the replay link is damaged (cut short?)".to_string(),
-        })?;
-        let text = String::from_utf8(text).map_err(|_| "the replay link is not UTF-8 text")?;
-        Replay::parse(&text)
+        Replay::parse(&link_format(&link_dictionary()).open(value)?)
     }
 
     /// Whether playing it again ends on its recorded hash.
     pub fn verify(&self) -> Result<bool, String> {
         Ok(format!("{:016x}", self.play()?.hash()) == self.hash)
+    }
+}
+
+/// Replay links, version 1, with the dictionary `link_dictionary` gives.
+fn link_format(dictionary: &[u8]) -> LinkFormat<'_> {
+    LinkFormat {
+        what: "the replay link",
+        version: REPLAY_LINK_VERSION,
+        dictionary,
+        max_encoded: MAX_REPLAY_LINK,
+        max_inflated: MAX_LINK_INFLATED,
     }
 }
 

@@ -78,29 +78,68 @@ pub fn unpack(dictionary: &[u8], packed: &[u8], limit: usize) -> Result<Vec<u8>,
     Ok(out)
 }
 
+/// How a kind of link packs its text: `<version>.<base64url of the text
+/// raw-deflated against dictionary>`, and the caps a stranger's link meets;
+/// `what` names it in errors ("the link's script").
+pub struct LinkFormat<'a> {
+    /// Names the link in messages.
+    pub what: &'a str,
+    /// The part before the '.'.
+    pub version: &'a str,
+    /// The preset dictionary (never changed within a version).
+    pub dictionary: &'a [u8],
+    /// The longest value read, characters.
+    pub max_encoded: usize,
+    /// The most it may inflate to, bytes.
+    pub max_inflated: usize,
+}
+
+impl LinkFormat<'_> {
+    /// `text` as a link value.
+    pub fn seal(&self, text: &str) -> String {
+        format!("{}.{}", self.version, URL_SAFE_NO_PAD.encode(pack(self.dictionary, text.as_bytes())))
+    }
+
+    /// The text a link value carries, or why it cannot be read.
+    pub fn open(&self, value: &str) -> Result<String, String> {
+        let what = self.what;
+        if value.len() > self.max_encoded {
+            return Err(format!("{what} is {} characters; at most {}", value.len(), self.max_encoded));
+        }
+        let (version, data) = value.split_once('.').ok_or(format!("{what} has no version"))?;
+        if version != self.version {
+            return Err(format!("{what} is in format {version:?}; this page reads {:?}", self.version));
+        }
+        let packed = URL_SAFE_NO_PAD.decode(data).map_err(|_| format!("{what} is not valid base64url (cut short?)"))?;
+        let text = unpack(self.dictionary, &packed, self.max_inflated).map_err(|e| match e {
+            Unpacked::TooLarge => format!("{what} inflates to over {} bytes", self.max_inflated),
+            Unpacked::Damaged => format!("{what} is damaged (cut short?)"),
+        })?;
+        String::from_utf8(text).map_err(|_| format!("{what} is not UTF-8 text"))
+    }
+}
+
+/// Script links, version 1.
+const SCRIPT_LINK: LinkFormat<'static> = LinkFormat {
+    what: "the link's script",
+    version: LINK_VERSION,
+    dictionary: DICTIONARY.as_bytes(),
+    max_encoded: MAX_ENCODED,
+    max_inflated: MAX_INFLATED,
+};
+
 /// A script's text as a link value, `1.<base64url>`.
 pub fn encode(text: &str) -> String {
-    format!("{LINK_VERSION}.{}", URL_SAFE_NO_PAD.encode(pack(DICTIONARY.as_bytes(), text.as_bytes())))
+    SCRIPT_LINK.seal(text)
 }
 
 /// The script text a link value carries, or why it cannot be read.
 pub fn decode(value: &str) -> Result<String, String> {
-    if value.len() > MAX_ENCODED {
-        return Err(format!("the link's script is {} characters; at most {MAX_ENCODED}", value.len()));
-    }
-    let (version, data) = value.split_once('.').ok_or("the link's script has no version")?;
-    if version != LINK_VERSION {
-        return Err(format!("the link's script is in format {version:?}; this page reads {LINK_VERSION:?}"));
-    }
-    let packed = URL_SAFE_NO_PAD.decode(data).map_err(|_| "the link's script is not valid base64url (cut short?)")?;
-    let text = unpack(DICTIONARY.as_bytes(), &packed, MAX_INFLATED).map_err(|e| match e {
-        Unpacked::TooLarge => format!("the link's script inflates to over {MAX_INFLATED} bytes"),
-        Unpacked::Damaged => "the link's script is damaged (cut short?)".to_string(),
-    })?;
+    let text = SCRIPT_LINK.open(value)?;
     if text.len() > MAX_SCRIPT_BYTES {
         return Err(format!("the link's script is {} bytes; at most {MAX_SCRIPT_BYTES}", text.len()));
     }
-    String::from_utf8(text).map_err(|_| "the link's script is not UTF-8 text".to_string())
+    Ok(text)
 }
 
 /// The fragment for player 1's script and, if given, player 2's:
