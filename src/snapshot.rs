@@ -135,7 +135,7 @@ impl<'a> Reader<'a> {
     #[inline]
     fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
         let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len());
-        let end = end.ok_or_else(|| SnapshotError(format!("truncated at byte {}", self.pos)))?;
+        let end = end.ok_or_else(|| truncated(self.pos))?;
         let out = &self.buf[self.pos..end];
         self.pos = end;
         Ok(out)
@@ -176,7 +176,7 @@ impl<'a> Reader<'a> {
         if v.is_finite() {
             Ok(v)
         } else {
-            Err(SnapshotError(format!("non-finite number before byte {}", self.pos)))
+            Err(non_finite(self.pos))
         }
     }
 
@@ -226,6 +226,21 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     h
+}
+
+/// The error for a snapshot cut short, kept out of line (as `non_finite`).
+#[cold]
+#[inline(never)]
+fn truncated(pos: usize) -> SnapshotError {
+    SnapshotError(format!("truncated at byte {pos}"))
+}
+
+/// The error for a non-finite number, kept out of line so that reading a
+/// float stays small enough to inline.
+#[cold]
+#[inline(never)]
+fn non_finite(pos: usize) -> SnapshotError {
+    SnapshotError(format!("non-finite number before byte {pos}"))
 }
 
 #[cfg(test)]

@@ -106,7 +106,7 @@ impl LinkFormat<'_> {
         if value.len() > self.max_encoded {
             return Err(format!("{what} is {} characters; at most {}", value.len(), self.max_encoded));
         }
-        let (version, data) = value.split_once('.').ok_or(format!("{what} has no version"))?;
+        let (version, data) = value.split_once('.').ok_or_else(|| format!("{what} has no version"))?;
         if version != self.version {
             return Err(format!("{what} is in format {version:?}; this page reads {:?}", self.version));
         }
