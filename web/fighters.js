@@ -7,6 +7,7 @@
 // as they are made (Game.set_script_live); elsewhere Apply restarts.
 import { action_names, check_script, default_script, script_fields, script_link, script_from_link, script_set } from '../pkg/knockabout.js';
 import { Debounce, poseOf } from './editing.js';
+import { copyText, downloadText } from './share.js';
 
 const STORE = 'knockabout.scripts';
 // A run of edits settles this long before it reaches the live fighter, ms.
@@ -316,11 +317,7 @@ export class Fighters {
       this.pending.flush();
       const link = this.shareLink();
       $('script-link').value = link;
-      let copied = false;
-      try {
-        await navigator.clipboard.writeText(link);
-        copied = true;
-      } catch { /* no clipboard here: the link is in the box to copy */ }
+      const copied = await copyText(link);
       $('script-link-length').textContent = `${link.length} characters${copied ? ', copied' : ''}`
         + (link.length > 2000 ? ' — longer than some chat apps keep' : '');
     };
@@ -355,12 +352,8 @@ export class Fighters {
     };
     $('script-export').onclick = () => {
       this.pending.flush();
-      const blob = new Blob([$('script-text').value], { type: 'text/plain' });
-      const a = document.createElement('a');
-      a.href = URL.createObjectURL(blob);
-      a.download = `${($('script-name').value.trim() || 'fighter').replace(/[^\w.-]+/g, '_')}.toml`;
-      a.click();
-      URL.revokeObjectURL(a.href);
+      const name = `${($('script-name').value.trim() || 'fighter').replace(/[^\w.-]+/g, '_')}.toml`;
+      downloadText($('script-text').value, 'text/plain', name);
     };
     $('script-import').onchange = async (e) => {
       const file = e.target.files?.[0];

@@ -5,6 +5,7 @@
 // this file moves their text between it, files and the address. What a
 // replay carries reaches the page as text only.
 import { replay_from_link } from '../pkg/knockabout.js';
+import { copyText, downloadText } from './share.js';
 
 const $ = (id) => document.getElementById(id);
 // Files over this are not read: no replay is near it.
@@ -40,11 +41,7 @@ export class Replays {
     } catch (e) {
       return this.notice(e?.message ?? String(e));
     }
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(new Blob([text], { type: 'application/json' }));
-    a.download = `knockabout-${mode}-replay.json`;
-    a.click();
-    URL.revokeObjectURL(a.href);
+    downloadText(text, 'application/json', `knockabout-${mode}-replay.json`);
   }
 
   // The session as a link on this page's own address, into the box and the
@@ -63,11 +60,7 @@ export class Replays {
     const link = `${location.origin}${location.pathname}${fragment}`;
     $('replay-link').value = link;
     $('replay-link').hidden = false;
-    let copied = false;
-    try {
-      await navigator.clipboard.writeText(link);
-      copied = true;
-    } catch { /* no clipboard here: the link is in the box to copy */ }
+    const copied = await copyText(link);
     $('replay-link-note').textContent = `${link.length} characters${copied ? ', copied' : ''}`;
   }
 
