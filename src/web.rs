@@ -386,22 +386,23 @@ impl Game {
     /// replayed (kinematic control, a live change or an action on demand
     /// was used).
     pub fn replay(&self) -> Result<String, JsError> {
-        match (&self.recorder, &self.watching) {
-            (_, Some((replay, ..))) => Ok(replay.to_json()),
-            (Some(r), None) => Ok(r.snapshot(&self.play).to_json()),
-            (None, None) => Err(JsError::new(NO_REPLAY)),
-        }
+        Ok(self.session_replay()?.to_json())
     }
 
     /// The session so far as a link's fragment, `#r=…`; throws why not
     /// (too long for a link: save it as a file; kinematic control used).
     pub fn replay_link(&self) -> Result<String, JsError> {
-        let replay = match (&self.recorder, &self.watching) {
-            (_, Some((replay, ..))) => replay.clone(),
-            (Some(r), None) => r.snapshot(&self.play),
-            (None, None) => return Err(JsError::new(NO_REPLAY)),
-        };
+        let replay = self.session_replay()?;
         Ok(format!("#r={}", replay.to_link().map_err(|e| JsError::new(&e))?))
+    }
+
+    /// The replay being watched, or the live session's so far.
+    fn session_replay(&self) -> Result<Replay, JsError> {
+        match (&self.recorder, &self.watching) {
+            (_, Some((replay, ..))) => Ok(replay.clone()),
+            (Some(r), None) => Ok(r.snapshot(&self.play)),
+            (None, None) => Err(JsError::new(NO_REPLAY)),
+        }
     }
 
     /// Starts watching a replay (its JSON text) from its beginning; throws

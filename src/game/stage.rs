@@ -36,11 +36,6 @@ impl Stage {
         self as u8
     }
 
-    /// The stage at `index` in `ALL`.
-    pub fn from_index(index: u8) -> Option<Stage> {
-        Stage::ALL.get(index as usize).copied()
-    }
-
     /// Its ground: a slope and bumps well within those the fighter is
     /// measured on (`knockabout robustness` to ±15°; the bumps scenario).
     pub fn terrain(self) -> TerrainKind {

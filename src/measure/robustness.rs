@@ -94,17 +94,16 @@ pub fn chains(lab: &Lab) -> String {
     let strikes =
         [("jab", Some(Action::Jab)), ("upper", Some(Action::Upper)), ("kick", Some(Action::Kick)), ("in turn", None)];
     let mut out = String::new();
-    for (what, gaps) in [("step", [0.8, 1.05, 1.3]), ("walk", [1.0, 1.15, 1.3])] {
+    type Chain = fn(&Lab, Option<Action>, f32, f32) -> (u32, u32);
+    let families: [(&str, [f32; 3], Chain); 2] =
+        [("step", [0.8, 1.05, 1.3], Lab::strike_chain), ("walk", [1.0, 1.15, 1.3], Lab::walk_strike_chain)];
+    for (what, gaps, chain) in families {
         for (name, strike) in strikes {
             let mut row = format!("{what} + {name:<8} falls in 16 pairs, by delay/every:");
             let (mut total, mut thrown) = (0, 0);
             for delay in [0.2, 0.4, 0.6] {
                 for every in gaps {
-                    let (falls, strikes) = if what == "step" {
-                        lab.strike_chain(strike, delay, every)
-                    } else {
-                        lab.walk_strike_chain(strike, delay, every)
-                    };
+                    let (falls, strikes) = chain(lab, strike, delay, every);
                     total += falls;
                     thrown += strikes;
                     row += &format!(" {falls}");
