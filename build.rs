@@ -1,8 +1,7 @@
 //! Translates the GPU renderer's WGSL into GLSL ES 3.00 for WebGL2 at build
-//! time, one file per entry point in OUT_DIR, with the options wgpu's GL
-//! backend would use at run time (`wgpu-hal` gles: y flipped into GL's clip
-//! space, the one uniform block in slot 0). The page then hands WebGL2 that
-//! GLSL and WebGPU the WGSL as they are, and ships no shader translator.
+//! time, one file per entry point in OUT_DIR. `render/webgl.rs` draws with
+//! it straight onto the canvas (WGSL's clip space is GL's, y up, so no flip),
+//! and WebGPU takes the WGSL as it is: the page ships no shader translator.
 
 use naga::back::glsl;
 use naga::valid::{Capabilities, ValidationFlags, Validator};
@@ -27,7 +26,7 @@ fn main() {
     binding_map.insert(naga::ResourceBinding { group: 0, binding: 0 }, 0);
     let options = glsl::Options {
         version: glsl::Version::Embedded { version: 300, is_webgl: true },
-        writer_flags: glsl::WriterFlags::ADJUST_COORDINATE_SPACE | glsl::WriterFlags::FORCE_POINT_SIZE,
+        writer_flags: glsl::WriterFlags::FORCE_POINT_SIZE,
         binding_map,
         zero_initialize_workgroup_memory: true,
     };

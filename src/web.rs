@@ -9,7 +9,7 @@ use crate::game::{Event, Phase, Stage};
 use crate::play::history::{History, Rewind};
 use crate::play::replay::{Recorder, Replay};
 use crate::play::{action_for_pose, Level, Mode, Play, BUTTON_NAMES, CPU_SEED};
-use crate::render::{draw_2d, Gpu};
+use crate::render::{draw_2d, Gpu, WebGl};
 use crate::scenario::run_json;
 use crate::script;
 use wasm_bindgen::prelude::*;
@@ -130,19 +130,19 @@ pub fn script_set(text: &str, key: &str, value: f32) -> Result<String, JsError> 
     Ok(script::write(&def))
 }
 
-/// What draws the page: the canvas's 2D context, or wgpu on a surface.
+/// What draws the page: wgpu on a WebGPU surface, WebGL2, or the canvas's
+/// 2D context.
 enum Renderer {
+    WebGpu(Box<GpuTarget>),
+    WebGl(Box<WebGl>),
     Cpu(CanvasRenderingContext2d),
-    Gpu(Box<GpuTarget>),
 }
 
-/// The wgpu renderer and the surface it presents to; `name` is the backend
-/// ("webgpu" or "webgl2").
+/// The wgpu renderer and the surface it presents to.
 struct GpuTarget {
     gpu: Gpu,
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
-    name: &'static str,
 }
 
 /// The page's game: a `Play` session and the renderer that draws it on a canvas.
@@ -171,30 +171,28 @@ pub struct Game {
 
 #[wasm_bindgen]
 impl Game {
-    /// A new session drawing on `canvas`: through wgpu (WebGPU, else WebGL2)
-    /// unless `renderer` is "cpu" or no adapter can be had, then through the
-    /// canvas's 2D context.
-    /// A failed GPU start leaves the canvas bound to its context, so the CPU
-    /// path then draws on a fresh copy that takes its place (see `canvas`).
+    /// A new session drawing on `canvas`: through WebGPU, else WebGL2, else
+    /// the canvas's 2D context; `renderer` "webgl2" skips WebGPU, "cpu" both.
+    /// A failed start leaves the canvas bound to its context, so the next
+    /// renderer draws on a fresh copy that takes its place (see `canvas`).
     /// `mode` is "cpu", "versus" or "training".
     pub async fn create(canvas: HtmlCanvasElement, renderer: String, mode: String) -> Result<Game, JsError> {
         let mode = parse_mode(&mode)?;
         let mut canvas = canvas;
-        let mut gpu = None;
-        if renderer != "cpu" {
-            match start_gpu(&canvas).await {
-                Ok(r) => gpu = Some(r),
-                Err(why) => {
-                    web_sys::console::warn_1(
-                        &format!("Knockabout: no GPU renderer ({why}); drawing on the CPU").into(),
-                    );
-                    let fresh: HtmlCanvasElement = canvas.clone_node().map_err(js_error)?.unchecked_into();
-                    canvas.replace_with_with_node_1(&fresh).map_err(js_error)?;
-                    canvas = fresh;
-                }
+        let mut chosen = None;
+        if renderer != "webgl2" && renderer != "cpu" {
+            match start_webgpu(&canvas).await {
+                Ok(r) => chosen = Some(r),
+                Err(why) => canvas = fall_back(canvas, &format!("no WebGPU ({why}); trying WebGL2"))?,
             }
         }
-        let renderer = match gpu {
+        if chosen.is_none() && renderer != "cpu" {
+            match WebGl::new(&canvas) {
+                Ok(r) => chosen = Some(Renderer::WebGl(Box::new(r))),
+                Err(why) => canvas = fall_back(canvas, &format!("no WebGL2 ({why}); drawing on the CPU"))?,
+            }
+        }
+        let renderer = match chosen {
             Some(r) => r,
             None => Renderer::Cpu(
                 canvas
@@ -230,8 +228,9 @@ impl Game {
     /// "webgpu", "webgl2" or "cpu".
     pub fn renderer(&self) -> String {
         match &self.renderer {
+            Renderer::WebGpu(_) => "webgpu",
+            Renderer::WebGl(_) => "webgl2",
             Renderer::Cpu(_) => "cpu",
-            Renderer::Gpu(target) => target.name,
         }
         .into()
     }
@@ -438,8 +437,9 @@ impl Game {
         let scene = self.rewind.as_ref().map_or(&self.play, |r| &r.play).scene(alpha);
         match &mut self.renderer {
             Renderer::Cpu(ctx) => draw_2d(ctx, &scene, w, h),
-            Renderer::Gpu(target) => {
-                let GpuTarget { gpu, surface, config, .. } = &mut **target;
+            Renderer::WebGl(gl) => gl.draw(&scene, w, h),
+            Renderer::WebGpu(target) => {
+                let GpuTarget { gpu, surface, config } = &mut **target;
                 if (config.width, config.height) != (w, h) {
                     config.width = w;
                     config.height = h;
@@ -555,10 +555,18 @@ fn js_error(e: JsValue) -> JsError {
     JsError::new(&format!("{e:?}"))
 }
 
-/// wgpu on one surface for the canvas: WebGPU where the browser has an
-/// adapter for it, else WebGL2, with the adapter's own limits (SwiftShader's
-/// WebGL2 has fewer colour attachments than wgpu's WebGL2 defaults ask for).
-async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
+/// Warns why a renderer could not start, and puts a fresh copy of `canvas`
+/// in its place (the old one stays bound to the context it was given).
+fn fall_back(canvas: HtmlCanvasElement, why: &str) -> Result<HtmlCanvasElement, JsError> {
+    web_sys::console::warn_1(&format!("Knockabout: {why}").into());
+    let fresh: HtmlCanvasElement = canvas.clone_node().map_err(js_error)?.unchecked_into();
+    canvas.replace_with_with_node_1(&fresh).map_err(js_error)?;
+    Ok(fresh)
+}
+
+/// wgpu on a WebGPU surface for the canvas, where the browser has an
+/// adapter for it, with the adapter's own limits.
+async fn start_webgpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
     let instance =
         wgpu::util::new_instance_with_webgpu_detection(wgpu::InstanceDescriptor::new_without_display_handle()).await;
     let surface = instance.create_surface(wgpu::SurfaceTarget::Canvas(canvas.clone())).map_err(|e| e.to_string())?;
@@ -569,7 +577,7 @@ async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
     let (device, queue) = adapter
         .request_device(&wgpu::DeviceDescriptor {
             required_limits: adapter.limits(),
-            // WebGL2 takes its shaders as GLSL, passed through (see `Gpu::new`).
+            // The WGSL is passed through (see `Gpu::new`).
             required_features: adapter.features() & wgpu::Features::PASSTHROUGH_SHADERS,
             ..Default::default()
         })
@@ -586,9 +594,5 @@ async fn start_gpu(canvas: &HtmlCanvasElement) -> Result<Renderer, String> {
         config.alpha_mode = wgpu::CompositeAlphaMode::Opaque;
     }
     surface.configure(&device, &config);
-    let name = match adapter.get_info().backend {
-        wgpu::Backend::BrowserWebGpu => "webgpu",
-        _ => "webgl2",
-    };
-    Ok(Renderer::Gpu(Box::new(GpuTarget { gpu: Gpu::new(device, queue, config.format), surface, config, name })))
+    Ok(Renderer::WebGpu(Box::new(GpuTarget { gpu: Gpu::new(device, queue, config.format), surface, config })))
 }

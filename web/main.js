@@ -314,7 +314,7 @@ async function start() {
   step = new FixedStep(1000 / TICKS_PER_SECOND);
   input = new Input(button_names());
   fitCanvas();
-  const want = params.get('renderer') === 'cpu' ? 'cpu' : 'auto';
+  const want = ['cpu', 'webgl2'].includes(params.get('renderer')) ? params.get('renderer') : 'auto';
   game = await Game.create(canvas, want, 'training');
   canvas = game.canvas();
   $('renderer').textContent = RENDERER_LABELS[game.renderer()];

@@ -1,150 +1,12 @@
-//! The GPU rasteriser: a `Scene` drawn through wgpu with `capsule.wgsl`.
-//! Capsules, circles and lines become instances of one signed-distance quad;
-//! polygons become triangles, their outlines capsules along the edges. Items
-//! keep painter's order: each run of one kind is one draw call.
+//! The GPU rasteriser through wgpu: a `Scene`'s batches (`batch.rs`) drawn
+//! with `capsule.wgsl`, natively on Vulkan and in the browser on WebGPU.
 
-use crate::math::Vec2;
-use crate::render::scene::{Color, Item, Primitive, Scene, OUTLINE_WIDTH};
-use bytemuck::{Pod, Zeroable};
-use std::ops::Range;
+use crate::render::batch::{Batch, Geometry, Instance, Vertex, ViewUniform};
+use crate::render::scene::{Color, Scene};
 use wgpu::util::DeviceExt;
 
 /// The WGSL source of both pipelines (`capsule.wgsl`).
 pub const SHADER: &str = include_str!("capsule.wgsl");
-
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct Instance {
-    a: [f32; 2],
-    b: [f32; 2],
-    /// radius, outline width, square ends (0 or 1)
-    params: [f32; 3],
-    fill: [u8; 4],
-    edge: [u8; 4],
-}
-
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct Vertex {
-    p: [f32; 2],
-    color: [u8; 4],
-}
-
-#[repr(C)]
-#[derive(Clone, Copy, Pod, Zeroable)]
-struct ViewUniform {
-    center: [f32; 2],
-    half_px: [f32; 2],
-    scale: f32,
-    srgb: f32,
-    pad: [f32; 2],
-}
-
-enum Batch {
-    Capsules(Range<u32>),
-    Triangles(Range<u32>),
-}
-
-/// A scene as the GPU draws it.
-#[derive(Default)]
-struct Geometry {
-    instances: Vec<Instance>,
-    vertices: Vec<Vertex>,
-    batches: Vec<Batch>,
-}
-
-impl Geometry {
-    fn of(scene: &Scene, width: u32, height: u32) -> Geometry {
-        let mut g = Geometry::default();
-        for item in scene.items.iter().chain(&scene.hud_items(width, height)) {
-            g.push(item);
-        }
-        g
-    }
-
-    fn capsule(&mut self, a: Vec2, b: Vec2, radius: f32, square: bool, fill: Color, outline: Option<Color>) {
-        let start = self.instances.len() as u32;
-        self.instances.push(Instance {
-            a: a.into(),
-            b: b.into(),
-            params: [radius, if outline.is_some() { OUTLINE_WIDTH } else { 0.0 }, square as u32 as f32],
-            fill: rgba(fill),
-            edge: rgba(outline.unwrap_or(fill)),
-        });
-        match self.batches.last_mut() {
-            Some(Batch::Capsules(r)) => r.end = start + 1,
-            _ => self.batches.push(Batch::Capsules(start..start + 1)),
-        }
-    }
-
-    fn push(&mut self, item: &Item) {
-        match &item.primitive {
-            Primitive::Capsule { a, b, radius } => self.capsule(*a, *b, *radius, false, item.fill, item.outline),
-            Primitive::Circle { center, radius } => {
-                self.capsule(*center, *center, *radius, false, item.fill, item.outline)
-            }
-            Primitive::Line { a, b, width } => self.capsule(*a, *b, 0.5 * width, true, item.fill, item.outline),
-            Primitive::Polygon { points } => {
-                let start = self.vertices.len() as u32;
-                let color = rgba(item.fill);
-                for t in triangulate(points) {
-                    self.vertices.extend(t.iter().map(|&i| Vertex { p: points[i].into(), color }));
-                }
-                let end = self.vertices.len() as u32;
-                if end > start {
-                    match self.batches.last_mut() {
-                        Some(Batch::Triangles(r)) => r.end = end,
-                        _ => self.batches.push(Batch::Triangles(start..end)),
-                    }
-                }
-                // As tiny-skia strokes it: centred on the edge, round joins.
-                if let Some(c) = item.outline {
-                    for (i, &p) in points.iter().enumerate() {
-                        self.capsule(p, points[(i + 1) % points.len()], OUTLINE_WIDTH, false, c, None);
-                    }
-                }
-            }
-        }
-    }
-}
-
-fn rgba(c: Color) -> [u8; 4] {
-    [c.r, c.g, c.b, c.a]
-}
-
-/// Ear clipping: triangles (as point indices) covering a simple polygon of
-/// either winding. Degenerate or non-finite input gives fewer or none.
-fn triangulate(points: &[Vec2]) -> Vec<[usize; 3]> {
-    let area2: f32 = (0..points.len()).map(|i| points[i].perp_dot(points[(i + 1) % points.len()])).sum();
-    let winding = if area2 < 0.0 { -1.0 } else { 1.0 };
-    let mut left: Vec<usize> = (0..points.len()).collect();
-    let mut out = Vec::with_capacity(points.len().saturating_sub(2));
-    let mut misses = 0;
-    let mut i = 0;
-    while left.len() > 2 && misses < left.len() {
-        let n = left.len();
-        let (ia, ib, ic) = (left[(i + n - 1) % n], left[i % n], left[(i + 1) % n]);
-        let (a, b, c) = (points[ia], points[ib], points[ic]);
-        let convex = winding * (b - a).perp_dot(c - b) > 0.0;
-        let inside = |p: Vec2| {
-            let s = |u: Vec2, v: Vec2| winding * (v - u).perp_dot(p - u) >= 0.0;
-            s(a, b) && s(b, c) && s(c, a)
-        };
-        let ear = convex && !left.iter().any(|&j| j != ia && j != ib && j != ic && inside(points[j]));
-        if ear {
-            out.push([ia, ib, ic]);
-            left.remove(i % n);
-            misses = 0;
-        } else {
-            i += 1;
-            misses += 1;
-        }
-        if !left.is_empty() {
-            i %= left.len();
-        }
-    }
-    out
-}
 
 /// The background colour as a clear value for a target of this kind.
 fn clear_color(c: Color, srgb: bool) -> wgpu::Color {
@@ -162,50 +24,26 @@ fn clear_color(c: Color, srgb: bool) -> wgpu::Color {
 /// The shader's entry points, in the order `shader_modules` returns them.
 const ENTRY_POINTS: [&str; 4] = ["capsule_vs", "capsule_fs", "fill_vs", "fill_fs"];
 
-/// A shader module for each of `ENTRY_POINTS`. Natively wgpu translates the
-/// WGSL itself: one module serves them all.
-#[cfg(not(target_arch = "wasm32"))]
+/// A shader module for each of `ENTRY_POINTS`: one module serves them all.
+/// Natively wgpu translates the WGSL itself; in the browser WebGPU takes it
+/// as it is, passed through, so the page ships no translator.
 fn shader_modules(device: &wgpu::Device) -> [wgpu::ShaderModule; 4] {
+    #[cfg(not(target_arch = "wasm32"))]
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("capsule.wgsl"),
         source: wgpu::ShaderSource::Wgsl(SHADER.into()),
     });
-    ENTRY_POINTS.map(|_| module.clone())
-}
-
-/// In the browser the shader is passed through, so the page ships no
-/// translator (naga's WGSL front end is a tenth of the wasm): WebGPU takes
-/// the WGSL as it is, WebGL2 the GLSL ES 3.00 that build.rs made of it, one
-/// module per entry point.
-#[cfg(target_arch = "wasm32")]
-fn shader_modules(device: &wgpu::Device) -> [wgpu::ShaderModule; 4] {
-    use std::borrow::Cow;
-    const GLSL: [&str; 4] = [
-        include_str!(concat!(env!("OUT_DIR"), "/capsule_vs.glsl")),
-        include_str!(concat!(env!("OUT_DIR"), "/capsule_fs.glsl")),
-        include_str!(concat!(env!("OUT_DIR"), "/fill_vs.glsl")),
-        include_str!(concat!(env!("OUT_DIR"), "/fill_fs.glsl")),
-    ];
-    // SAFETY: naga validated the WGSL when build.rs translated it (and the
-    // native tests validate it again); passthrough skips only wgpu's copy.
-    let create = |desc| unsafe { device.create_shader_module_passthrough(desc) };
-    if device.adapter_info().backend != wgpu::Backend::Gl {
-        let module = create(wgpu::ShaderModuleDescriptorPassthrough {
+    // SAFETY: naga validates the WGSL in build.rs and in the native tests;
+    // passthrough skips only wgpu's copy of that check.
+    #[cfg(target_arch = "wasm32")]
+    let module = unsafe {
+        device.create_shader_module_passthrough(wgpu::ShaderModuleDescriptorPassthrough {
             label: Some("capsule.wgsl"),
             wgsl: Some(SHADER.into()),
             ..Default::default()
-        });
-        return ENTRY_POINTS.map(|_| module.clone());
-    }
-    std::array::from_fn(|i| {
-        let entry = wgpu::PassthroughShaderEntryPoint { name: ENTRY_POINTS[i].into(), workgroup_size: (0, 0, 0) };
-        create(wgpu::ShaderModuleDescriptorPassthrough {
-            label: Some(ENTRY_POINTS[i]),
-            entry_points: Cow::Owned(vec![entry]),
-            glsl: Some(GLSL[i].into()),
-            ..Default::default()
         })
-    })
+    };
+    ENTRY_POINTS.map(|_| module.clone())
 }
 
 /// Pipelines for one target format, and buffers that grow as scenes need.
@@ -325,14 +163,7 @@ impl Gpu {
     /// Draws `scene` into `target` (`width` × `height` pixels), cleared first.
     pub fn draw(&mut self, scene: &Scene, target: &wgpu::TextureView, width: u32, height: u32) {
         let geometry = Geometry::of(scene, width, height);
-        let scale = scene.camera.scale(width, height);
-        let uniform = ViewUniform {
-            center: scene.camera.center.into(),
-            half_px: [0.5 * width as f32, 0.5 * height as f32],
-            scale,
-            srgb: self.srgb as u32 as f32,
-            pad: [0.0; 2],
-        };
+        let uniform = ViewUniform::of(scene, width, height, self.srgb);
         self.queue.write_buffer(&self.view, 0, bytemuck::bytes_of(&uniform));
         upload(&self.device, &self.queue, &mut self.instances, bytemuck::cast_slice(&geometry.instances));
         upload(&self.device, &self.queue, &mut self.vertices, bytemuck::cast_slice(&geometry.vertices));
@@ -398,6 +229,7 @@ fn upload(device: &wgpu::Device, queue: &wgpu::Queue, buffer: &mut Option<wgpu::
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Vec2;
     use crate::render::rasterize;
     use crate::scenario::Scenario;
 
@@ -407,21 +239,6 @@ mod tests {
         naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
             .validate(&module)
             .unwrap_or_else(|e| panic!("{}", e.emit_to_string(SHADER)));
-    }
-
-    #[test]
-    fn ear_clipping_covers_a_concave_polygon_in_either_winding() {
-        // An L: area 3.
-        let l = [(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0)].map(|(x, y)| Vec2::new(x, y));
-        for points in [l.to_vec(), l.iter().rev().copied().collect()] {
-            let tris = triangulate(&points);
-            assert_eq!(tris.len(), 4);
-            let area: f32 = tris
-                .iter()
-                .map(|t| 0.5 * (points[t[1]] - points[t[0]]).perp_dot(points[t[2]] - points[t[0]]).abs())
-                .sum();
-            assert!((area - 3.0).abs() < 1e-5, "{area}");
-        }
     }
 
     /// The two rasterisers agree on a scene of two fighters on bumpy ground,

@@ -1433,6 +1433,8 @@ async function main() {
   }
   fs.writeFileSync(path.join(root, 'out/browser/figures.json'), `${JSON.stringify(figures, null, 2)}\n`);
   const w = figures.pageWeight;
+  // The pose-scripts issue's budget for everything a host serves.
+  check('page weight under 800 KB gzipped', w.gzipped <= 800_000, `${w.gzipped} bytes`);
   console.log(`\npage weight: ${(w.bytes / 1024).toFixed(0)} KiB, ${(w.gzipped / 1024).toFixed(0)} KiB gzipped (wasm + JS + HTML + CSS)`);
   console.log('renderer  first frame  frames/s  sim ms/frame  draw ms/frame');
   for (const [name, r] of Object.entries(figures.renderers)) {
