@@ -25,6 +25,10 @@ const [n, w] = ["native", "wasm"].map((k) => JSON.parse(fs.readFileSync(`out/ben
 for (const [name, r] of [["native", n], ["wasm", w]])
     console.log(`snapshot, 2 fighters (${r.bytes} bytes), ${name}: ${r.us_per_snapshot.toFixed(2)} us to save, ${r.us_per_restore.toFixed(2)} us to restore`);
 '
+# How soon V8's optimised code runs the step: ten fresh processes against
+# the native step over as many steps (16 000).
+native2=$(target/release/knockabout bench --fighters 2 --seconds 160 | node -e 'let s = ""; process.stdin.on("data", (d) => (s += d)).on("end", () => console.log(JSON.parse(s).us_per_step))')
+node tests/wasm/warmup.mjs 10 "$native2"
 # The step's instruction count, stable where wall-clock times are not.
 if command -v valgrind >/dev/null; then
     valgrind --tool=callgrind --callgrind-out-file=out/bench/callgrind.out \

@@ -42,6 +42,27 @@ pub fn bench(fighters: usize, seconds: f64) -> String {
     serde_json::to_string(&report).expect("a report always serialises")
 }
 
+/// The crowd benchmark's arena (`measure::bench::crowd`) stepped one call
+/// at a time, as the page steps its game: JS times it, so the bare step's
+/// cost can be set beside the page's tick, and V8's optimised code, which
+/// only replaces a wasm function between calls, is in use once ready.
+#[wasm_bindgen]
+pub struct Crowd(crate::arena::Arena);
+
+#[wasm_bindgen]
+impl Crowd {
+    /// `fighters` fighters standing 1.5 m apart.
+    #[wasm_bindgen(constructor)]
+    pub fn new(fighters: usize) -> Crowd {
+        Crowd(crate::measure::bench::crowd(fighters))
+    }
+
+    /// One step of every fighter.
+    pub fn step(&mut self) {
+        self.0.step();
+    }
+}
+
 /// The snapshot benchmark (`measure::bench::snapshots`), timed with `performance.now()`.
 #[wasm_bindgen]
 pub fn bench_snapshots(fighters: usize) -> String {

@@ -3,7 +3,7 @@
 // (buttons → actions → physics → scene → pixels, the health bars and the CPU
 // opponent) is all in Rust; the HUD, sound, shake, touch pad, replay bar and
 // tutorial each have their module and only read the core's state and events.
-import init, { Game, button_names, stage_names, tick_hz } from '../pkg/knockabout.js';
+import init, { Crowd, Game, button_names, stage_names, tick_hz } from '../pkg/knockabout.js';
 import { FixedStep } from './loop.js';
 import { Input, KEYS, keyLabel } from './input.js';
 import { Fighters } from './fighters.js';
@@ -352,6 +352,23 @@ async function start() {
     // Runs n ticks at once with these buttons, for tests that need a round's
     // end without waiting a minute; the next frame reads their events.
     run: (n, p1 = 0, p2 = 0) => { for (let i = 0; i < n; i++) game.tick(p1, p2); return state(); },
+    // For the page's figures: µs per tick of this game (advancing it) and per
+    // bare step of two fighters (tests/wasm/bench.mjs's crowd), each one call
+    // into the wasm as the frame loop makes them; medians of `rounds`
+    // interleaved blocks of n.
+    tickCost: (n = 1000, rounds = 5) => {
+      const crowd = new Crowd(2);
+      const per = (f) => { const t0 = performance.now(); for (let i = 0; i < n; i++) f(); return ((performance.now() - t0) * 1000) / n; };
+      const ticks = [];
+      const steps = [];
+      for (let r = 0; r < rounds; r++) {
+        ticks.push(per(() => game.tick(0, 0)));
+        steps.push(per(() => crowd.step()));
+      }
+      crowd.free();
+      const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];
+      return { tickUs: median(ticks), stepUs: median(steps) };
+    },
   };
   // A replay link plays at once; else ?mode= skips the title.
   const m = params.get('mode');

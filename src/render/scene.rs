@@ -472,11 +472,13 @@ fn depth(name: &str) -> u8 {
 }
 
 fn push_fighter(items: &mut Vec<Item>, world: &World, fighter: &Fighter, color: Color) {
+    // Each link's depth once, not once per comparison (a tenth of a tick).
+    let depths = LINK_NAMES.map(depth);
     let mut order: [usize; LINK_COUNT] = std::array::from_fn(|i| i);
-    order.sort_by_key(|&i| depth(LINK_NAMES[i]));
+    order.sort_by_key(|&i| depths[i]);
     for link in order {
         let body = world.body(fighter.body(link));
-        let fill = if depth(LINK_NAMES[link]) == 0 { color.shaded(FAR_SHADE) } else { color };
+        let fill = if depths[link] == 0 { color.shaded(FAR_SHADE) } else { color };
         items.push(Item {
             primitive: primitive(body.shape(), body.transform()),
             fill,

@@ -180,6 +180,9 @@ async function runMode(mode, url, figures) {
       drawMsPerFrame: +((t1[2].drawMs - t0[2].drawMs) / frames).toFixed(3),
     };
 
+    // Warm (after the rate above), the page's tick against the bare step.
+    Object.assign(figures.renderers[mode.name], await page.evaluate(() => window.knockabout.tickCost()));
+
     const before = (await page.evaluate(() => window.knockabout.state())).fighters[0].action;
     await page.keyboard.down('KeyF');
     const jabbed = await page.waitForFunction(() => window.knockabout.state().fighters[0].action === 'jab', null, { timeout: 2_000 })
@@ -1436,9 +1439,10 @@ async function main() {
   // The pose-scripts issue's budget for everything a host serves.
   check('page weight under 800 KB gzipped', w.gzipped <= 800_000, `${w.gzipped} bytes`);
   console.log(`\npage weight: ${(w.bytes / 1024).toFixed(0)} KiB, ${(w.gzipped / 1024).toFixed(0)} KiB gzipped (wasm + JS + HTML + CSS)`);
-  console.log('renderer  first frame  frames/s  sim ms/frame  draw ms/frame');
+  console.log('renderer  first frame  frames/s  sim ms/frame  draw ms/frame  tick µs  bare step µs');
   for (const [name, r] of Object.entries(figures.renderers)) {
-    console.log(`${name.padEnd(9)} ${`${r.firstFrameMs} ms`.padStart(11)} ${String(r.framesPerSecond).padStart(9)} ${String(r.simMsPerFrame).padStart(13)} ${String(r.drawMsPerFrame).padStart(14)}`);
+    console.log(`${name.padEnd(9)} ${`${r.firstFrameMs} ms`.padStart(11)} ${String(r.framesPerSecond).padStart(9)} ${String(r.simMsPerFrame).padStart(13)} ${String(r.drawMsPerFrame).padStart(14)}`
+      + ` ${r.tickUs.toFixed(1).padStart(8)} ${r.stepUs.toFixed(1).padStart(13)} (${(r.tickUs / r.stepUs).toFixed(2)}x)`);
   }
   console.log(`screenshots: out/browser/*.png\n${passed} passed, ${failed} failed`);
   process.exit(failed ? 1 : 0);
