@@ -59,6 +59,9 @@ pub struct WebGl {
     capsules: Pipeline,
     fills: Pipeline,
     view: WebGlBuffer,
+    /// The context was lost (a phone's browser drops it in the background):
+    /// everything made on it is made again once it is back.
+    lost: bool,
 }
 
 impl WebGl {
@@ -76,6 +79,18 @@ impl WebGl {
             .ok_or("the browser has no WebGL2")?
             .dyn_into()
             .map_err(|_| "not a WebGL2 context")?;
+        // Without this the browser never gives a lost context back.
+        let keep =
+            wasm_bindgen::closure::Closure::<dyn Fn(web_sys::Event)>::new(|e: web_sys::Event| e.prevent_default());
+        canvas
+            .add_event_listener_with_callback("webglcontextlost", keep.as_ref().unchecked_ref())
+            .map_err(|e| format!("{e:?}"))?;
+        keep.forget();
+        WebGl::on(gl)
+    }
+
+    /// The pipelines and buffers made on `gl`.
+    fn on(gl: Gl) -> Result<WebGl, String> {
         let capsules = Pipeline::new(&gl, GLSL[0], GLSL[1], CAPSULES)?;
         let fills = Pipeline::new(&gl, GLSL[2], GLSL[3], FILLS)?;
         let view = gl.create_buffer().ok_or("no WebGL buffer")?;
@@ -85,11 +100,23 @@ impl WebGl {
         // Straight alpha over the frame: wgpu's ALPHA_BLENDING colour with OVER alpha.
         gl.enable(Gl::BLEND);
         gl.blend_func_separate(Gl::SRC_ALPHA, Gl::ONE_MINUS_SRC_ALPHA, Gl::ONE, Gl::ONE_MINUS_SRC_ALPHA);
-        Ok(WebGl { gl, capsules, fills, view })
+        Ok(WebGl { gl, capsules, fills, view, lost: false })
     }
 
-    /// Draws `scene` over the whole `width` × `height` canvas, cleared first.
-    pub fn draw(&self, scene: &Scene, width: u32, height: u32) {
+    /// Draws `scene` over the whole `width` × `height` canvas, cleared first;
+    /// nothing while the context is lost, and once it is back everything is
+    /// made again first.
+    pub fn draw(&mut self, scene: &Scene, width: u32, height: u32) {
+        if self.gl.is_context_lost() {
+            self.lost = true;
+            return;
+        }
+        if self.lost {
+            match WebGl::on(self.gl.clone()) {
+                Ok(fresh) => *self = fresh,
+                Err(_) => return,
+            }
+        }
         let gl = &self.gl;
         let geometry = Geometry::of(scene, width, height);
         gl.viewport(0, 0, width as i32, height as i32);

@@ -221,6 +221,21 @@ async function runMode(mode, url, figures) {
       `kinematic ${kinematic}, button ${on}, jab ${jabs}, pixels ${kCounts.join(', ')}`);
     await page.locator('#kinematic-button').click();
     check(`${tag} the Kinematic button switches back to physics`, await becomes(page, () => !window.knockabout.state().kinematic));
+    if (mode.name === 'webgl2') {
+      // A phone's browser drops the context in the background: once it is
+      // given back, the fighters are drawn again.
+      // (A lost context has no extensions: the one that lost it restores it.)
+      const lose = (restore) => page.evaluate((restore) => {
+        if (restore) window.loseContext.restoreContext();
+        else (window.loseContext = document.getElementById('view').getContext('webgl2').getExtension('WEBGL_lose_context')).loseContext();
+      }, restore);
+      await lose(false);
+      await page.waitForTimeout(300);
+      await lose(true);
+      await page.waitForTimeout(500);
+      const back = (await analyse(page, await page.screenshot({ path: shotPath('webgl2-restored') }))).counts;
+      check(`${tag} a lost context, given back, draws the fighters again`, back.every((n) => n > 500), `pixels: ${back.join(', ')}`);
+    }
     check(`${tag} no console error`, errors.length === 0, errors.join(' | '));
   } finally {
     await close();
