@@ -270,11 +270,10 @@ fn a_session_restored_mid_hit_stop_or_mid_round_ends_the_same() {
 
 #[test]
 fn regression_cpu_levels_over_20_seeded_matches() {
-    // The thresholds over seeds 0-19 (measured on 2026-12-24: hard
-    // beats easy 17, normal beats easy 17, hard beats normal 12, walking
-    // in and jabbing beats easy 20). Hard does not yet beat a player who
-    // only walks in and jabs (measured: it loses 17 of 20), so that is not
-    // asserted.
+    // The thresholds over seeds 0-19 (measured on 2026-12-25, once
+    // hard kicks as a strike draws back: hard beats easy 20, normal beats
+    // easy 17, hard beats normal 20, walking in and jabbing beats easy 20
+    // and loses to hard 19).
     use knockabout::measure::fight::record;
     use knockabout::play::Level;
     let wins = |p1, p2| record(p1, p2, 0..20).0;
@@ -282,6 +281,7 @@ fn regression_cpu_levels_over_20_seeded_matches() {
     assert!(wins(Some(Level::NORMAL), Level::EASY) >= 13);
     assert!(wins(Some(Level::HARD), Level::NORMAL) >= 12);
     assert!(wins(None, Level::EASY) >= 10, "a new player must be able to beat easy");
+    assert!(record(None, Level::HARD, 0..20).1 >= 15, "walking in and jabbing must not beat hard");
 }
 
 #[test]

@@ -164,6 +164,11 @@ impl Controller {
         }
     }
 
+    /// The arena step (`Arena::steps`) the current action began on.
+    pub fn started(&self) -> u64 {
+        self.started
+    }
+
     /// Down, or on the way back up.
     pub fn getting_up(&self) -> bool {
         self.get_up.is_some()

@@ -1,15 +1,16 @@
 //! The vs-CPU opponent: a small policy that holds the same buttons a player
 //! would. It closes to striking range, jabs, uppercuts or kicks there, steps
 //! back now and then, guards or ducks when the other fighter starts a
-//! strike (not always, and after a human-like delay), and gives a fighter
-//! that is down room to get up. Its only inputs are
-//! the arena and a seeded random stream — no clock — so a match against it
-//! replays bit for bit.
+//! strike (not always, and after a human-like delay; hard guards until the
+//! strike draws back and kicks then), and gives a fighter that is down room
+//! to get up. Its only inputs are the arena and a seeded random stream — no
+//! clock — so a match against it replays bit for bit.
 
 use crate::arena::Arena;
 use crate::input::button;
 use crate::rng::Rng;
 use crate::snapshot::{Reader, SnapshotError, Writer};
+use crate::tick::ticks;
 
 /// Centre-of-mass gaps (m): beyond `STRIKE_RANGE` it walks in, inside
 /// `TOO_CLOSE` it backs off; a strike is answered inside `GUARD_RANGE`.
@@ -26,6 +27,8 @@ const STEP_TICKS: u64 = 25;
 const STRIKE_TICKS: u64 = 40;
 const GUARD_TICKS: u64 = 45;
 const WAIT_TICKS: u64 = 30;
+/// A kick held for its whole move (0.49 s) and a moment to settle after.
+const KICK_BACK_TICKS: u64 = 60;
 /// How well the CPU plays: how soon and how often it answers a strike,
 /// how often it hangs back, and its mix of strikes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,6 +49,9 @@ pub struct Level {
     pub jab: f32,
     /// See `jab`.
     pub jab_or_upper: f32,
+    /// Whether it answers a strike by guarding until the strike draws back
+    /// and then kicking (instead of guarding through it).
+    pub kicks_back: bool,
 }
 
 impl Level {
@@ -58,6 +64,7 @@ impl Level {
         wait_chance: 0.5,
         jab: 0.8,
         jab_or_upper: 1.0,
+        kicks_back: false,
     };
     /// The page's CPU before there were levels.
     pub const NORMAL: Level = Level {
@@ -68,8 +75,10 @@ impl Level {
         wait_chance: 0.15,
         jab: 0.55,
         jab_or_upper: 0.85,
+        kicks_back: false,
     };
-    /// Answers nearly every strike after 0.1 s, seldom idle, all three strikes.
+    /// Answers nearly every strike after 0.1 s (guarding it, then kicking as
+    /// it draws back), seldom idle, all three strikes.
     pub const HARD: Level = Level {
         name: "hard",
         reaction_ticks: 10,
@@ -78,6 +87,7 @@ impl Level {
         wait_chance: 0.05,
         jab: 0.5,
         jab_or_upper: 0.85,
+        kicks_back: true,
     };
     /// Every level, easiest first.
     pub const ALL: [Level; 3] = [Level::EASY, Level::NORMAL, Level::HARD];
@@ -99,6 +109,8 @@ pub struct Cpu {
     foe_was_striking: bool,
     /// Whether the next choice answers the strike it saw start.
     answer: bool,
+    /// Whether the next choice kicks at a strike drawing back.
+    kick_back: bool,
 }
 
 impl Cpu {
@@ -109,7 +121,7 @@ impl Cpu {
 
     /// A CPU opponent of `level` whose choices follow the random stream `seed`.
     pub fn at(seed: u64, level: Level) -> Cpu {
-        Cpu { level, rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false }
+        Cpu { level, rng: Rng::new(seed), held: 0, until: 0, foe_was_striking: false, answer: false, kick_back: false }
     }
 
     /// Its level.
@@ -125,6 +137,7 @@ impl Cpu {
         w.u64(self.until);
         w.bool(self.foe_was_striking);
         w.bool(self.answer);
+        w.bool(self.kick_back);
     }
 
     /// The state `write` wrote.
@@ -137,6 +150,7 @@ impl Cpu {
             until: r.u64()?,
             foe_was_striking: r.bool()?,
             answer: r.bool()?,
+            kick_back: r.bool()?,
         })
     }
 
@@ -171,9 +185,22 @@ impl Cpu {
         // begin at a fighter down).
         if foe.fallen() || foe.controller().getting_up() {
             self.answer = false;
+            self.kick_back = false;
             return if gap < ROOM { (back, STEP_TICKS) } else { (0, WAIT_TICKS) };
         }
+        if std::mem::take(&mut self.kick_back) && gap < GUARD_RANGE {
+            return (button::KICK, KICK_BACK_TICKS);
+        }
         if std::mem::take(&mut self.answer) && foe.action().is_strike() && gap < GUARD_RANGE {
+            if self.level.kicks_back {
+                // A jab lands before a 0.1 s reaction can guard it, so hard
+                // guards until the strike draws back (its last key but one:
+                // the move and its start are in plain view), then kicks.
+                let since = arena.steps().saturating_sub(foe.controller().started());
+                let back = foe.def().moves.of(foe.action()).keys.iter().rev().nth(1).map_or(0.0, |k| k.0);
+                self.kick_back = true;
+                return (button::PROTECT, ticks(back).saturating_sub(since).max(1));
+            }
             let guard = if roll < 0.4 { button::DOWN | button::PROTECT } else { button::PROTECT };
             return (guard, GUARD_TICKS);
         }
