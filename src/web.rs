@@ -35,13 +35,6 @@ pub fn run_scenario(json: &str) -> Result<String, JsError> {
     run_json(json).map_err(|e| JsError::new(&e.0))
 }
 
-/// The crowd benchmark, timed with `performance.now()`.
-#[wasm_bindgen]
-pub fn bench(fighters: usize, seconds: f64) -> String {
-    let report = crate::measure::bench::run(fighters, seconds, &mut performance_now);
-    serde_json::to_string(&report).expect("a report always serialises")
-}
-
 /// The crowd benchmark's arena (`measure::bench::crowd`) stepped one call
 /// at a time, as the page steps its game: JS times it, so the bare step's
 /// cost can be set beside the page's tick, and V8's optimised code, which

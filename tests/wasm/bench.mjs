@@ -9,7 +9,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { initSync, bench, bench_snapshots, Crowd } from '../../pkg/knockabout.js';
+import { initSync, bench_snapshots, Crowd } from '../../pkg/knockabout.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 initSync({ module: fs.readFileSync(path.join(root, 'pkg/knockabout_bg.wasm')) });
@@ -33,19 +33,36 @@ for (const run of runs) {
         console.error(`bench: bad run "${run}", want FIGHTERS:SECONDS like 100:5`);
         process.exit(2);
     }
-    console.log(bench(fighters, seconds));
+    console.log(JSON.stringify(timeSteps(fighters, Math.max(10, Math.round(seconds * 100)))));
 }
 
-// Blocks of ten steps, each step its own call into the wasm.
-function warmup(fighters) {
+// µs per step of each block of ten steps, each step its own call into the
+// wasm as the page makes it: V8 swaps in a function's optimised code only
+// between calls, so a loop inside one call would time the baseline code.
+function blocks(fighters, steps) {
     const crowd = new Crowd(fighters);
-    const blocks = [];
-    for (let done = 0; done < 16_000; done += 10) {
+    const out = [];
+    for (let done = 0; done < steps; done += 10) {
         const start = performance.now();
         for (let i = 0; i < 10; i++) crowd.step();
-        blocks.push(((performance.now() - start) * 1000) / 10);
+        out.push(((performance.now() - start) * 1000) / 10);
     }
     crowd.free();
-    const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
-    return { fighters, us_first_1000: median(blocks.slice(0, 100)), us_12000_16000: median(blocks.slice(1200, 1600)) };
+    return out;
+}
+
+function median(xs) {
+    return [...xs].sort((a, b) => a - b)[xs.length >> 1];
+}
+
+// The same report as `knockabout bench`: the median and mean block.
+function timeSteps(fighters, steps) {
+    const times = blocks(fighters, steps);
+    const mean = times.reduce((a, b) => a + b, 0) / times.length;
+    return { fighters, steps: times.length * 10, us_per_step: median(times), us_per_step_mean: mean };
+}
+
+function warmup(fighters) {
+    const times = blocks(fighters, 16_000);
+    return { fighters, us_first_1000: median(times.slice(0, 100)), us_12000_16000: median(times.slice(1200, 1600)) };
 }
