@@ -178,10 +178,16 @@ impl Joint {
         bodies[b].w += h * bodies[b].inv_inertia * tau;
     }
 
-    pub(crate) fn warm_start(&self, bodies: &mut [Body]) {
+    /// The anchors relative to each body's centre, rotated as the bodies
+    /// are now: valid until the next position update.
+    pub(crate) fn anchors(&self, bodies: &[Body]) -> (Vec2, Vec2) {
         let (a, b) = self.ids();
-        let ra = bodies[a].q.rotate(self.def.local_anchor_a);
-        let rb = bodies[b].q.rotate(self.def.local_anchor_b);
+        (bodies[a].q.rotate(self.def.local_anchor_a), bodies[b].q.rotate(self.def.local_anchor_b))
+    }
+
+    /// `(ra, rb)`: `anchors` since the bodies last moved.
+    pub(crate) fn warm_start(&self, bodies: &mut [Body], (ra, rb): (Vec2, Vec2)) {
+        let (a, b) = self.ids();
         let p = self.linear_impulse;
         let axial = self.lower_impulse - self.upper_impulse + self.spring_impulse;
         let (ma, ia, mb, ib) = masses(bodies, a, b);
@@ -191,7 +197,15 @@ impl Joint {
         bodies[b].w += ib * (cross(rb, p) + axial);
     }
 
-    pub(crate) fn solve(&mut self, bodies: &mut [Body], ctx: &StepContext, angle: f32, use_bias: bool) {
+    /// `(ra, rb)`: `anchors` since the bodies last moved.
+    pub(crate) fn solve(
+        &mut self,
+        bodies: &mut [Body],
+        ctx: &StepContext,
+        angle: f32,
+        (ra, rb): (Vec2, Vec2),
+        use_bias: bool,
+    ) {
         let (a, b) = self.ids();
         let (ma, ia, mb, ib) = masses(bodies, a, b);
         let (mut va, mut wa) = (bodies[a].v, bodies[a].w);
@@ -245,8 +259,6 @@ impl Joint {
         // bias): a soft point constraint keeps a separation that grows with the
         // load, and a 60 kg body standing on a 1 kg foot is a big load. What
         // drift the velocity solve leaves, `project_positions` removes.
-        let ra = bodies[a].q.rotate(self.def.local_anchor_a);
-        let rb = bodies[b].q.rotate(self.def.local_anchor_b);
         let cdot = vb + cross_sv(wb, rb) - va - cross_sv(wa, ra);
         let impulse = -solve_point((ma, ia, mb, ib), ra, rb, cdot);
         self.linear_impulse += impulse;

@@ -43,6 +43,9 @@ struct Scratch {
     forces: Vec<Vec2>,
     torques: Vec<f32>,
     angles: Vec<f32>,
+    /// Each joint's rotated anchors (`Joint::anchors`), made again whenever
+    /// the bodies move.
+    anchors: Vec<(Vec2, Vec2)>,
     /// Last step's contacts, while this step's are made.
     previous: Vec<Contact>,
 }
@@ -207,26 +210,30 @@ impl World {
         let ctx = StepContext::new(&self.config);
         let mut scratch = std::mem::take(&mut self.scratch);
         self.update_contacts(&mut scratch);
-        let Scratch { forces, torques, angles, .. } = &mut scratch;
+        let Scratch { forces, torques, angles, anchors, .. } = &mut scratch;
         self.clamped_loads(forces, torques);
-        // Joint angles cost an atan2 each: computed once per pose.
+        // Joint angles cost an atan2 each, and anchors two rotations:
+        // computed once per pose.
         angles.clear();
         angles.extend(self.joints.iter().map(|j| j.angle(&self.bodies)));
+        anchors.clear();
+        anchors.extend(self.joints.iter().map(|j| j.anchors(&self.bodies)));
         let (forces, torques) = (&*forces, &*torques);
         for _ in 0..self.config.substeps.max(1) {
             self.integrate_velocities(&ctx, forces, torques, angles);
-            for joint in &self.joints {
-                joint.warm_start(&mut self.bodies);
+            for (joint, &r) in self.joints.iter().zip(anchors.iter()) {
+                joint.warm_start(&mut self.bodies, r);
             }
             for contact in &self.contacts {
                 contact.warm_start(&mut self.bodies);
             }
-            self.solve(&ctx, angles, true);
+            self.solve(&ctx, angles, anchors, true);
             self.integrate_positions(&ctx);
-            for (angle, joint) in angles.iter_mut().zip(&self.joints) {
+            for ((angle, r), joint) in angles.iter_mut().zip(anchors.iter_mut()).zip(&self.joints) {
                 *angle = joint.angle(&self.bodies);
+                *r = joint.anchors(&self.bodies);
             }
-            self.solve(&ctx, angles, false);
+            self.solve(&ctx, angles, anchors, false);
         }
         self.scratch = scratch;
         self.project_joints();
@@ -251,9 +258,9 @@ impl World {
         }
     }
 
-    fn solve(&mut self, ctx: &StepContext, angles: &[f32], use_bias: bool) {
-        for (joint, &angle) in self.joints.iter_mut().zip(angles) {
-            joint.solve(&mut self.bodies, ctx, angle, use_bias);
+    fn solve(&mut self, ctx: &StepContext, angles: &[f32], anchors: &[(Vec2, Vec2)], use_bias: bool) {
+        for ((joint, &angle), &r) in self.joints.iter_mut().zip(angles).zip(anchors) {
+            joint.solve(&mut self.bodies, ctx, angle, r, use_bias);
         }
         for contact in &mut self.contacts {
             contact.solve(&mut self.bodies, ctx, use_bias);
