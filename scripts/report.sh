@@ -116,8 +116,11 @@ row each:
   issue asks for no fall);
 - **taps, walks**: the game's step buttons tapped (12 lengths each way) and
   held 0.5–4 s (36 lengths, walks either way started 0, 0.5 and 1 s after
-  the spawn): how many take one step, or stop when let go; and how far a
-  4 s walk goes each way;
+  the spawn): how many take one step, or stop when let go; how far a 4 s
+  walk goes each way, its mean speed and when it first reaches 90 % of it;
+  the same walks on slopes of -8° and +8° (+x uphill) and on 4 cm bumps;
+  and 20 walks of 4 s at a standing opponent 1.0-2.9 m away: how many end
+  with either falling;
 - **CPU against CPU**, 40 × 60 s (seeds 0–39): falls; how many came after
   the faller had run 1.5 m in 2 s; how many while the other fighter was
   down or getting up; fighter-seconds down; the share of the time the two

@@ -260,6 +260,33 @@ impl Lab {
         thrown(self.solo(TerrainKind::Flat, 1.0 + 16.0 * every + 3.0, events))
     }
 
+    /// Player 1's step button `key` (the input layer's) held `seconds` from
+    /// 1 s on `terrain`: metres the centre of mass moved while held, the
+    /// time from the press until it first moved at 90 % of that average
+    /// speed (over 0.1 s; None if never), and whether it fell.
+    pub fn walk(&self, terrain: TerrainKind, key: u32, seconds: f32) -> (f32, Option<f32>, bool) {
+        let events = vec![at(1.0, EventKind::Buttons(key)), at(1.0 + seconds, EventKind::Buttons(0))];
+        let (start, end) = (ticks(1.0), ticks(1.0 + seconds));
+        let mut xs = Vec::new();
+        let run = play(self.solo(terrain, 1.0 + seconds, events), |w, f, _| xs.push(f.center_of_mass(w).x));
+        let window = ticks(0.1) as usize;
+        let moved = xs[end as usize - 1] - xs[start as usize - 1];
+        let speed = moved / seconds;
+        let t90 = (start as usize..end as usize - window)
+            .find(|&t| (xs[t + window] - xs[t]) / (window as f32 * DT) * speed.signum() >= 0.9 * speed.abs())
+            .map(|t| (t + window - start as usize) as f32 * DT);
+        (moved, t90, run.arena.fighters()[0].falls() > 0)
+    }
+
+    /// Player 1 holding forward for 4 s at a standing opponent `gap` m away
+    /// (between the centres of mass): did either fall?
+    pub fn walk_into(&self, gap: f32) -> bool {
+        let events = vec![at(1.0, EventKind::Buttons(crate::input::button::RIGHT)), at(5.0, EventKind::Buttons(0))];
+        let spawns = vec![self.fighter(-0.5 * gap, 1.0), self.fighter(0.5 * gap, -1.0)];
+        let scenario = Scenario { steps: ticks(7.0), terrain: TerrainKind::Flat, spawns, events };
+        play(scenario, |_, _, _| {}).arena.fighters().iter().any(|f| f.falls() > 0)
+    }
+
     /// Does a kick from guard at a standing opponent `gap` m away (between the
     /// centres of mass) floor the kicker within `seconds` of it?
     pub fn kick_floors_kicker(&self, gap: f32, seconds: f32) -> bool {

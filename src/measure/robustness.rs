@@ -212,11 +212,29 @@ fn buttons(lab: &Lab) -> String {
             );
         }
     }
-    // How fast it walks, which no count above shows.
+    // How fast it walks, which no count above shows, on the flat, on ±8°
+    // and on 4 cm bumps (the movement issue's: 0.8 m/s forward, 0.5 back,
+    // 90 % of it within 0.6 s; off the flat 60 % of it, no fall).
     for (name, key, _) in ways {
         let (moved, ..) = press(lab, key, 100, 400);
-        out += &format!("walk {name:<7} held 4 s  {moved:+.2} m\n");
+        let (_, t90, _) = lab.walk(TerrainKind::Flat, key, 4.0);
+        let t90 = t90.map_or("never".into(), |t| format!("{t:.2} s"));
+        out +=
+            &format!("walk {name:<7} held 4 s  {moved:+.2} m ({:.2} m/s; 90 % of it after {t90})\n", moved.abs() / 4.0);
     }
+    let grounds =
+        [("-8°", terrain(-8.0)), ("+8°", terrain(8.0)), ("bumps 4 cm", TerrainKind::Bumps { height: 0.04, seed: 3 })];
+    for (name, key, _) in ways {
+        let mut row = format!("walk {name:<7} held 4 s on");
+        for (ground, kind) in grounds {
+            let (moved, _, fell) = lab.walk(kind, key, 4.0);
+            row += &format!("  {ground} {moved:+.2} m{}", if fell { " (fell)" } else { "" });
+        }
+        out += &row;
+        out.push('\n');
+    }
+    let into = (0..20).filter(|&k| lab.walk_into(1.0 + 0.1 * k as f32)).count();
+    out += &format!("walks 4 s into a standing opponent 1.0-2.9 m away  {into} of 20 with a fall\n");
     out
 }
 
