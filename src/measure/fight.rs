@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use crate::character::Action;
 use crate::game::{Event, Phase, Stage};
 use crate::play::replay::{Recorder, Replay};
 use crate::play::{button, Cpu, Level, Mode, Play};
@@ -48,10 +49,53 @@ pub struct MatchReport {
     pub knockdowns: [u32; 2],
     /// Knockdowns with no clean hit on the fighter in the 1.5 s before.
     pub unprovoked: u32,
+    /// What those fallers were doing in the 1.5 s before.
+    pub unprovoked_after: Unprovoked,
     /// Ticks played.
     pub ticks: u64,
     /// The session's final hash, hex.
     pub hash: String,
+}
+
+/// What a fighter was doing in the 1.5 s before a knockdown that no clean
+/// hit brought, the first that applies: a strike of its own (the latest),
+/// a blocked hit on it, a step (or walk) of its own, or none of these.
+#[derive(Clone, Copy, Debug, Default, Serialize)]
+pub struct Unprovoked {
+    /// After its own kick.
+    pub own_kick: u32,
+    /// After its own uppercut.
+    pub own_upper: u32,
+    /// After its own jab.
+    pub own_jab: u32,
+    /// After a hit on it that it blocked.
+    pub blocked: u32,
+    /// While or after stepping.
+    pub stepping: u32,
+    /// Anything else: standing, guarding, leaning, getting up.
+    pub other: u32,
+}
+
+/// Per fighter, the last tick of each kind of thing `Unprovoked` sorts by.
+#[derive(Clone, Copy, Default)]
+struct Recent {
+    strike: Option<(u64, Action)>,
+    blocked: Option<u64>,
+    step: Option<u64>,
+}
+
+impl Unprovoked {
+    fn count(&mut self, recent: &Recent, tick: u64, window: u64) {
+        let within = |t: Option<u64>| t.is_some_and(|t| tick - t <= window);
+        match recent.strike.filter(|&(t, _)| tick - t <= window) {
+            Some((_, Action::Kick)) => self.own_kick += 1,
+            Some((_, Action::Upper)) => self.own_upper += 1,
+            Some(_) => self.own_jab += 1,
+            None if within(recent.blocked) => self.blocked += 1,
+            None if within(recent.step) => self.stepping += 1,
+            None => self.other += 1,
+        }
+    }
 }
 
 /// Plays one normal-against-normal CPU match under the default rules; its
@@ -71,6 +115,7 @@ pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level, stage: Stage) -> (Ma
     let mut recorder = Recorder::new(&game, seed, scripts);
     let (mut rounds, mut round_start, mut unprovoked) = (Vec::new(), 0u64, 0);
     let mut last_hit = [None::<u64>; 2];
+    let (mut recent, mut after) = ([Recent::default(); 2], Unprovoked::default());
     let mut winner = None;
     for tick in 0..ticks(MAX_SECONDS) {
         let buttons = match player.as_mut() {
@@ -79,12 +124,23 @@ pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level, stage: Stage) -> (Ma
         };
         game.tick([buttons, 0]);
         recorder.push([buttons, 0]);
+        for (r, f) in recent.iter_mut().zip(game.arena().fighters()) {
+            match f.action() {
+                a if a.is_strike() => r.strike = Some((tick, a)),
+                Action::StepForward | Action::StepBack => r.step = Some(tick),
+                _ => {}
+            }
+        }
         for e in game.take_events() {
             match e {
                 Event::Hit { defender, blocked: false, .. } => last_hit[defender] = Some(tick),
+                Event::Hit { defender, blocked: true, .. } => recent[defender].blocked = Some(tick),
                 Event::Knockdown { fighter } => {
                     let window = ticks(UNPROVOKED);
-                    unprovoked += last_hit[fighter].is_none_or(|t| tick - t > window) as u32;
+                    if last_hit[fighter].is_none_or(|t| tick - t > window) {
+                        unprovoked += 1;
+                        after.count(&recent[fighter], tick, window);
+                    }
                 }
                 Event::RoundEnd { winner, how, .. } => {
                     rounds.push(RoundReport { winner, how: how.name(), ticks: tick + 1 - round_start });
@@ -111,6 +167,7 @@ pub fn play_levels(seed: u64, p1: Option<Level>, p2: Level, stage: Stage) -> (Ma
         blocks: [t[0].blocks, t[1].blocks],
         knockdowns: [t[0].knockdowns, t[1].knockdowns],
         unprovoked,
+        unprovoked_after: after,
         ticks: game.ticks(),
         hash: format!("{:016x}", game.hash()),
     };
@@ -153,9 +210,10 @@ pub fn fights(seeds: std::ops::Range<u64>) -> String {
     let ended = |how: &str| reports.iter().flat_map(|m| &m.rounds).filter(|r| r.how == how).count();
     let knockdowns: u32 = reports.iter().map(|m| m.knockdowns[0] + m.knockdowns[1]).sum();
     let unprovoked: u32 = reports.iter().map(|m| m.unprovoked).sum();
+    let after = |f: &dyn Fn(&Unprovoked) -> u32| reports.iter().map(|m| f(&m.unprovoked_after)).sum::<u32>();
     let seconds = reports.iter().map(|m| m.ticks).sum::<u64>() as f32 * DT;
     format!(
-        "{} CPU-against-CPU matches, {rounds} rounds, {seconds:.0} s: per round {:.1} clean hits, {:.1} blocks, {:.2} knockdowns; rounds ended by KO {}, time {}, ring-out {}; {unprovoked} of {knockdowns} knockdowns with no clean hit in the 1.5 s before",
+        "{} CPU-against-CPU matches, {rounds} rounds, {seconds:.0} s: per round {:.1} clean hits, {:.1} blocks, {:.2} knockdowns; rounds ended by KO {}, time {}, ring-out {}; {unprovoked} of {knockdowns} knockdowns with no clean hit in the 1.5 s before (the faller's own kick {}, uppercut {}, jab {}; a blocked hit {}; stepping {}; other {})",
         reports.len(),
         per_round(&|m| m.hits[0] + m.hits[1]),
         per_round(&|m| m.blocks[0] + m.blocks[1]),
@@ -163,6 +221,12 @@ pub fn fights(seeds: std::ops::Range<u64>) -> String {
         ended("ko"),
         ended("time"),
         ended("ring_out"),
+        after(&|u| u.own_kick),
+        after(&|u| u.own_upper),
+        after(&|u| u.own_jab),
+        after(&|u| u.blocked),
+        after(&|u| u.stepping),
+        after(&|u| u.other),
     )
 }
 
