@@ -270,10 +270,9 @@ fn a_session_restored_mid_hit_stop_or_mid_round_ends_the_same() {
 
 #[test]
 fn regression_cpu_levels_over_20_seeded_matches() {
-    // The thresholds over seeds 0-19 (measured on 2026-12-25, once
-    // hard kicks as a strike draws back: hard beats easy 20, normal beats
-    // easy 17, hard beats normal 20, walking in and jabbing beats easy 20
-    // and loses to hard 19).
+    // The thresholds over seeds 0-19 (measured on 2026-12-25: hard
+    // beats easy 20, normal beats easy 19, hard beats normal 19, walking in
+    // and jabbing beats easy 19 and loses to hard 20).
     use knockabout::measure::fight::record;
     use knockabout::play::Level;
     let wins = |p1, p2| record(p1, p2, 0..20).0;

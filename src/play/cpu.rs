@@ -66,14 +66,15 @@ impl Level {
         jab_or_upper: 1.0,
         kicks_back: false,
     };
-    /// The page's CPU before there were levels.
+    /// The page's CPU before there were levels; mostly jabs (an uppercut or
+    /// kick that misses often leaves the striker falling).
     pub const NORMAL: Level = Level {
         name: "normal",
         reaction_ticks: 12,
         react_chance: 0.7,
         back_off_chance: 0.15,
         wait_chance: 0.15,
-        jab: 0.55,
+        jab: 0.75,
         jab_or_upper: 0.85,
         kicks_back: false,
     };
@@ -208,8 +209,9 @@ impl Cpu {
             return (forward, STEP_TICKS);
         }
         if gap < TOO_CLOSE {
-            // Up close: make room, or uppercut, the close-range strike.
-            return if roll < 0.5 { (back, STEP_TICKS) } else { (button::UPPER, STRIKE_TICKS) };
+            // Up close: make room, or jab (an uppercut into a body this close
+            // topples the striker).
+            return if roll < 0.5 { (back, STEP_TICKS) } else { (button::JAB, STRIKE_TICKS) };
         }
         let level = self.level;
         if roll < level.back_off_chance {
