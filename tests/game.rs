@@ -293,7 +293,10 @@ fn a_whole_match_travels_in_a_replay_link_and_bad_links_say_why() {
     assert_eq!(back, replay);
     assert_eq!((back.stage.as_str(), back.verify()), ("bumps", Ok(true)), "{report:?}");
     let refused = |v: &str| Replay::from_link(v).unwrap_err();
-    assert!(refused(&link[..link.len() - 40]).contains("damaged"));
+    // Cut short: base64 whose last symbol no longer ends cleanly, or a deflate stream that stops.
+    let cut = refused(&link[..link.len() - 40]);
+    assert!(cut.contains("cut short"), "{cut}");
+    assert!(refused(&link[..link.len() - 42]).contains("cut short"));
     assert!(refused(&link.replacen("1.", "2.", 1)).contains("format \"2\""));
     assert!(refused("1.%%%").contains("base64"));
     assert!(refused("nodot").contains("version"));
