@@ -276,7 +276,9 @@ function wire() {
   for (const b of document.querySelectorAll('.to-title')) b.onclick = () => show('title');
   $('rematch').onclick = () => startMatch(mode);
   replays.wire(() => mode);
+  // The select is the level's one source: easy for a first visit.
   $('cpu-level').onchange = () => game.set_cpu_level($('cpu-level').value);
+  game.set_cpu_level($('cpu-level').value);
   // The stage applies from the next restart: at once behind the title.
   $('stage').replaceChildren(...stage_names().map((name) => {
     const o = document.createElement('option');
