@@ -599,10 +599,7 @@ mod tests {
     #[test]
     fn each_pose_plays_in_the_action_that_uses_it_and_its_ghost_is_drawn_alone() {
         let moves = Moves::default();
-        let of = |name: &str| {
-            let pose = PoseName::ALL.into_iter().find(|p| p.name() == name).unwrap();
-            action_for_pose(&moves, pose).map(Action::name)
-        };
+        let of = |name: &str| action_for_pose(&moves, PoseName::from_name(name).unwrap()).map(Action::name);
         assert_eq!(
             [of("stand"), of("jab"), of("crouch"), of("jump_push")],
             [Some("stand"), Some("jab"), Some("crouch"), Some("jump")]

@@ -290,10 +290,7 @@ impl Game {
     /// get-up pose, which no action plays. Throws for an unknown pose.
     pub fn pose_action(&self, player: usize, pose: &str) -> Result<Option<String>, JsError> {
         let fighter = self.play.arena().fighters().get(player).ok_or_else(|| JsError::new("player is 0 or 1"))?;
-        let pose = PoseName::ALL
-            .into_iter()
-            .find(|p| p.name() == pose)
-            .ok_or_else(|| JsError::new(&format!("no key pose is called {pose:?}")))?;
+        let pose = PoseName::from_name(pose).ok_or_else(|| JsError::new(&format!("no key pose is called {pose:?}")))?;
         Ok(action_for_pose(&fighter.def().moves, pose).map(|a| a.name().to_string()))
     }
 

@@ -124,6 +124,11 @@ impl PoseName {
             PoseName::Squat => "squat",
         }
     }
+
+    /// The key pose called `name` (as `name` spells it), if any.
+    pub fn from_name(name: &str) -> Option<PoseName> {
+        PoseName::ALL.into_iter().find(|p| p.name() == name)
+    }
 }
 
 /// The key poses, degrees (see the module docs for the layout).

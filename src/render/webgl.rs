@@ -127,7 +127,6 @@ impl WebGl {
         let view = ViewUniform::of(scene, width, height, false);
         gl.bind_buffer(Gl::UNIFORM_BUFFER, Some(&self.view));
         gl.buffer_sub_data_with_i32_and_u8_array(Gl::UNIFORM_BUFFER, 0, bytemuck::bytes_of(&view));
-        gl.bind_buffer_base(Gl::UNIFORM_BUFFER, 0, Some(&self.view));
         self.capsules.upload(gl, bytemuck::cast_slice(&geometry.instances));
         self.fills.upload(gl, bytemuck::cast_slice(&geometry.vertices));
         for batch in &geometry.batches {
@@ -170,6 +169,14 @@ impl Pipeline {
         }
         let vao = gl.create_vertex_array().ok_or("no WebGL vertex array")?;
         let buffer = gl.create_buffer().ok_or("no WebGL buffer")?;
+        // Which attributes are on and how they step are the vertex array's:
+        // set once; `bind` only points them into the buffer.
+        gl.bind_vertex_array(Some(&vao));
+        for i in 0..layout.attributes.len() as u32 {
+            gl.enable_vertex_attrib_array(i);
+            gl.vertex_attrib_divisor(i, layout.per_instance as u32);
+        }
+        gl.bind_vertex_array(None);
         Ok(Pipeline { program, vao, buffer, layout })
     }
 
@@ -186,13 +193,11 @@ impl Pipeline {
         gl.use_program(Some(&self.program));
         gl.bind_vertex_array(Some(&self.vao));
         gl.bind_buffer(Gl::ARRAY_BUFFER, Some(&self.buffer));
-        let Layout { stride, per_instance, attributes } = self.layout;
+        let Layout { stride, attributes, .. } = self.layout;
         for (i, &(components, bytes, offset)) in attributes.iter().enumerate() {
-            let (i, kind) = (i as u32, if bytes { Gl::UNSIGNED_BYTE } else { Gl::FLOAT });
-            gl.enable_vertex_attrib_array(i);
+            let kind = if bytes { Gl::UNSIGNED_BYTE } else { Gl::FLOAT };
             let at = (first * stride + offset) as i32;
-            gl.vertex_attrib_pointer_with_i32(i, components, kind, bytes, stride as i32, at);
-            gl.vertex_attrib_divisor(i, per_instance as u32);
+            gl.vertex_attrib_pointer_with_i32(i as u32, components, kind, bytes, stride as i32, at);
         }
     }
 }

@@ -276,7 +276,7 @@ impl Visitor for Reader<'_> {
                 Ok(x) => return self.error(item.span(), format!("{name}: the key at {x} s must come after {last} s")),
                 Err(e) => return self.error(t.span(), format!("{name}: a key's time: {e}")),
             };
-            let Some(pose) = p.as_str().and_then(|s| PoseName::ALL.into_iter().find(|n| n.name() == s)) else {
+            let Some(pose) = p.as_str().and_then(PoseName::from_name) else {
                 let names: Vec<&str> = PoseName::ALL.iter().map(|n| n.name()).collect();
                 let given = p.as_str().map_or_else(|| shown(p), |s| format!("{s:?}"));
                 return self.error(p.span(), format!("{name}: {given} is not a pose; poses are {}", names.join(", ")));
