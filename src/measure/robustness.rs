@@ -217,10 +217,11 @@ fn buttons(lab: &Lab) -> String {
     // 90 % of it within 0.6 s; off the flat 60 % of it, no fall).
     for (name, key, _) in ways {
         let (moved, ..) = press(lab, key, 100, 400);
-        let (_, t90, _) = lab.walk(TerrainKind::Flat, key, 4.0);
+        // The speed while held, and when it first reaches 90 % of that.
+        let (held, t90, _) = lab.walk(TerrainKind::Flat, key, 4.0);
         let t90 = t90.map_or("never".into(), |t| format!("{t:.2} s"));
         out +=
-            &format!("walk {name:<7} held 4 s  {moved:+.2} m ({:.2} m/s; 90 % of it after {t90})\n", moved.abs() / 4.0);
+            &format!("walk {name:<7} held 4 s  {moved:+.2} m ({:.2} m/s; 90 % of it after {t90})\n", held.abs() / 4.0);
     }
     let grounds =
         [("-8°", terrain(-8.0)), ("+8°", terrain(8.0)), ("bumps 4 cm", TerrainKind::Bumps { height: 0.04, seed: 3 })];
