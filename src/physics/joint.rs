@@ -152,72 +152,101 @@ impl Joint {
         (pb - pa).length()
     }
 
-    /// Applies the explicit and stable PD laws' torque ahead of the solve
-    /// (the spring is solved in it); `angle` is this joint's current angle
-    /// (computed once per substep).
-    pub(crate) fn apply_motor(&self, bodies: &mut [Body], angle: f32, h: f32) {
-        let m = &self.motor;
-        if m.max_torque <= 0.0 {
-            return;
-        }
+    /// What the substeps need of this joint, computed once a step (Box2D
+    /// v3's joint prepare): the bodies' masses, and the servo's and the
+    /// limits' coefficients for substep `h`.
+    pub(crate) fn prepare(&self, bodies: &[Body], h: f32) -> Prepared {
         let (a, b) = self.ids();
-        let error = wrap_angle(m.target_angle - angle);
-        let q_dot = self.angular_speed(bodies);
-        let tau = match m.model {
-            MotorModel::ExplicitPd => m.kp * error - m.kd * q_dot,
-            MotorModel::StablePd => {
-                // k: the axial inverse inertia, 1/I_parent + 1/I_child.
-                let k = bodies[a].inv_inertia + bodies[b].inv_inertia;
-                let d = m.kd + h * m.kp;
-                (m.kp * error - d * q_dot) / (1.0 + h * k * d)
+        let (ma, ia, mb, ib) = masses(bodies, a, b);
+        let m = &self.motor;
+        let servo = if m.max_torque <= 0.0 {
+            Servo::Off
+        } else {
+            match m.model {
+                MotorModel::ExplicitPd => Servo::Explicit,
+                MotorModel::StablePd => {
+                    // k: the axial inverse inertia, 1/I_parent + 1/I_child.
+                    let k = bodies[a].inv_inertia + bodies[b].inv_inertia;
+                    let d = m.kd + h * m.kp;
+                    Servo::Stable { d, denominator: 1.0 + h * k * d }
+                }
+                MotorModel::JointSpring => {
+                    let damping = m.kd + h * m.kp;
+                    if damping > 0.0 && ia + ib > 0.0 {
+                        let compliance = 1.0 / (h * damping);
+                        Servo::Spring {
+                            rate: m.kp / damping,
+                            compliance,
+                            denominator: ia + ib + compliance,
+                            cap: m.max_torque * h,
+                        }
+                    } else {
+                        Servo::Off
+                    }
+                }
             }
-            MotorModel::JointSpring => return,
+        };
+        let limits = self.def.limits.map(|(lower, upper)| Limits {
+            lower,
+            upper,
+            mid: 0.5 * (lower + upper),
+            axial_mass: if ia + ib > 0.0 { 1.0 / (ia + ib) } else { 0.0 },
+        });
+        Prepared { a, b, ma, ia, mb, ib, servo, limits }
+    }
+
+    /// The joint's anchors and point-constraint mass at the bodies' current
+    /// poses: valid until they next move.
+    pub(crate) fn frame(&self, bodies: &[Body], p: &Prepared) -> Frame {
+        let ra = bodies[p.a].q.rotate(self.def.local_anchor_a);
+        let rb = bodies[p.b].q.rotate(self.def.local_anchor_b);
+        Frame { ra, rb, k: PointMass::new((p.ma, p.ia, p.mb, p.ib), ra, rb) }
+    }
+
+    /// Applies the explicit and stable PD laws' torque ahead of the solve
+    /// (the spring is solved in it); `angle` is this joint's current angle.
+    pub(crate) fn apply_motor(&self, p: &Prepared, bodies: &mut [Body], angle: f32, h: f32) {
+        let m = &self.motor;
+        let error = || wrap_angle(m.target_angle - angle);
+        let q_dot = bodies[p.b].w - bodies[p.a].w;
+        let tau = match p.servo {
+            Servo::Explicit => m.kp * error() - m.kd * q_dot,
+            Servo::Stable { d, denominator } => (m.kp * error() - d * q_dot) / denominator,
+            Servo::Off | Servo::Spring { .. } => return,
         }
         .clamp(-m.max_torque, m.max_torque);
-        bodies[a].w -= h * bodies[a].inv_inertia * tau;
-        bodies[b].w += h * bodies[b].inv_inertia * tau;
+        bodies[p.a].w -= h * p.ia * tau;
+        bodies[p.b].w += h * p.ib * tau;
     }
 
-    /// The anchors relative to each body's centre, rotated as the bodies
-    /// are now: valid until the next position update.
-    pub(crate) fn anchors(&self, bodies: &[Body]) -> (Vec2, Vec2) {
-        let (a, b) = self.ids();
-        (bodies[a].q.rotate(self.def.local_anchor_a), bodies[b].q.rotate(self.def.local_anchor_b))
-    }
-
-    /// `(ra, rb)`: `anchors` since the bodies last moved.
-    pub(crate) fn warm_start(&self, bodies: &mut [Body], (ra, rb): (Vec2, Vec2)) {
-        let (a, b) = self.ids();
-        let p = self.linear_impulse;
+    /// Applies last substep's impulses again at the frame's anchors.
+    pub(crate) fn warm_start(&self, p: &Prepared, bodies: &mut [Body], f: &Frame) {
+        let imp = self.linear_impulse;
         let axial = self.lower_impulse - self.upper_impulse + self.spring_impulse;
-        let (ma, ia, mb, ib) = masses(bodies, a, b);
-        bodies[a].v -= ma * p;
-        bodies[a].w -= ia * (cross(ra, p) + axial);
-        bodies[b].v += mb * p;
-        bodies[b].w += ib * (cross(rb, p) + axial);
+        bodies[p.a].v -= p.ma * imp;
+        bodies[p.a].w -= p.ia * (cross(f.ra, imp) + axial);
+        bodies[p.b].v += p.mb * imp;
+        bodies[p.b].w += p.ib * (cross(f.rb, imp) + axial);
     }
 
-    /// `(ra, rb)`: `anchors` since the bodies last moved.
+    /// One sequential-impulse pass over the servo's spring, the limits and
+    /// the point constraint; `angle` and `f` are at the bodies' current poses.
     pub(crate) fn solve(
         &mut self,
+        p: &Prepared,
         bodies: &mut [Body],
         ctx: &StepContext,
         angle: f32,
-        (ra, rb): (Vec2, Vec2),
+        f: &Frame,
         use_bias: bool,
     ) {
-        let (a, b) = self.ids();
-        let (ma, ia, mb, ib) = masses(bodies, a, b);
-        let (mut va, mut wa) = (bodies[a].v, bodies[a].w);
-        let (mut vb, mut wb) = (bodies[b].v, bodies[b].w);
+        let (ia, ib) = (p.ia, p.ib);
+        let (mut va, mut wa) = (bodies[p.a].v, bodies[p.a].w);
+        let (mut vb, mut wb) = (bodies[p.b].v, bodies[p.b].w);
 
-        let m = self.motor;
-        let damping = m.kd + ctx.h * m.kp;
-        if m.model == MotorModel::JointSpring && m.max_torque > 0.0 && damping > 0.0 && ia + ib > 0.0 {
-            let compliance = 1.0 / (ctx.h * damping);
-            let c = -wrap_angle(m.target_angle - angle);
-            let impulse = -(wb - wa + m.kp / damping * c + compliance * self.spring_impulse) / (ia + ib + compliance);
-            let cap = m.max_torque * ctx.h;
+        if let Servo::Spring { rate, compliance, denominator, cap } = p.servo {
+            let c = -wrap_angle(self.motor.target_angle - angle);
+            let impulse = -(wb - wa + rate * c + compliance * self.spring_impulse) / denominator;
             let total = (self.spring_impulse + impulse).clamp(-cap, cap);
             let applied = total - self.spring_impulse;
             self.spring_impulse = total;
@@ -227,26 +256,20 @@ impl Joint {
             self.spring_impulse = 0.0;
         }
 
-        if let Some((lower, upper)) = self.def.limits {
-            let angle = unwrapped_about(angle, 0.5 * (lower + upper));
-            let axial_mass = if ia + ib > 0.0 { 1.0 / (ia + ib) } else { 0.0 };
+        if let Some(l) = p.limits {
+            let angle = unwrapped_about(angle, l.mid);
             // Lower limit: C = angle − lower ≥ 0. Upper: C = upper − angle ≥ 0.
             for (c, sign, acc) in
-                [(angle - lower, 1.0, &mut self.lower_impulse), (upper - angle, -1.0, &mut self.upper_impulse)]
+                [(angle - l.lower, 1.0, &mut self.lower_impulse), (l.upper - angle, -1.0, &mut self.upper_impulse)]
             {
-                let soft = if c > 0.0 {
-                    None // not yet at the limit: only stop it from crossing this substep
-                } else if use_bias {
-                    Some(ctx.joint_soft)
-                } else {
-                    Some(Softness::RIGID)
-                };
-                let (bias, mass_scale, impulse_scale) = match soft {
-                    None => (c * ctx.inv_h, 1.0, 0.0),
-                    Some(s) => (s.bias_rate * c, s.mass_scale, s.impulse_scale),
-                };
                 let cdot = sign * (wb - wa);
-                let impulse = -axial_mass * mass_scale * (cdot + bias) - impulse_scale * *acc;
+                let impulse = if c > 0.0 {
+                    // Not yet at the limit: only stop it from crossing this substep.
+                    -l.axial_mass * (cdot + c * ctx.inv_h)
+                } else {
+                    let s = if use_bias { ctx.joint_soft } else { Softness::RIGID };
+                    -l.axial_mass * s.mass_scale * (cdot + s.bias_rate * c) - s.impulse_scale * *acc
+                };
                 let new_acc = (*acc + impulse).max(0.0);
                 let applied = new_acc - *acc;
                 *acc = new_acc;
@@ -259,18 +282,18 @@ impl Joint {
         // bias): a soft point constraint keeps a separation that grows with the
         // load, and a 60 kg body standing on a 1 kg foot is a big load. What
         // drift the velocity solve leaves, `project_positions` removes.
-        let cdot = vb + cross_sv(wb, rb) - va - cross_sv(wa, ra);
-        let impulse = -solve_point((ma, ia, mb, ib), ra, rb, cdot);
+        let cdot = vb + cross_sv(wb, f.rb) - va - cross_sv(wa, f.ra);
+        let impulse = -f.k.solve(cdot);
         self.linear_impulse += impulse;
-        va -= ma * impulse;
-        wa -= ia * cross(ra, impulse);
-        vb += mb * impulse;
-        wb += ib * cross(rb, impulse);
+        va -= p.ma * impulse;
+        wa -= ia * cross(f.ra, impulse);
+        vb += p.mb * impulse;
+        wb += ib * cross(f.rb, impulse);
 
-        bodies[a].v = va;
-        bodies[a].w = wa;
-        bodies[b].v = vb;
-        bodies[b].w = wb;
+        bodies[p.a].v = va;
+        bodies[p.a].w = wa;
+        bodies[p.b].v = vb;
+        bodies[p.b].w = wb;
     }
 
     /// Moves the two bodies so the anchors coincide, weighted by mass (the
@@ -287,7 +310,7 @@ impl Joint {
         if separation < tolerance {
             return separation;
         }
-        let p = -solve_point((ma, ia, mb, ib), ra, rb, c);
+        let p = -PointMass::new((ma, ia, mb, ib), ra, rb).solve(c);
         bodies[a].p -= ma * p;
         bodies[a].q = bodies[a].q.integrate(-ia * cross(ra, p));
         bodies[b].p += mb * p;
@@ -310,17 +333,74 @@ fn unwrapped_about(angle: f32, mid: f32) -> f32 {
     }
 }
 
-/// K⁻¹·rhs for the point constraint's 2×2 effective mass matrix
+/// The point constraint's 2×2 effective mass matrix at one pair of anchors
 ///   K = [mA+mB+iA·rA.y²+iB·rB.y²,  −iA·rA.x·rA.y−iB·rB.x·rB.y]
 ///       [symmetric,                 mA+mB+iA·rA.x²+iB·rB.x²  ]
-/// (zero when both bodies are static).
-fn solve_point((ma, ia, mb, ib): (f32, f32, f32, f32), ra: Vec2, rb: Vec2, rhs: Vec2) -> Vec2 {
-    let k11 = ma + mb + ra.y * ra.y * ia + rb.y * rb.y * ib;
-    let k12 = -ra.y * ra.x * ia - rb.y * rb.x * ib;
-    let k22 = ma + mb + ra.x * ra.x * ia + rb.x * rb.x * ib;
-    let det = k11 * k22 - k12 * k12;
-    let inv_det = if det != 0.0 { 1.0 / det } else { 0.0 };
-    Vec2::new(inv_det * (k22 * rhs.x - k12 * rhs.y), inv_det * (k11 * rhs.y - k12 * rhs.x))
+/// with its determinant's inverse (zero when both bodies are static).
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct PointMass {
+    k11: f32,
+    k12: f32,
+    k22: f32,
+    inv_det: f32,
+}
+
+impl PointMass {
+    fn new((ma, ia, mb, ib): (f32, f32, f32, f32), ra: Vec2, rb: Vec2) -> PointMass {
+        let k11 = ma + mb + ra.y * ra.y * ia + rb.y * rb.y * ib;
+        let k12 = -ra.y * ra.x * ia - rb.y * rb.x * ib;
+        let k22 = ma + mb + ra.x * ra.x * ia + rb.x * rb.x * ib;
+        let det = k11 * k22 - k12 * k12;
+        PointMass { k11, k12, k22, inv_det: if det != 0.0 { 1.0 / det } else { 0.0 } }
+    }
+
+    /// K⁻¹·rhs.
+    fn solve(&self, rhs: Vec2) -> Vec2 {
+        let PointMass { k11, k12, k22, inv_det } = *self;
+        Vec2::new(inv_det * (k22 * rhs.x - k12 * rhs.y), inv_det * (k11 * rhs.y - k12 * rhs.x))
+    }
+}
+
+/// A joint as this step's substeps solve it (`Joint::prepare`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Prepared {
+    a: usize,
+    b: usize,
+    ma: f32,
+    ia: f32,
+    mb: f32,
+    ib: f32,
+    servo: Servo,
+    limits: Option<Limits>,
+}
+
+/// The servo's law with its coefficients for the substep.
+#[derive(Clone, Copy, Debug)]
+enum Servo {
+    Off,
+    Explicit,
+    /// τ = (kp·error − d·q̇) / denominator.
+    Stable { d: f32, denominator: f32 },
+    /// See `MotorModel::JointSpring`: rate = kp/(kd + h·kp), compliance =
+    /// 1/(h·(kd + h·kp)), cap = max_torque·h.
+    Spring { rate: f32, compliance: f32, denominator: f32, cap: f32 },
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Limits {
+    lower: f32,
+    upper: f32,
+    mid: f32,
+    axial_mass: f32,
+}
+
+/// A joint's anchors relative to each body's centre, rotated as the bodies
+/// are at one pose, and the point constraint's mass there.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Frame {
+    ra: Vec2,
+    rb: Vec2,
+    k: PointMass,
 }
 
 fn masses(bodies: &[Body], a: usize, b: usize) -> (f32, f32, f32, f32) {

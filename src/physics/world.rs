@@ -5,7 +5,7 @@ use crate::math::{cross, Vec2};
 use crate::physics::body::{Body, BodyDef, BodyId};
 use crate::physics::collide::{collide_ground, collide_shapes};
 use crate::physics::contact::Contact;
-use crate::physics::joint::{Joint, JointDef, JointId, JointMotor, MotorModel};
+use crate::physics::joint::{Frame, Joint, JointDef, JointId, JointMotor, MotorModel, Prepared};
 use crate::physics::shape::{Aabb, Shape};
 use crate::physics::solver::{StepContext, WorldConfig};
 use crate::physics::terrain::Terrain;
@@ -42,10 +42,12 @@ struct Scratch {
     order: Vec<u32>,
     forces: Vec<Vec2>,
     torques: Vec<f32>,
-    angles: Vec<f32>,
-    /// Each joint's rotated anchors (`Joint::anchors`), made again whenever
+    /// Each joint as this step solves it (`Joint::prepare`).
+    prepared: Vec<Prepared>,
+    /// Each joint's angle and frame (`Joint::frame`), made again whenever
     /// the bodies move.
-    anchors: Vec<(Vec2, Vec2)>,
+    angles: Vec<f32>,
+    frames: Vec<Frame>,
     /// Last step's contacts, while this step's are made.
     previous: Vec<Contact>,
 }
@@ -210,30 +212,32 @@ impl World {
         let ctx = StepContext::new(&self.config);
         let mut scratch = std::mem::take(&mut self.scratch);
         self.update_contacts(&mut scratch);
-        let Scratch { forces, torques, angles, anchors, .. } = &mut scratch;
+        let Scratch { forces, torques, prepared, angles, frames, .. } = &mut scratch;
         self.clamped_loads(forces, torques);
-        // Joint angles cost an atan2 each, and anchors two rotations:
-        // computed once per pose.
+        prepared.clear();
+        prepared.extend(self.joints.iter().map(|j| j.prepare(&self.bodies, ctx.h)));
+        // Joint angles cost an atan2 each, and frames two rotations and a
+        // 2×2 mass: computed once per pose.
         angles.clear();
         angles.extend(self.joints.iter().map(|j| j.angle(&self.bodies)));
-        anchors.clear();
-        anchors.extend(self.joints.iter().map(|j| j.anchors(&self.bodies)));
-        let (forces, torques) = (&*forces, &*torques);
+        frames.clear();
+        frames.extend(self.joints.iter().zip(prepared.iter()).map(|(j, p)| j.frame(&self.bodies, p)));
+        let (forces, torques, prepared) = (&*forces, &*torques, &*prepared);
         for _ in 0..self.config.substeps.max(1) {
-            self.integrate_velocities(&ctx, forces, torques, angles);
-            for (joint, &r) in self.joints.iter().zip(anchors.iter()) {
-                joint.warm_start(&mut self.bodies, r);
+            self.integrate_velocities(&ctx, forces, torques, prepared, angles);
+            for ((joint, p), f) in self.joints.iter().zip(prepared).zip(frames.iter()) {
+                joint.warm_start(p, &mut self.bodies, f);
             }
             for contact in &self.contacts {
                 contact.warm_start(&mut self.bodies);
             }
-            self.solve(&ctx, angles, anchors, true);
+            self.solve(&ctx, prepared, angles, frames, true);
             self.integrate_positions(&ctx);
-            for ((angle, r), joint) in angles.iter_mut().zip(anchors.iter_mut()).zip(&self.joints) {
+            for (((angle, f), joint), p) in angles.iter_mut().zip(frames.iter_mut()).zip(&self.joints).zip(prepared) {
                 *angle = joint.angle(&self.bodies);
-                *r = joint.anchors(&self.bodies);
+                *f = joint.frame(&self.bodies, p);
             }
-            self.solve(&ctx, angles, anchors, false);
+            self.solve(&ctx, prepared, angles, frames, false);
         }
         self.scratch = scratch;
         self.project_joints();
@@ -258,9 +262,9 @@ impl World {
         }
     }
 
-    fn solve(&mut self, ctx: &StepContext, angles: &[f32], anchors: &[(Vec2, Vec2)], use_bias: bool) {
-        for ((joint, &angle), &r) in self.joints.iter_mut().zip(angles).zip(anchors) {
-            joint.solve(&mut self.bodies, ctx, angle, r, use_bias);
+    fn solve(&mut self, ctx: &StepContext, prepared: &[Prepared], angles: &[f32], frames: &[Frame], use_bias: bool) {
+        for (((joint, p), &angle), f) in self.joints.iter_mut().zip(prepared).zip(angles).zip(frames) {
+            joint.solve(p, &mut self.bodies, ctx, angle, f, use_bias);
         }
         for contact in &mut self.contacts {
             contact.solve(&mut self.bodies, ctx, use_bias);
@@ -275,10 +279,17 @@ impl World {
         torques.extend(self.bodies.iter().map(|b| b.torque.clamp(-self.config.max_torque, self.config.max_torque)));
     }
 
-    fn integrate_velocities(&mut self, ctx: &StepContext, forces: &[Vec2], torques: &[f32], angles: &[f32]) {
+    fn integrate_velocities(
+        &mut self,
+        ctx: &StepContext,
+        forces: &[Vec2],
+        torques: &[f32],
+        prepared: &[Prepared],
+        angles: &[f32],
+    ) {
         let h = ctx.h;
-        for (joint, &angle) in self.joints.iter().zip(angles) {
-            joint.apply_motor(&mut self.bodies, angle, h);
+        for ((joint, p), &angle) in self.joints.iter().zip(prepared).zip(angles) {
+            joint.apply_motor(p, &mut self.bodies, angle, h);
         }
         let gravity = self.config.gravity;
         let (max_v, max_w) = (self.config.max_linear_speed, self.config.max_angular_speed);
