@@ -31,10 +31,16 @@ native2=$(target/release/knockabout bench --fighters 2 --seconds 160 | node -e '
 node tests/wasm/warmup.mjs 10 "$native2"
 # The step's instruction count, stable where wall-clock times are not.
 if command -v valgrind >/dev/null; then
-    valgrind --tool=callgrind --callgrind-out-file=out/bench/callgrind.out \
-        target/release/knockabout bench --fighters 2 --seconds 5 > /dev/null 2> out/bench/callgrind.log
-    total=$(callgrind_annotate out/bench/callgrind.out | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }')
-    echo "callgrind, bench --fighters 2 --seconds 5 (500 steps): $total instructions, $((total / 500)) per step"
+    # Two runs, 5 s and 10 s: their difference is 500 steps without the
+    # setup (building the fighters from their scripts), which both share.
+    for s in 5 10; do
+        valgrind --tool=callgrind --callgrind-out-file=out/bench/callgrind.$s.out \
+            target/release/knockabout bench --fighters 2 --seconds $s > /dev/null 2> out/bench/callgrind.$s.log
+    done
+    count() { callgrind_annotate "$1" | awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1 }'; }
+    five=$(count out/bench/callgrind.5.out)
+    ten=$(count out/bench/callgrind.10.out)
+    echo "callgrind, bench --fighters 2: $five instructions for 5 s (500 steps and the setup), $(((ten - five) / 500)) per step without the setup (the 10 s run's extra 500 steps)"
 else
     echo "callgrind: valgrind not installed (apt-get install valgrind) - no instruction count"
 fi

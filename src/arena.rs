@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use crate::character::{Action, Drive, Fighter, FighterDef};
+use crate::character::{Action, Drive, Fighter, FighterDef, FighterState};
 use crate::math::Vec2;
 use crate::physics::{Terrain, World, WorldConfig};
 use crate::script::def_hash;
@@ -17,6 +17,27 @@ pub struct Arena {
     /// Each fighter's `script::def_hash`: a snapshot records them, and a
     /// restore into other fighters is refused.
     defs: Vec<u64>,
+    spare: Spare,
+}
+
+/// What `restore` reads into before it swaps it in: buffers, not state
+/// (never snapshotted, and any two are equal; a clone starts empty).
+#[derive(Debug, Default)]
+struct Spare {
+    world: Option<World>,
+    fighters: Vec<FighterState>,
+}
+
+impl Clone for Spare {
+    fn clone(&self) -> Spare {
+        Spare::default()
+    }
+}
+
+impl PartialEq for Spare {
+    fn eq(&self, _: &Spare) -> bool {
+        true
+    }
 }
 
 /// Which fighter starts where: its def, hips above `x`, facing +1
@@ -62,7 +83,7 @@ impl Arena {
             let same = i.checked_sub(1).filter(|&p| Arc::ptr_eq(&spawns[p].def, &s.def));
             defs.push(same.map_or_else(|| def_hash(&s.def), |p| defs[p]));
         }
-        Arena { world, fighters, defs }
+        Arena { world, fighters, defs, spare: Spare::default() }
     }
 
     /// The physics world.
@@ -151,12 +172,18 @@ impl Arena {
     pub fn restore(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
         let mut r = Reader::new(bytes);
         r.header(b"KNKA", "arena")?;
-        let world = World::read(&mut r)?;
+        // Read into the spare world and states, and swap them in only once
+        // all of it has been read: no allocation after the first restore.
+        let spare = &mut self.spare;
+        match &mut spare.world {
+            Some(world) => world.read_over(&mut r)?,
+            None => spare.world = Some(World::read(&mut r)?),
+        }
         if r.len(1)? != self.fighters.len() {
             return Err(SnapshotError("the snapshot has a different number of fighters".into()));
         }
-        let mut fighters = self.fighters.clone();
-        for (i, (f, &def)) in fighters.iter_mut().zip(&self.defs).enumerate() {
+        spare.fighters.clear();
+        for (i, (f, &def)) in self.fighters.iter().zip(&self.defs).enumerate() {
             let theirs = r.u64()?;
             if theirs != def {
                 return Err(SnapshotError(format!(
@@ -164,11 +191,13 @@ impl Arena {
                     i + 1
                 )));
             }
-            f.read(&mut r)?;
+            spare.fighters.push(f.read_state(&mut r)?);
         }
         r.finish()?;
-        self.world = world;
-        self.fighters = fighters;
+        std::mem::swap(&mut self.world, spare.world.as_mut().expect("read above"));
+        for (f, s) in self.fighters.iter_mut().zip(spare.fighters.drain(..)) {
+            f.set_state(s);
+        }
         Ok(())
     }
 }

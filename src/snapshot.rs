@@ -132,7 +132,7 @@ impl<'a> Reader<'a> {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn take(&mut self, n: usize) -> Result<&'a [u8], SnapshotError> {
         let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len());
         let end = end.ok_or_else(|| truncated(self.pos))?;
@@ -142,25 +142,25 @@ impl<'a> Reader<'a> {
     }
 
     /// A byte.
-    #[inline]
+    #[inline(always)]
     pub fn u8(&mut self) -> Result<u8, SnapshotError> {
         Ok(self.take(1)?[0])
     }
 
     /// A 32-bit unsigned integer.
-    #[inline]
+    #[inline(always)]
     pub fn u32(&mut self) -> Result<u32, SnapshotError> {
         Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
     }
 
     /// A 64-bit unsigned integer.
-    #[inline]
+    #[inline(always)]
     pub fn u64(&mut self) -> Result<u64, SnapshotError> {
         Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
     }
 
     /// A flag; any byte but 0 or 1 is refused.
-    #[inline]
+    #[inline(always)]
     pub fn bool(&mut self) -> Result<bool, SnapshotError> {
         match self.u8()? {
             0 => Ok(false),
@@ -170,7 +170,7 @@ impl<'a> Reader<'a> {
     }
 
     /// Reads a float and refuses anything non-finite: a snapshot never holds NaN.
-    #[inline]
+    #[inline(always)]
     pub fn f32(&mut self) -> Result<f32, SnapshotError> {
         let v = f32::from_bits(self.u32()?);
         if v.is_finite() {
@@ -181,13 +181,13 @@ impl<'a> Reader<'a> {
     }
 
     /// A vector of finite numbers.
-    #[inline]
+    #[inline(always)]
     pub fn vec2(&mut self) -> Result<Vec2, SnapshotError> {
         Ok(Vec2::new(self.f32()?, self.f32()?))
     }
 
     /// A rotation of finite numbers.
-    #[inline]
+    #[inline(always)]
     pub fn rot(&mut self) -> Result<Rot, SnapshotError> {
         Ok(Rot { c: self.f32()?, s: self.f32()? })
     }

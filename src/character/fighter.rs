@@ -422,7 +422,9 @@ impl Fighter {
         w.u32(self.falls);
     }
 
-    pub(crate) fn read(&mut self, r: &mut Reader) -> Result<(), SnapshotError> {
+    /// This fighter's state as a snapshot records it, read and checked
+    /// against this fighter's layout; nothing changes until `set_state`.
+    pub(crate) fn read_state(&self, r: &mut Reader) -> Result<FighterState, SnapshotError> {
         let facing = r.f32()?;
         let mut bodies = self.bodies;
         for b in &mut bodies {
@@ -435,15 +437,31 @@ impl Fighter {
         if facing != self.facing || bodies != self.bodies || joints != self.joints {
             return Err(SnapshotError("the snapshot is of a different fighter layout".into()));
         }
-        self.controller = self.controller.read(r, &self.def.tuning)?;
-        self.target.root = r.f32()?;
-        for q in &mut self.target.joints {
+        let controller = self.controller.read(r, &self.def.tuning)?;
+        let mut target = self.target;
+        target.root = r.f32()?;
+        for q in &mut target.joints {
             *q = r.f32()?;
         }
-        self.fallen = r.bool()?;
-        self.falls = r.u32()?;
-        Ok(())
+        Ok(FighterState { controller, target, fallen: r.bool()?, falls: r.u32()? })
     }
+
+    /// Puts back a state `read_state` read.
+    pub(crate) fn set_state(&mut self, s: FighterState) {
+        self.controller = s.controller;
+        self.target = s.target;
+        self.fallen = s.fallen;
+        self.falls = s.falls;
+    }
+}
+
+/// What of a fighter changes as it fights: what a snapshot holds of it.
+#[derive(Clone, Debug)]
+pub(crate) struct FighterState {
+    controller: Controller,
+    target: Pose,
+    fallen: bool,
+    falls: u32,
 }
 
 #[cfg(test)]

@@ -19,6 +19,7 @@ mod tuning;
 pub use action::Action;
 pub use control::{key_pose, Controller, Leg};
 pub use def::{FighterDef, MAX_NAME};
+pub(crate) use fighter::FighterState;
 pub use fighter::{Drive, Fighter};
 pub use getup::{at_rest, still_ticks, upside_down, Lying};
 pub use moves::{KeyPose, KeyPoses, Keys, Moves, PoseName, Track};

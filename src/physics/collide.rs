@@ -7,7 +7,7 @@
 //! the shape.
 
 use crate::math::{cross, Transform, Vec2};
-use crate::physics::shape::Shape;
+use crate::physics::shape::{Aabb, Shape};
 use crate::physics::terrain::{Features, Terrain};
 
 /// The most contact points between one pair of shapes.
@@ -662,17 +662,23 @@ fn peak_contact(g: &Features, i: usize, core: &Core, out: &mut Candidates) {
     }
 }
 
-/// Is the core too far above the ground for any separation the tests below
-/// could find to come under `margin`? (Most of a standing body is.) Every
-/// separation they measure, less the radius, is at least
-///   T = (lowest core y − radius − H)·ny − W·nx
-/// where H is the highest vertex of the features they read, ny the least
-/// upward and nx the most sideways of those features' normals, and W the
-/// x-window [lo, hi] they search: a line's distance is the height above it
-/// times its ny (or the true distance, when the foot falls on the segment),
-/// and a peak's is a span of at most W along x and a height above it. The
-/// millimetre covers rounding.
-fn clear_of_ground(g: &Features, core: &Core, lo: f32, hi: f32, margin: f32) -> bool {
+/// Could a shape lying within `bounds` come within `margin` of the ground?
+/// The broad phase's test, before `collide_ground`: `false` only where no
+/// separation that search measures could. Each of them, less the shape's
+/// radius, is at least
+///   T = (bounds' bottom − H)·ny − W·nx
+/// where H is the highest vertex of the features it reads, ny the least
+/// upward and nx the most sideways of their normals, and W the x-window it
+/// searches (the bounds' width and the margin either side): a line's
+/// distance is the height above it times its ny (or the true distance, when
+/// the foot falls on the segment), and a peak's a span of at most W along x
+/// and a height above it. The millimetre covers rounding; NaN bounds may touch.
+pub fn may_touch_ground(ground: &Terrain, bounds: &Aabb, margin: f32) -> bool {
+    let g = ground.features();
+    let (lo, hi) = (bounds.min.x - margin, bounds.max.x + margin);
+    if !(lo.is_finite() && hi.is_finite()) {
+        return true;
+    }
     let n = g.pts.len();
     let first = g.feature_under(lo).saturating_sub(1);
     let last = (g.feature_under(hi) + 1).min(g.last());
@@ -684,8 +690,7 @@ fn clear_of_ground(g: &Features, core: &Core, lo: f32, hi: f32, margin: f32) -> 
         ny = ny.min(normal.y);
         nx = nx.max(normal.x.abs());
     }
-    let low = core.v[..core.count].iter().fold(f32::MAX, |m, w| m.min(w.y));
-    (low - core.radius - top) * ny - (hi - lo) * nx > margin + 1e-3
+    !((bounds.min.y - top) * ny - (hi - lo) * nx > margin + 1e-3)
 }
 
 /// Contacts between the ground (shape A, static) and shape B; normals point
@@ -700,18 +705,9 @@ pub fn collide_ground(ground: &Terrain, b: &Shape, xb: Transform, margin: f32) -
         return Manifold::default();
     }
     let g = ground.features();
-    if clear_of_ground(&g, &core, lo, hi, margin) {
-        return Manifold::default();
-    }
-    ground_contacts(&g, &core, lo, hi, margin)
-}
-
-/// Every ground contact of a finite core within `margin`, searching peaks
-/// in the x-window [lo, hi].
-fn ground_contacts(g: &Features, core: &Core, lo: f32, hi: f32, margin: f32) -> Manifold {
     let mut out = Candidates { pts: [ManifoldPoint::default(); MAX_CANDIDATES], len: 0, margin };
     for (k, &c) in core.v[..core.count].iter().enumerate() {
-        core_point_contacts(g, c, core.radius, k, &mut out);
+        core_point_contacts(&g, c, core.radius, k, &mut out);
     }
     // Only the vertices within the shape's x-extent can touch it.
     let start = g.pts.partition_point(|p| p.x < lo);
@@ -720,7 +716,7 @@ fn ground_contacts(g: &Features, core: &Core, lo: f32, hi: f32, margin: f32) -> 
             break;
         }
         if g.is_peak(i) {
-            peak_contact(g, i, core, &mut out);
+            peak_contact(&g, i, &core, &mut out);
         }
     }
     out.reduce()
@@ -1242,11 +1238,11 @@ mod tests {
     }
 
     #[test]
-    fn clear_of_ground_never_drops_a_contact_the_full_search_finds() {
+    fn may_touch_ground_never_drops_a_contact_collide_ground_finds() {
         // Random shapes and poses over every kind of ground, many of them
-        // just above it: whenever the early out says "clear", the full
-        // search finds nothing within the margin either. On flat ground it
-        // is exact to its millimetre: every body higher than that is clear.
+        // just above it: whenever the broad phase's test says "cannot
+        // touch", collide_ground finds nothing within the margin either. On
+        // flat ground it is exact to its millimetre.
         let mut rng = Rng::new(31);
         let grounds = [
             Terrain::flat(10.0),
@@ -1254,12 +1250,16 @@ mod tests {
             Terrain::slope(-30.0, 10.0),
             Terrain::bumps(0.04, 3, 10.0),
             Terrain::bumps(0.4, 7, 10.0),
-            Terrain::from_points(vec![Vec2::new(-2.0, 0.0), Vec2::new(0.0, 0.6), Vec2::new(0.3, 0.1), Vec2::new(2.0, 0.5)])
-                .unwrap(),
+            Terrain::from_points(vec![
+                Vec2::new(-2.0, 0.0),
+                Vec2::new(0.0, 0.6),
+                Vec2::new(0.3, 0.1),
+                Vec2::new(2.0, 0.5),
+            ])
+            .unwrap(),
         ];
-        let mut checked = 0;
+        let mut clear = 0;
         for (k, ground) in grounds.iter().enumerate() {
-            let g = ground.features();
             for _ in 0..4000 {
                 let shape = match rng.next_u64() % 3 {
                     0 => circle(rng.range(0.02, 0.3)),
@@ -1267,26 +1267,19 @@ mod tests {
                     _ => cuboid(rng.range(0.02, 0.5), rng.range(0.02, 0.3)),
                 };
                 let x = rng.range(-2.5, 2.5);
-                let y = ground.height_at(x) + rng.range(-0.1, 1.5);
-                let core = Core::new(&shape, xf(x, y, rng.range(-PI, PI)), Vec2::ZERO);
+                let pose = xf(x, ground.height_at(x) + rng.range(-0.1, 1.5), rng.range(-PI, PI));
                 let margin = rng.range(0.0, 0.1);
-                let reach = core.radius + margin;
-                let (lo, hi) =
-                    core.v[..core.count].iter().fold((f32::MAX, f32::MIN), |(lo, hi), w| (lo.min(w.x), hi.max(w.x)));
-                let (lo, hi) = (lo - reach, hi + reach);
-                let is_clear = clear_of_ground(&g, &core, lo, hi, margin);
-                if is_clear {
-                    checked += 1;
-                    let m = ground_contacts(&g, &core, lo, hi, margin);
-                    assert_eq!(m.count, 0, "{shape:?} at ({x}, {y}) over {ground:?}: {m:?}");
-                }
-                let low = core.v[..core.count].iter().fold(f32::MAX, |m, w| m.min(w.y)) - core.radius;
-                if k == 0 && low > margin + 2e-3 {
-                    assert!(is_clear, "{shape:?} at ({x}, {y}), {low} m up");
+                let bounds = shape.aabb(pose);
+                if !may_touch_ground(ground, &bounds, margin) {
+                    clear += 1;
+                    let m = collide_ground(ground, &shape, pose, margin);
+                    assert_eq!(m.count, 0, "{shape:?} at {pose:?} over {ground:?}: {m:?}");
+                } else if k == 0 {
+                    assert!(bounds.min.y <= margin + 2e-3, "{shape:?} at {pose:?}");
                 }
             }
         }
-        assert!(checked > 8_000, "{checked} of 24 000 found clear");
+        assert!(clear > 8_000, "{clear} of 24 000 found clear");
     }
 
     #[test]

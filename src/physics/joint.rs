@@ -1,7 +1,7 @@
 //! Revolute joints: a point constraint, optional angle limits, and an
 //! optional PD servo, solved as soft velocity constraints (Box2D v3).
 
-use crate::math::{cross, cross_sv, wrap_angle, Vec2, PI};
+use crate::math::{cross, cross_sv, wrap_angle, Rot, Vec2, PI};
 use crate::physics::body::{Body, BodyId};
 use crate::physics::solver::{Softness, StepContext};
 
@@ -195,6 +195,12 @@ impl Joint {
         Prepared { a, b, ma, ia, mb, ib, servo, limits }
     }
 
+    /// `angle` carried through a position update of substep `h`: the
+    /// joint's angle now, without the atan2 (`angle` recomputes it).
+    pub(crate) fn turned(&self, p: &Prepared, bodies: &[Body], angle: f32, h: f32) -> f32 {
+        wrap_angle(angle + Rot::integrated_angle(h * bodies[p.b].w) - Rot::integrated_angle(h * bodies[p.a].w))
+    }
+
     /// The joint's anchors and point-constraint mass at the bodies' current
     /// poses: valid until they next move.
     pub(crate) fn frame(&self, bodies: &[Body], p: &Prepared) -> Frame {
@@ -380,10 +386,18 @@ enum Servo {
     Off,
     Explicit,
     /// τ = (kp·error − d·q̇) / denominator.
-    Stable { d: f32, denominator: f32 },
+    Stable {
+        d: f32,
+        denominator: f32,
+    },
     /// See `MotorModel::JointSpring`: rate = kp/(kd + h·kp), compliance =
     /// 1/(h·(kd + h·kp)), cap = max_torque·h.
-    Spring { rate: f32, compliance: f32, denominator: f32, cap: f32 },
+    Spring {
+        rate: f32,
+        compliance: f32,
+        denominator: f32,
+        cap: f32,
+    },
 }
 
 #[derive(Clone, Copy, Debug)]

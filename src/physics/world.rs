@@ -3,7 +3,7 @@
 
 use crate::math::{cross, Vec2};
 use crate::physics::body::{Body, BodyDef, BodyId};
-use crate::physics::collide::{collide_ground, collide_shapes};
+use crate::physics::collide::{collide_ground, collide_shapes, may_touch_ground};
 use crate::physics::contact::Contact;
 use crate::physics::joint::{Frame, Joint, JointDef, JointId, JointMotor, MotorModel, Prepared};
 use crate::physics::shape::{Aabb, Shape};
@@ -50,6 +50,8 @@ struct Scratch {
     frames: Vec<Frame>,
     /// Last step's contacts, while this step's are made.
     previous: Vec<Contact>,
+    /// The terrain's points, while a snapshot is read.
+    points: Vec<Vec2>,
 }
 
 impl PartialEq for Scratch {
@@ -216,8 +218,9 @@ impl World {
         self.clamped_loads(forces, torques);
         prepared.clear();
         prepared.extend(self.joints.iter().map(|j| j.prepare(&self.bodies, ctx.h)));
-        // Joint angles cost an atan2 each, and frames two rotations and a
-        // 2×2 mass: computed once per pose.
+        // Joint angles cost an atan2 each, computed once a step and carried
+        // through the substeps; frames cost two rotations and a 2×2 mass,
+        // made once per pose.
         angles.clear();
         angles.extend(self.joints.iter().map(|j| j.angle(&self.bodies)));
         frames.clear();
@@ -234,7 +237,7 @@ impl World {
             self.solve(&ctx, prepared, angles, frames, true);
             self.integrate_positions(&ctx);
             for (((angle, f), joint), p) in angles.iter_mut().zip(frames.iter_mut()).zip(&self.joints).zip(prepared) {
-                *angle = joint.angle(&self.bodies);
+                *angle = joint.turned(p, &self.bodies, *angle, ctx.h);
                 *f = joint.frame(&self.bodies, p);
             }
             self.solve(&ctx, prepared, angles, frames, false);
@@ -333,7 +336,7 @@ impl World {
 
         pairs.clear();
         for (i, body) in self.bodies.iter().enumerate().skip(1) {
-            if body.inv_mass > 0.0 {
+            if body.inv_mass > 0.0 && may_touch_ground(&self.terrain, &aabbs[i], reach[0] + reach[i]) {
                 pairs.push((World::GROUND.0, i as u32));
             }
         }
@@ -516,6 +519,15 @@ impl World {
     }
 
     pub(crate) fn read(r: &mut Reader) -> Result<World, SnapshotError> {
+        let mut world = World::new(WorldConfig::default(), Terrain::flat(1.0));
+        world.read_over(r)?;
+        Ok(world)
+    }
+
+    /// `read` into this world's own buffers, which a steady restore then
+    /// does not allocate; on error the world is left half-read (a spare's
+    /// use: `Arena::restore`).
+    pub(crate) fn read_over(&mut self, r: &mut Reader) -> Result<(), SnapshotError> {
         let gravity = r.vec2()?;
         let dt = r.f32()?;
         let substeps = r.u32()?;
@@ -541,12 +553,17 @@ impl World {
             return Err(SnapshotError("bad step settings".into()));
         }
         let n = r.len(8)?;
-        let mut points = Vec::with_capacity(n);
+        let points = &mut self.scratch.points;
+        points.clear();
         for _ in 0..n {
             points.push(r.vec2()?);
         }
-        let terrain = Terrain::from_points(points).map_err(SnapshotError)?;
-        let mut world = World::new(config, terrain);
+        // The terrain is rebuilt (and its normals made) only when it changes.
+        if self.terrain.points() != points.as_slice() {
+            self.terrain = Terrain::from_points(points.clone()).map_err(SnapshotError)?;
+        }
+        self.config = config;
+        let world = self;
         world.bodies.clear();
         let n = r.len(60)?;
         world.bodies.reserve_exact(n);
@@ -580,6 +597,8 @@ impl World {
             }
         };
         let joints = r.len(60)?;
+        world.joints.clear();
+        world.jointed.clear();
         world.joints.reserve_exact(joints);
         world.jointed.reserve_exact(joints);
         for _ in 0..joints {
@@ -617,7 +636,9 @@ impl World {
             joint.spring_impulse = r.f32()?;
         }
         let contacts = r.len(12)?;
-        let mut list = Vec::with_capacity(contacts);
+        let list = &mut world.contacts;
+        list.clear();
+        list.reserve_exact(contacts);
         for _ in 0..contacts {
             let a = body_id(r.u32()?)?;
             let b = body_id(r.u32()?)?;
@@ -645,9 +666,8 @@ impl World {
         if list.windows(2).any(|w| (w[0].a, w[0].b) >= (w[1].a, w[1].b)) {
             return Err(SnapshotError("contacts out of order".into()));
         }
-        world.contacts = list;
         world.steps = r.u64()?;
-        Ok(world)
+        Ok(())
     }
 }
 
