@@ -690,7 +690,8 @@ pub fn may_touch_ground(ground: &Terrain, bounds: &Aabb, margin: f32) -> bool {
         ny = ny.min(normal.y);
         nx = nx.max(normal.x.abs());
     }
-    !((bounds.min.y - top) * ny - (hi - lo) * nx > margin + 1e-3)
+    let clear = (bounds.min.y - top) * ny - (hi - lo) * nx > margin + 1e-3;
+    !clear
 }
 
 /// Contacts between the ground (shape A, static) and shape B; normals point
