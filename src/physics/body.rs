@@ -8,6 +8,12 @@ use crate::physics::shape::Shape;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub struct BodyId(pub u32);
 
+impl BodyId {
+    /// The static body that stands for the terrain: every world's first,
+    /// at the origin, unrotated and still.
+    pub const GROUND: BodyId = BodyId(0);
+}
+
 /// What a body is made from: `World::add_body` builds the body it describes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BodyDef {

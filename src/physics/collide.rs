@@ -674,11 +674,17 @@ fn peak_contact(g: &Features, i: usize, core: &Core, out: &mut Candidates) {
 /// the foot falls on the segment), and a peak's a span of at most W along x
 /// and a height above it. The millimetre covers rounding; NaN bounds may touch.
 pub fn may_touch_ground(ground: &Terrain, bounds: &Aabb, margin: f32) -> bool {
-    let g = ground.features();
     let (lo, hi) = (bounds.min.x - margin, bounds.max.x + margin);
     if !(lo.is_finite() && hi.is_finite()) {
         return true;
     }
+    // The whole ground's bounds first (exact on the flat), then the features'.
+    let clear = |top: f32, ny: f32, nx: f32| (bounds.min.y - top) * ny - (hi - lo) * nx > margin + 1e-3;
+    let whole = ground.bounds();
+    if clear(whole.top, whole.ny, whole.nx) {
+        return false;
+    }
+    let g = ground.features();
     let n = g.pts.len();
     let first = g.feature_under(lo).saturating_sub(1);
     let last = (g.feature_under(hi) + 1).min(g.last());
@@ -690,8 +696,7 @@ pub fn may_touch_ground(ground: &Terrain, bounds: &Aabb, margin: f32) -> bool {
         ny = ny.min(normal.y);
         nx = nx.max(normal.x.abs());
     }
-    let clear = (bounds.min.y - top) * ny - (hi - lo) * nx > margin + 1e-3;
-    !clear
+    !clear(top, ny, nx)
 }
 
 /// Contacts between the ground (shape A, static) and shape B; normals point

@@ -73,24 +73,40 @@ impl Contact {
 
     /// Separation of a point at the bodies' current poses.
     pub fn current_separation(&self, cp: &ContactPoint, bodies: &[Body]) -> f32 {
-        let (ba, bb) = (&bodies[self.a.0 as usize], &bodies[self.b.0 as usize]);
-        let d = (bb.p + bb.q.rotate(cp.local_b)) - (ba.p + ba.q.rotate(cp.local_a));
-        cp.normal.dot(d) + cp.adjusted_separation
+        separation::<false>(cp, bodies, self.a.0 as usize, self.b.0 as usize)
     }
 
     pub fn warm_start(&self, bodies: &mut [Body]) {
-        let (a, b) = (self.a.0 as usize, self.b.0 as usize);
-        for cp in self.points() {
-            let p = cp.normal_impulse * cp.normal + cp.tangent_impulse * tangent(cp.normal);
-            apply(bodies, a, b, cp.ra, cp.rb, p);
+        if self.a == BodyId::GROUND {
+            self.warm_start_on::<true>(bodies)
+        } else {
+            self.warm_start_on::<false>(bodies)
         }
     }
 
     pub fn solve(&mut self, bodies: &mut [Body], ctx: &StepContext, use_bias: bool) {
+        if self.a == BodyId::GROUND {
+            self.solve_on::<true>(bodies, ctx, use_bias)
+        } else {
+            self.solve_on::<false>(bodies, ctx, use_bias)
+        }
+    }
+
+    /// `GROUND`: body A is the ground, which never moves (`BodyId::GROUND`):
+    /// its terms are left out, which changes no bit of the result.
+    fn warm_start_on<const GROUND: bool>(&self, bodies: &mut [Body]) {
+        let (a, b) = (self.a.0 as usize, self.b.0 as usize);
+        for cp in self.points() {
+            let p = cp.normal_impulse * cp.normal + cp.tangent_impulse * tangent(cp.normal);
+            apply::<GROUND>(bodies, a, b, cp.ra, cp.rb, p);
+        }
+    }
+
+    fn solve_on<const GROUND: bool>(&mut self, bodies: &mut [Body], ctx: &StepContext, use_bias: bool) {
         let (a, b) = (self.a.0 as usize, self.b.0 as usize);
         for i in 0..self.count {
-            let cp = self.points[i];
-            let s = self.current_separation(&cp, bodies);
+            let cp = &self.points[i];
+            let s = separation::<GROUND>(cp, bodies, a, b);
             let (bias, mass_scale, impulse_scale) = if s > 0.0 {
                 (s * ctx.inv_h, 1.0, 0.0) // speculative: may close the gap, no more
             } else if use_bias {
@@ -99,24 +115,39 @@ impl Contact {
             } else {
                 (0.0, 1.0, 0.0)
             };
-            let vn = relative_velocity(bodies, a, b, cp.ra, cp.rb).dot(cp.normal);
+            let vn = relative_velocity::<GROUND>(bodies, a, b, cp.ra, cp.rb).dot(cp.normal);
             let impulse = -cp.normal_mass * mass_scale * (vn + bias) - impulse_scale * cp.normal_impulse;
             let total = (cp.normal_impulse + impulse).max(0.0);
             let applied = total - cp.normal_impulse;
+            let (ra, rb, n) = (cp.ra, cp.rb, cp.normal);
             self.points[i].normal_impulse = total;
-            apply(bodies, a, b, cp.ra, cp.rb, applied * cp.normal);
+            apply::<GROUND>(bodies, a, b, ra, rb, applied * n);
         }
         for i in 0..self.count {
-            let cp = self.points[i];
+            let cp = &self.points[i];
             let t = tangent(cp.normal);
-            let vt = relative_velocity(bodies, a, b, cp.ra, cp.rb).dot(t);
+            let vt = relative_velocity::<GROUND>(bodies, a, b, cp.ra, cp.rb).dot(t);
             let max_friction = self.friction * cp.normal_impulse;
             let total = (cp.tangent_impulse - cp.tangent_mass * vt).clamp(-max_friction, max_friction);
             let applied = total - cp.tangent_impulse;
+            let (ra, rb) = (cp.ra, cp.rb);
             self.points[i].tangent_impulse = total;
-            apply(bodies, a, b, cp.ra, cp.rb, applied * t);
+            apply::<GROUND>(bodies, a, b, ra, rb, applied * t);
         }
     }
+}
+
+/// `Contact::current_separation`, body A the ground if `GROUND` (at the
+/// origin, unrotated: its anchor is then `0 + local_a`, to the bit).
+fn separation<const GROUND: bool>(cp: &ContactPoint, bodies: &[Body], a: usize, b: usize) -> f32 {
+    let bb = &bodies[b];
+    let on_a = if GROUND {
+        Vec2::ZERO + cp.local_a
+    } else {
+        let ba = &bodies[a];
+        ba.p + ba.q.rotate(cp.local_a)
+    };
+    cp.normal.dot((bb.p + bb.q.rotate(cp.local_b)) - on_a) + cp.adjusted_separation
 }
 
 fn tangent(n: Vec2) -> Vec2 {
@@ -129,14 +160,21 @@ fn effective_mass(a: &Body, b: &Body, ra: Vec2, rb: Vec2, dir: Vec2) -> f32 {
     a.inv_mass + b.inv_mass + a.inv_inertia * rna * rna + b.inv_inertia * rnb * rnb
 }
 
-fn relative_velocity(bodies: &[Body], a: usize, b: usize, ra: Vec2, rb: Vec2) -> Vec2 {
-    (bodies[b].v + cross_sv(bodies[b].w, rb)) - (bodies[a].v + cross_sv(bodies[a].w, ra))
+fn relative_velocity<const GROUND: bool>(bodies: &[Body], a: usize, b: usize, ra: Vec2, rb: Vec2) -> Vec2 {
+    let vb = bodies[b].v + cross_sv(bodies[b].w, rb);
+    if GROUND {
+        vb
+    } else {
+        vb - (bodies[a].v + cross_sv(bodies[a].w, ra))
+    }
 }
 
-fn apply(bodies: &mut [Body], a: usize, b: usize, ra: Vec2, rb: Vec2, p: Vec2) {
-    let ba = &mut bodies[a];
-    ba.v -= ba.inv_mass * p;
-    ba.w -= ba.inv_inertia * cross(ra, p);
+fn apply<const GROUND: bool>(bodies: &mut [Body], a: usize, b: usize, ra: Vec2, rb: Vec2, p: Vec2) {
+    if !GROUND {
+        let ba = &mut bodies[a];
+        ba.v -= ba.inv_mass * p;
+        ba.w -= ba.inv_inertia * cross(ra, p);
+    }
     let bb = &mut bodies[b];
     bb.v += bb.inv_mass * p;
     bb.w += bb.inv_inertia * cross(rb, p);

@@ -26,6 +26,26 @@ pub struct Terrain {
     /// Unit upward normal of each segment, cached because lookups sit in the
     /// hot loop and would otherwise each pay a square root.
     normals: Vec<Vec2>,
+    /// The whole ground's bounds (`Bounds`), for the broad phase.
+    bounds: Bounds,
+}
+
+/// The highest point of a ground, its least upward normal's y and its most
+/// sideways normal's |x| (the flat ends' normal, straight up, included).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Bounds {
+    pub top: f32,
+    pub ny: f32,
+    pub nx: f32,
+}
+
+impl Bounds {
+    fn of(points: &[Vec2], normals: &[Vec2]) -> Bounds {
+        let top = points.iter().fold(f32::MIN, |t, p| t.max(p.y));
+        let ny = normals.iter().fold(1.0f32, |m, n| m.min(n.y));
+        let nx = normals.iter().fold(0.0f32, |m, n| m.max(n.x.abs()));
+        Bounds { top, ny, nx }
+    }
 }
 
 fn clamp_half_width(half_width: f32) -> f32 {
@@ -65,13 +85,13 @@ impl Terrain {
             }
             normals.push(upward_normal(d));
         }
-        Ok(Terrain { points, normals })
+        Ok(Terrain { bounds: Bounds::of(&points, &normals), points, normals })
     }
 
     /// Sanitised inputs always satisfy `from_points`' rules.
     fn from_valid(points: Vec<Vec2>) -> Terrain {
-        let normals = points.windows(2).map(|w| upward_normal(w[1] - w[0])).collect();
-        Terrain { points, normals }
+        let normals: Vec<Vec2> = points.windows(2).map(|w| upward_normal(w[1] - w[0])).collect();
+        Terrain { bounds: Bounds::of(&points, &normals), points, normals }
     }
 
     /// y = 0 from -half_width to +half_width (m).
@@ -136,6 +156,11 @@ impl Terrain {
     }
 
     /// The polyline's features, as the ground collider walks them.
+    /// The whole ground's bounds.
+    pub(crate) fn bounds(&self) -> Bounds {
+        self.bounds
+    }
+
     pub(crate) fn features(&self) -> Features<'_> {
         Features { terrain: self, pts: &self.points }
     }

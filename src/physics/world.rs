@@ -62,7 +62,7 @@ impl PartialEq for Scratch {
 
 impl World {
     /// The static body that stands for the terrain in contacts.
-    pub const GROUND: BodyId = BodyId(0);
+    pub const GROUND: BodyId = BodyId::GROUND;
 
     /// An empty world (the ground body alone) on `terrain`.
     pub fn new(config: WorldConfig, terrain: Terrain) -> World {
