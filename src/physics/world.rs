@@ -336,7 +336,8 @@ impl World {
 
         pairs.clear();
         for (i, body) in self.bodies.iter().enumerate().skip(1) {
-            if body.inv_mass > 0.0 && may_touch_ground(&self.terrain, &aabbs[i], reach[0] + reach[i]) {
+            // The shape's own box (its reach taken off again), the reach in the margin.
+            if body.inv_mass > 0.0 && may_touch_ground(&self.terrain, &aabbs[i].grow(-reach[i]), reach[0] + reach[i]) {
                 pairs.push((World::GROUND.0, i as u32));
             }
         }
