@@ -156,3 +156,20 @@ impl Body {
         0.5 * self.mass * self.v.length_squared() + 0.5 * self.inertia() * self.w * self.w
     }
 }
+
+/// What the substeps read and change of a body, kept apart from the rest in
+/// one dense array while a step runs (Box2D v3's `b2BodyState`): the
+/// solver's passes then stream 20 bytes a body, not the whole body.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct State {
+    pub v: Vec2,
+    pub w: f32,
+    pub inv_mass: f32,
+    pub inv_inertia: f32,
+}
+
+impl State {
+    pub fn of(body: &Body) -> State {
+        State { v: body.v, w: body.w, inv_mass: body.inv_mass, inv_inertia: body.inv_inertia }
+    }
+}

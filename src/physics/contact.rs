@@ -2,7 +2,7 @@
 //! friction, solved by sequential impulses (Box2D v3 `b2SolveContact`).
 
 use crate::math::{cross, cross_sv, Vec2};
-use crate::physics::body::{Body, BodyId};
+use crate::physics::body::{Body, BodyId, State};
 use crate::physics::collide::{Manifold, MAX_MANIFOLD_POINTS};
 use crate::physics::solver::StepContext;
 
@@ -76,33 +76,40 @@ impl Contact {
         separation::<false>(cp, bodies, self.a.0 as usize, self.b.0 as usize)
     }
 
-    pub fn warm_start(&self, bodies: &mut [Body]) {
+    pub fn warm_start(&self, states: &mut [State]) {
         if self.a == BodyId::GROUND {
-            self.warm_start_on::<true>(bodies)
+            self.warm_start_on::<true>(states)
         } else {
-            self.warm_start_on::<false>(bodies)
+            self.warm_start_on::<false>(states)
         }
     }
 
-    pub fn solve(&mut self, bodies: &mut [Body], ctx: &StepContext, use_bias: bool) {
+    /// `bodies` for the poses, `states` for the velocities.
+    pub fn solve(&mut self, bodies: &[Body], states: &mut [State], ctx: &StepContext, use_bias: bool) {
         if self.a == BodyId::GROUND {
-            self.solve_on::<true>(bodies, ctx, use_bias)
+            self.solve_on::<true>(bodies, states, ctx, use_bias)
         } else {
-            self.solve_on::<false>(bodies, ctx, use_bias)
+            self.solve_on::<false>(bodies, states, ctx, use_bias)
         }
     }
 
     /// `GROUND`: body A is the ground, which never moves (`BodyId::GROUND`):
     /// its terms are left out, which changes no bit of the result.
-    fn warm_start_on<const GROUND: bool>(&self, bodies: &mut [Body]) {
+    fn warm_start_on<const GROUND: bool>(&self, states: &mut [State]) {
         let (a, b) = (self.a.0 as usize, self.b.0 as usize);
         for cp in self.points() {
             let p = cp.normal_impulse * cp.normal + cp.tangent_impulse * tangent(cp.normal);
-            apply::<GROUND>(bodies, a, b, cp.ra, cp.rb, p);
+            apply::<GROUND>(states, a, b, cp.ra, cp.rb, p);
         }
     }
 
-    fn solve_on<const GROUND: bool>(&mut self, bodies: &mut [Body], ctx: &StepContext, use_bias: bool) {
+    fn solve_on<const GROUND: bool>(
+        &mut self,
+        bodies: &[Body],
+        states: &mut [State],
+        ctx: &StepContext,
+        use_bias: bool,
+    ) {
         let (a, b) = (self.a.0 as usize, self.b.0 as usize);
         for i in 0..self.count {
             let cp = &self.points[i];
@@ -115,24 +122,24 @@ impl Contact {
             } else {
                 (0.0, 1.0, 0.0)
             };
-            let vn = relative_velocity::<GROUND>(bodies, a, b, cp.ra, cp.rb).dot(cp.normal);
+            let vn = relative_velocity::<GROUND>(states, a, b, cp.ra, cp.rb).dot(cp.normal);
             let impulse = -cp.normal_mass * mass_scale * (vn + bias) - impulse_scale * cp.normal_impulse;
             let total = (cp.normal_impulse + impulse).max(0.0);
             let applied = total - cp.normal_impulse;
             let (ra, rb, n) = (cp.ra, cp.rb, cp.normal);
             self.points[i].normal_impulse = total;
-            apply::<GROUND>(bodies, a, b, ra, rb, applied * n);
+            apply::<GROUND>(states, a, b, ra, rb, applied * n);
         }
         for i in 0..self.count {
             let cp = &self.points[i];
             let t = tangent(cp.normal);
-            let vt = relative_velocity::<GROUND>(bodies, a, b, cp.ra, cp.rb).dot(t);
+            let vt = relative_velocity::<GROUND>(states, a, b, cp.ra, cp.rb).dot(t);
             let max_friction = self.friction * cp.normal_impulse;
             let total = (cp.tangent_impulse - cp.tangent_mass * vt).clamp(-max_friction, max_friction);
             let applied = total - cp.tangent_impulse;
             let (ra, rb) = (cp.ra, cp.rb);
             self.points[i].tangent_impulse = total;
-            apply::<GROUND>(bodies, a, b, ra, rb, applied * t);
+            apply::<GROUND>(states, a, b, ra, rb, applied * t);
         }
     }
 }
@@ -160,22 +167,22 @@ fn effective_mass(a: &Body, b: &Body, ra: Vec2, rb: Vec2, dir: Vec2) -> f32 {
     a.inv_mass + b.inv_mass + a.inv_inertia * rna * rna + b.inv_inertia * rnb * rnb
 }
 
-fn relative_velocity<const GROUND: bool>(bodies: &[Body], a: usize, b: usize, ra: Vec2, rb: Vec2) -> Vec2 {
-    let vb = bodies[b].v + cross_sv(bodies[b].w, rb);
+fn relative_velocity<const GROUND: bool>(states: &[State], a: usize, b: usize, ra: Vec2, rb: Vec2) -> Vec2 {
+    let vb = states[b].v + cross_sv(states[b].w, rb);
     if GROUND {
         vb
     } else {
-        vb - (bodies[a].v + cross_sv(bodies[a].w, ra))
+        vb - (states[a].v + cross_sv(states[a].w, ra))
     }
 }
 
-fn apply<const GROUND: bool>(bodies: &mut [Body], a: usize, b: usize, ra: Vec2, rb: Vec2, p: Vec2) {
+fn apply<const GROUND: bool>(states: &mut [State], a: usize, b: usize, ra: Vec2, rb: Vec2, p: Vec2) {
     if !GROUND {
-        let ba = &mut bodies[a];
+        let ba = &mut states[a];
         ba.v -= ba.inv_mass * p;
         ba.w -= ba.inv_inertia * cross(ra, p);
     }
-    let bb = &mut bodies[b];
+    let bb = &mut states[b];
     bb.v += bb.inv_mass * p;
     bb.w += bb.inv_inertia * cross(rb, p);
 }

@@ -2,7 +2,7 @@
 //! optional PD servo, solved as soft velocity constraints (Box2D v3).
 
 use crate::math::{cross, cross_sv, wrap_angle, Rot, Vec2, PI};
-use crate::physics::body::{Body, BodyId};
+use crate::physics::body::{Body, BodyId, State};
 use crate::physics::solver::{Softness, StepContext};
 
 /// Index of a joint in its world, in the order joints were added.
@@ -197,8 +197,8 @@ impl Joint {
 
     /// `angle` carried through a position update of substep `h`: the
     /// joint's angle now, without the atan2 (`angle` recomputes it).
-    pub(crate) fn turned(&self, p: &Prepared, bodies: &[Body], angle: f32, h: f32) -> f32 {
-        wrap_angle(angle + Rot::integrated_angle(h * bodies[p.b].w) - Rot::integrated_angle(h * bodies[p.a].w))
+    pub(crate) fn turned(&self, p: &Prepared, states: &[State], angle: f32, h: f32) -> f32 {
+        wrap_angle(angle + Rot::integrated_angle(h * states[p.b].w) - Rot::integrated_angle(h * states[p.a].w))
     }
 
     /// The joint's anchors and point-constraint mass at the bodies' current
@@ -211,28 +211,28 @@ impl Joint {
 
     /// Applies the explicit and stable PD laws' torque ahead of the solve
     /// (the spring is solved in it); `angle` is this joint's current angle.
-    pub(crate) fn apply_motor(&self, p: &Prepared, bodies: &mut [Body], angle: f32, h: f32) {
+    pub(crate) fn apply_motor(&self, p: &Prepared, states: &mut [State], angle: f32, h: f32) {
         let m = &self.motor;
         let error = || wrap_angle(m.target_angle - angle);
-        let q_dot = bodies[p.b].w - bodies[p.a].w;
+        let q_dot = states[p.b].w - states[p.a].w;
         let tau = match p.servo {
             Servo::Explicit => m.kp * error() - m.kd * q_dot,
             Servo::Stable { d, denominator } => (m.kp * error() - d * q_dot) / denominator,
             Servo::Off | Servo::Spring { .. } => return,
         }
         .clamp(-m.max_torque, m.max_torque);
-        bodies[p.a].w -= h * p.ia * tau;
-        bodies[p.b].w += h * p.ib * tau;
+        states[p.a].w -= h * p.ia * tau;
+        states[p.b].w += h * p.ib * tau;
     }
 
     /// Applies last substep's impulses again at the frame's anchors.
-    pub(crate) fn warm_start(&self, p: &Prepared, bodies: &mut [Body], f: &Frame) {
+    pub(crate) fn warm_start(&self, p: &Prepared, states: &mut [State], f: &Frame) {
         let imp = self.linear_impulse;
         let axial = self.lower_impulse - self.upper_impulse + self.spring_impulse;
-        bodies[p.a].v -= p.ma * imp;
-        bodies[p.a].w -= p.ia * (cross(f.ra, imp) + axial);
-        bodies[p.b].v += p.mb * imp;
-        bodies[p.b].w += p.ib * (cross(f.rb, imp) + axial);
+        states[p.a].v -= p.ma * imp;
+        states[p.a].w -= p.ia * (cross(f.ra, imp) + axial);
+        states[p.b].v += p.mb * imp;
+        states[p.b].w += p.ib * (cross(f.rb, imp) + axial);
     }
 
     /// One sequential-impulse pass over the servo's spring, the limits and
@@ -240,15 +240,15 @@ impl Joint {
     pub(crate) fn solve(
         &mut self,
         p: &Prepared,
-        bodies: &mut [Body],
+        states: &mut [State],
         ctx: &StepContext,
         angle: f32,
         f: &Frame,
         use_bias: bool,
     ) {
         let (ia, ib) = (p.ia, p.ib);
-        let (mut va, mut wa) = (bodies[p.a].v, bodies[p.a].w);
-        let (mut vb, mut wb) = (bodies[p.b].v, bodies[p.b].w);
+        let (mut va, mut wa) = (states[p.a].v, states[p.a].w);
+        let (mut vb, mut wb) = (states[p.b].v, states[p.b].w);
 
         if let Servo::Spring { rate, compliance, denominator, cap } = p.servo {
             let c = -wrap_angle(self.motor.target_angle - angle);
@@ -296,10 +296,10 @@ impl Joint {
         vb += p.mb * impulse;
         wb += ib * cross(f.rb, impulse);
 
-        bodies[p.a].v = va;
-        bodies[p.a].w = wa;
-        bodies[p.b].v = vb;
-        bodies[p.b].w = wb;
+        states[p.a].v = va;
+        states[p.a].w = wa;
+        states[p.b].v = vb;
+        states[p.b].w = wb;
     }
 
     /// Moves the two bodies so the anchors coincide, weighted by mass (the

@@ -2,7 +2,7 @@
 //! (integrate velocities, warm start, solve, integrate positions, relax).
 
 use crate::math::{cross, Vec2};
-use crate::physics::body::{Body, BodyDef, BodyId};
+use crate::physics::body::{Body, BodyDef, BodyId, State};
 use crate::physics::collide::{collide_ground, collide_shapes, may_touch_ground};
 use crate::physics::contact::Contact;
 use crate::physics::joint::{Frame, Joint, JointDef, JointId, JointMotor, MotorModel, Prepared};
@@ -52,6 +52,8 @@ struct Scratch {
     previous: Vec<Contact>,
     /// The terrain's points, while a snapshot is read.
     points: Vec<Vec2>,
+    /// Each body's velocities and inverse masses while the substeps run.
+    states: Vec<State>,
 }
 
 impl PartialEq for Scratch {
@@ -214,7 +216,7 @@ impl World {
         let ctx = StepContext::new(&self.config);
         let mut scratch = std::mem::take(&mut self.scratch);
         self.update_contacts(&mut scratch);
-        let Scratch { forces, torques, prepared, angles, frames, .. } = &mut scratch;
+        let Scratch { forces, torques, prepared, angles, frames, states, .. } = &mut scratch;
         self.clamped_loads(forces, torques);
         prepared.clear();
         prepared.extend(self.joints.iter().map(|j| j.prepare(&self.bodies, ctx.h)));
@@ -226,21 +228,27 @@ impl World {
         frames.clear();
         frames.extend(self.joints.iter().zip(prepared.iter()).map(|(j, p)| j.frame(&self.bodies, p)));
         let (forces, torques, prepared) = (&*forces, &*torques, &*prepared);
+        states.clear();
+        states.extend(self.bodies.iter().map(State::of));
         for _ in 0..self.config.substeps.max(1) {
-            self.integrate_velocities(&ctx, forces, torques, prepared, angles);
+            self.integrate_velocities(&ctx, states, forces, torques, prepared, angles);
             for ((joint, p), f) in self.joints.iter().zip(prepared).zip(frames.iter()) {
-                joint.warm_start(p, &mut self.bodies, f);
+                joint.warm_start(p, states, f);
             }
             for contact in &self.contacts {
-                contact.warm_start(&mut self.bodies);
+                contact.warm_start(states);
             }
-            self.solve(&ctx, prepared, angles, frames, true);
-            self.integrate_positions(&ctx);
+            self.solve(&ctx, states, prepared, angles, frames, true);
+            self.integrate_positions(&ctx, states);
             for (((angle, f), joint), p) in angles.iter_mut().zip(frames.iter_mut()).zip(&self.joints).zip(prepared) {
-                *angle = joint.turned(p, &self.bodies, *angle, ctx.h);
+                *angle = joint.turned(p, states, *angle, ctx.h);
                 *f = joint.frame(&self.bodies, p);
             }
-            self.solve(&ctx, prepared, angles, frames, false);
+            self.solve(&ctx, states, prepared, angles, frames, false);
+        }
+        for (body, state) in self.bodies.iter_mut().zip(states.iter()) {
+            body.v = state.v;
+            body.w = state.w;
         }
         self.scratch = scratch;
         self.project_joints();
@@ -265,12 +273,20 @@ impl World {
         }
     }
 
-    fn solve(&mut self, ctx: &StepContext, prepared: &[Prepared], angles: &[f32], frames: &[Frame], use_bias: bool) {
+    fn solve(
+        &mut self,
+        ctx: &StepContext,
+        states: &mut [State],
+        prepared: &[Prepared],
+        angles: &[f32],
+        frames: &[Frame],
+        use_bias: bool,
+    ) {
         for (((joint, p), &angle), f) in self.joints.iter_mut().zip(prepared).zip(angles).zip(frames) {
-            joint.solve(p, &mut self.bodies, ctx, angle, f, use_bias);
+            joint.solve(p, states, ctx, angle, f, use_bias);
         }
         for contact in &mut self.contacts {
-            contact.solve(&mut self.bodies, ctx, use_bias);
+            contact.solve(&self.bodies, states, ctx, use_bias);
         }
     }
 
@@ -285,6 +301,7 @@ impl World {
     fn integrate_velocities(
         &mut self,
         ctx: &StepContext,
+        states: &mut [State],
         forces: &[Vec2],
         torques: &[f32],
         prepared: &[Prepared],
@@ -292,29 +309,29 @@ impl World {
     ) {
         let h = ctx.h;
         for ((joint, p), &angle) in self.joints.iter().zip(prepared).zip(angles) {
-            joint.apply_motor(p, &mut self.bodies, angle, h);
+            joint.apply_motor(p, states, angle, h);
         }
         let gravity = self.config.gravity;
         let (max_v, max_w) = (self.config.max_linear_speed, self.config.max_angular_speed);
-        for ((body, &force), &torque) in self.bodies.iter_mut().zip(forces).zip(torques) {
-            if body.inv_mass == 0.0 {
+        for ((state, &force), &torque) in states.iter_mut().zip(forces).zip(torques) {
+            if state.inv_mass == 0.0 {
                 continue;
             }
-            let v = body.v + h * (gravity + body.inv_mass * force);
-            let w = body.w + h * body.inv_inertia * torque;
+            let v = state.v + h * (gravity + state.inv_mass * force);
+            let w = state.w + h * state.inv_inertia * torque;
             // Last resort: a non-finite velocity is dropped rather than spread.
-            body.v = if v.is_finite() { v.clamp_length_max(max_v) } else { Vec2::ZERO };
-            body.w = if w.is_finite() { w.clamp(-max_w, max_w) } else { 0.0 };
+            state.v = if v.is_finite() { v.clamp_length_max(max_v) } else { Vec2::ZERO };
+            state.w = if w.is_finite() { w.clamp(-max_w, max_w) } else { 0.0 };
         }
     }
 
-    fn integrate_positions(&mut self, ctx: &StepContext) {
-        for body in &mut self.bodies {
+    fn integrate_positions(&mut self, ctx: &StepContext, states: &[State]) {
+        for (body, state) in self.bodies.iter_mut().zip(states) {
             if body.is_static() {
                 continue;
             }
-            body.p += ctx.h * body.v;
-            body.q = body.q.integrate(ctx.h * body.w);
+            body.p += ctx.h * state.v;
+            body.q = body.q.integrate(ctx.h * state.w);
         }
     }
 
