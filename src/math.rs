@@ -162,6 +162,18 @@ mod tests {
     }
 
     #[test]
+    fn integrated_angle_is_the_turn_integrate_makes() {
+        // Up to the clamp's 100 rad/s over a 2.5 ms substep (δ = 0.25).
+        for k in -50..=50 {
+            let delta = 0.005 * k as f32;
+            let r = Rot::from_angle(0.3);
+            let turned = r.angle_to(r.integrate(delta));
+            let bound = delta.abs().powi(5) / 5.0 + 1e-6;
+            assert!((Rot::integrated_angle(delta) - turned).abs() <= bound, "{delta}: {turned}");
+        }
+    }
+
+    #[test]
     fn wrap_angle_stays_in_range() {
         for k in -20..20 {
             let a = wrap_angle(k as f32 * 0.9);
