@@ -48,10 +48,14 @@ pub fn cross_sv(s: f32, v: Vec2) -> Vec2 {
 /// Wraps an angle into [-π, π).
 #[inline]
 pub fn wrap_angle(a: f32) -> f32 {
+    // Most angles are well in range, where the result is `a` itself: no
+    // division needed (below 3 rad, `turns` lies in 0.02..0.98).
+    if a.abs() < 3.0 {
+        return a;
+    }
     let two_pi = 2.0 * PI;
     let turns = (a + PI) / two_pi;
-    // Most angles are already in range: the floor would be 0 (bit for bit
-    // the same result), so it is skipped.
+    // Near ±π too the floor would be 0 (bit for bit the same result).
     if (0.0..1.0).contains(&turns) {
         return a;
     }

@@ -26,6 +26,9 @@ pub struct Terrain {
     /// Unit upward normal of each segment, cached because lookups sit in the
     /// hot loop and would otherwise each pay a square root.
     normals: Vec<Vec2>,
+    /// Each segment's slope angle (`angle_at`), cached to spare the
+    /// controller an atan2 for each of its ground readings.
+    angles: Vec<f32>,
     /// The whole ground's bounds (`Bounds`), for the broad phase.
     bounds: Bounds,
 }
@@ -85,13 +88,18 @@ impl Terrain {
             }
             normals.push(upward_normal(d));
         }
-        Ok(Terrain { bounds: Bounds::of(&points, &normals), points, normals })
+        Ok(Terrain::with_normals(points, normals))
     }
 
     /// Sanitised inputs always satisfy `from_points`' rules.
     fn from_valid(points: Vec<Vec2>) -> Terrain {
-        let normals: Vec<Vec2> = points.windows(2).map(|w| upward_normal(w[1] - w[0])).collect();
-        Terrain { bounds: Bounds::of(&points, &normals), points, normals }
+        let normals = points.windows(2).map(|w| upward_normal(w[1] - w[0])).collect();
+        Terrain::with_normals(points, normals)
+    }
+
+    fn with_normals(points: Vec<Vec2>, normals: Vec<Vec2>) -> Terrain {
+        let angles = points.windows(2).map(|w| atan2(w[1].y - w[0].y, w[1].x - w[0].x)).collect();
+        Terrain { bounds: Bounds::of(&points, &normals), points, normals, angles }
     }
 
     /// y = 0 from -half_width to +half_width (m).
@@ -211,9 +219,7 @@ impl Terrain {
         if self.is_beyond_ends(x) {
             return 0.0;
         }
-        let i = self.segment_index(x);
-        let d = self.points[i + 1] - self.points[i];
-        atan2(d.y, d.x)
+        self.angles[self.segment_index(x)]
     }
 }
 
