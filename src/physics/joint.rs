@@ -265,23 +265,12 @@ impl Joint {
         if let Some(l) = p.limits {
             let angle = unwrapped_about(angle, l.mid);
             // Lower limit: C = angle − lower ≥ 0. Upper: C = upper − angle ≥ 0.
-            for (c, sign, acc) in
-                [(angle - l.lower, 1.0, &mut self.lower_impulse), (l.upper - angle, -1.0, &mut self.upper_impulse)]
-            {
-                let cdot = sign * (wb - wa);
-                let impulse = if c > 0.0 {
-                    // Not yet at the limit: only stop it from crossing this substep.
-                    -l.axial_mass * (cdot + c * ctx.inv_h)
-                } else {
-                    let s = if use_bias { ctx.joint_soft } else { Softness::RIGID };
-                    -l.axial_mass * s.mass_scale * (cdot + s.bias_rate * c) - s.impulse_scale * *acc
-                };
-                let new_acc = (*acc + impulse).max(0.0);
-                let applied = new_acc - *acc;
-                *acc = new_acc;
-                wa -= sign * ia * applied;
-                wb += sign * ib * applied;
-            }
+            let applied = limit_row(&l, ctx, use_bias, angle - l.lower, wb - wa, &mut self.lower_impulse);
+            wa -= ia * applied;
+            wb += ib * applied;
+            let applied = limit_row(&l, ctx, use_bias, l.upper - angle, -(wb - wa), &mut self.upper_impulse);
+            wa -= -ia * applied;
+            wb += -ib * applied;
         }
 
         // Point constraint: the anchors move together. Solved rigid (no soft
@@ -323,6 +312,23 @@ impl Joint {
         bodies[b].q = bodies[b].q.integrate(ib * cross(rb, p));
         separation
     }
+}
+
+/// One side of a joint's limits: C ≥ 0 closing at `cdot`, the side's
+/// accumulated impulse `acc`; returns the impulse applied.
+#[inline(always)]
+fn limit_row(l: &Limits, ctx: &StepContext, use_bias: bool, c: f32, cdot: f32, acc: &mut f32) -> f32 {
+    let impulse = if c > 0.0 {
+        // Not yet at the limit: only stop it from crossing this substep.
+        -l.axial_mass * (cdot + c * ctx.inv_h)
+    } else {
+        let s = if use_bias { ctx.joint_soft } else { Softness::RIGID };
+        -l.axial_mass * s.mass_scale * (cdot + s.bias_rate * c) - s.impulse_scale * *acc
+    };
+    let new_acc = (*acc + impulse).max(0.0);
+    let applied = new_acc - *acc;
+    *acc = new_acc;
+    applied
 }
 
 /// `angle` (in −π…π) taken within π of `mid`, the middle of a joint's
