@@ -41,6 +41,14 @@ if command -v valgrind >/dev/null; then
     five=$(count out/bench/callgrind.5.out)
     ten=$(count out/bench/callgrind.10.out)
     echo "callgrind, bench --fighters 2: $five instructions for 5 s (500 steps and the setup), $(((ten - five) / 500)) per step without the setup (the 10 s run's extra 500 steps)"
+    # The page's tick the same way: a session against the CPU, 10 s and 20 s.
+    for s in 10 20; do
+        valgrind --tool=callgrind --callgrind-out-file=out/bench/callgrind-session.$s.out \
+            target/release/knockabout bench --session --seconds $s > /dev/null 2> out/bench/callgrind-session.$s.log
+    done
+    a=$(count out/bench/callgrind-session.10.out)
+    b=$(count out/bench/callgrind-session.20.out)
+    echo "callgrind, bench --session (the page's tick against the CPU, player 1 idle): $(((b - a) / 1000)) per tick (the 20 s run's extra 1000 ticks)"
 else
     echo "callgrind: valgrind not installed (apt-get install valgrind) - no instruction count"
 fi

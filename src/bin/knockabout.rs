@@ -22,6 +22,7 @@ const USAGE: &str = "usage:
                                          play it, writing DIR/frame_STEP.png every N steps
                                          (default 10; also the last) and DIR/contact_sheet.png
   knockabout bench --fighters N --seconds S   time N standing fighters
+  knockabout bench --session --seconds S      time the page's tick: a session against the CPU (easy), player 1 idle
   knockabout bench-snapshot [--fighters N]    time snapshot and restore of N standing fighters (default 2)
   knockabout eval [--controller LAW]     measure the default fighter (or one on servo law LAW:
                                          stable_pd, explicit_pd, joint_spring): balance, pushes, poses
@@ -341,9 +342,13 @@ fn write_frames(
 }
 
 fn bench(args: &[String]) -> Result<String, String> {
-    let (mut fighters, mut seconds) = (2usize, 10.0f64);
+    let (mut fighters, mut seconds, mut session) = (2usize, 10.0f64, false);
     let mut it = args.iter();
     while let Some(flag) = it.next() {
+        if flag == "--session" {
+            session = true;
+            continue;
+        }
         let value = it.next().ok_or_else(|| format!("{flag} needs a value"))?;
         match flag.as_str() {
             "--fighters" => {
@@ -356,7 +361,12 @@ fn bench(args: &[String]) -> Result<String, String> {
         }
     }
     let start = Instant::now();
-    let report = knockabout::measure::bench::run(fighters, seconds, &mut || start.elapsed().as_secs_f64() * 1000.0);
+    let mut now = || start.elapsed().as_secs_f64() * 1000.0;
+    let report = if session {
+        knockabout::measure::bench::session(seconds, &mut now)
+    } else {
+        knockabout::measure::bench::run(fighters, seconds, &mut now)
+    };
     Ok(serde_json::to_string(&report).expect("a report always serialises"))
 }
 

@@ -3,6 +3,7 @@
 
 use crate::arena::{Arena, Spawn};
 use crate::physics::Terrain;
+use crate::play::{Level, Mode, Play};
 use serde::Serialize;
 
 /// Fighters stand this far apart: close, but out of each other's reach.
@@ -61,6 +62,30 @@ pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> Be
     }
     let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
     BenchReport { fighters, steps, us_per_step: median(&mut blocks), us_per_step_mean: mean }
+}
+
+/// Ticks a session as the page runs one, for `seconds` of game time: against
+/// the CPU at the title's level (easy), under the rules, on the flat, player
+/// 1 idle. A tick is the step and what the page adds to it: the buttons,
+/// the CPU's choice, the referee, and the scene captured for drawing. Timed
+/// as `run` times the bare step, with `now_ms` reading a clock.
+pub fn session(seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> BenchReport {
+    let mut play = Play::new(Mode::Cpu);
+    play.set_cpu(1, Level::EASY);
+    let ticks = ((seconds / crate::tick::DT_F64).round() as u64).max(BLOCK);
+    let mut blocks = Vec::new();
+    let mut done = 0;
+    while done < ticks {
+        let n = BLOCK.min(ticks - done);
+        let start = now_ms();
+        for _ in 0..n {
+            play.tick([0, 0]);
+        }
+        blocks.push((now_ms() - start) * 1000.0 / n as f64);
+        done += n;
+    }
+    let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
+    BenchReport { fighters: 2, steps: ticks, us_per_step: median(&mut blocks), us_per_step_mean: mean }
 }
 
 /// Times snapshot and restore of the crowd after one second of standing

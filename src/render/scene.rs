@@ -213,16 +213,19 @@ impl Scene {
     pub fn of(arena: &Arena) -> Scene {
         let world = arena.world();
         let fighters = arena.fighters();
-        let camera = framing(world, fighters);
-        let mut items = vec![ground(world.terrain(), &camera)];
+        let centers: Vec<Vec2> = fighters.iter().map(|f| f.center_of_mass(world)).collect();
+        let camera = framing(world, fighters, &centers);
+        // The ground, every link, two strokes a marker: room made once.
+        let mut items = Vec::with_capacity(1 + fighters.len() * (LINK_COUNT + 2));
+        items.push(ground(world.terrain(), &camera));
         for (i, fighter) in fighters.iter().enumerate() {
             // Each fighter wears its def's colour for its side: player 1's, or player 2's.
             push_fighter(&mut items, world, fighter, Color::hex(fighter.def().colours[i.min(1)]));
         }
-        for fighter in fighters {
-            push_marker(&mut items, fighter.center_of_mass(world));
+        for &center in &centers {
+            push_marker(&mut items, center);
         }
-        Scene { background: SKY, camera, items, hud: Vec::new() }
+        Scene { background: SKY, camera, items, hud: Vec::with_capacity(4) }
     }
 
     /// Adds each fighter's health bar to the HUD, `health[i]` full from 0
@@ -418,13 +421,14 @@ fn push_joint_limits(items: &mut Vec<Item>, world: &World, fighter: &Fighter) {
 /// Centred between the fighters' centres of mass (raised to keep at most
 /// `GROUND_BAND` of ground in view), tall and wide enough for every one of
 /// their bodies plus a margin.
-fn framing(world: &World, fighters: &[Fighter]) -> Camera {
+/// `centers`: each fighter's centre of mass.
+fn framing(world: &World, fighters: &[Fighter], centers: &[Vec2]) -> Camera {
     let terrain = world.terrain();
     if fighters.is_empty() {
         let center = Vec2::new(0.0, terrain.height_at(0.0) + EMPTY_CENTER_HEIGHT);
         return Camera { center, half_height: MIN_HALF_HEIGHT, half_width: MIN_HALF_HEIGHT };
     }
-    let mut center = fighters.iter().map(|f| f.center_of_mass(world)).sum::<Vec2>() / fighters.len() as f32;
+    let mut center = centers.iter().sum::<Vec2>() / fighters.len() as f32;
     center.y = center.y.max(terrain.height_at(center.x) + MIN_HALF_HEIGHT - GROUND_BAND);
     let reach = fighters
         .iter()
@@ -450,7 +454,8 @@ fn ground(terrain: &Terrain, camera: &Camera) -> Item {
     let points = terrain.points();
     let lo = points.partition_point(|p| p.x <= x0);
     let hi = points.partition_point(|p| p.x < x1).max(lo);
-    let mut surface = vec![Vec2::new(x0, terrain.height_at(x0))];
+    let mut surface = Vec::with_capacity(hi - lo + 4);
+    surface.push(Vec2::new(x0, terrain.height_at(x0)));
     surface.extend_from_slice(&points[lo..hi]);
     surface.push(Vec2::new(x1, terrain.height_at(x1)));
     let lowest = surface.iter().map(|p| p.y).fold(camera.center.y, f32::min);
@@ -471,12 +476,18 @@ fn depth(name: &str) -> u8 {
     }
 }
 
-fn push_fighter(items: &mut Vec<Item>, world: &World, fighter: &Fighter, color: Color) {
-    // Each link's depth once, not once per comparison (a tenth of a tick).
+/// Each link's depth, and the links in drawing order (by depth, stable):
+/// worked out from the names once.
+static DRAWING: std::sync::LazyLock<([u8; LINK_COUNT], [usize; LINK_COUNT])> = std::sync::LazyLock::new(|| {
     let depths = LINK_NAMES.map(depth);
     let mut order: [usize; LINK_COUNT] = std::array::from_fn(|i| i);
     order.sort_by_key(|&i| depths[i]);
-    for link in order {
+    (depths, order)
+});
+
+fn push_fighter(items: &mut Vec<Item>, world: &World, fighter: &Fighter, color: Color) {
+    let (depths, order) = &*DRAWING;
+    for &link in order {
         let body = world.body(fighter.body(link));
         let fill = if depths[link] == 0 { color.shaded(FAR_SHADE) } else { color };
         items.push(Item {
