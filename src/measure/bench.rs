@@ -48,20 +48,7 @@ pub fn crowd(fighters: usize) -> Arena {
 /// Steps the crowd for `seconds` of game time; `now_ms` reads a clock.
 pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> BenchReport {
     let mut arena = crowd(fighters);
-    let steps = ((seconds / crate::tick::DT_F64).round() as u64).max(BLOCK);
-    let mut blocks = Vec::new();
-    let mut done = 0;
-    while done < steps {
-        let n = BLOCK.min(steps - done);
-        let start = now_ms();
-        for _ in 0..n {
-            arena.step();
-        }
-        blocks.push((now_ms() - start) * 1000.0 / n as f64);
-        done += n;
-    }
-    let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
-    BenchReport { fighters, steps, us_per_step: median(&mut blocks), us_per_step_mean: mean }
+    timed_steps(fighters, seconds, now_ms, || arena.step())
 }
 
 /// Ticks a session as the page runs one, for `seconds` of game time: against
@@ -72,20 +59,26 @@ pub fn run(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> Be
 pub fn session(seconds: f64, now_ms: &mut dyn FnMut() -> f64) -> BenchReport {
     let mut play = Play::new(Mode::Cpu);
     play.set_cpu(1, Level::EASY);
-    let ticks = ((seconds / crate::tick::DT_F64).round() as u64).max(BLOCK);
+    timed_steps(2, seconds, now_ms, || play.tick([0, 0]))
+}
+
+/// `seconds` of game time of `step`, timed in blocks of `BLOCK`: the median
+/// block's µs a step, and the mean.
+fn timed_steps(fighters: usize, seconds: f64, now_ms: &mut dyn FnMut() -> f64, mut step: impl FnMut()) -> BenchReport {
+    let steps = ((seconds / crate::tick::DT_F64).round() as u64).max(BLOCK);
     let mut blocks = Vec::new();
     let mut done = 0;
-    while done < ticks {
-        let n = BLOCK.min(ticks - done);
+    while done < steps {
+        let n = BLOCK.min(steps - done);
         let start = now_ms();
         for _ in 0..n {
-            play.tick([0, 0]);
+            step();
         }
         blocks.push((now_ms() - start) * 1000.0 / n as f64);
         done += n;
     }
     let mean = blocks.iter().sum::<f64>() / blocks.len() as f64;
-    BenchReport { fighters: 2, steps: ticks, us_per_step: median(&mut blocks), us_per_step_mean: mean }
+    BenchReport { fighters, steps, us_per_step: median(&mut blocks), us_per_step_mean: mean }
 }
 
 /// Times snapshot and restore of the crowd after one second of standing
