@@ -54,6 +54,13 @@ struct Scratch {
     points: Vec<Vec2>,
     /// Each body's velocities and inverse masses while the substeps run.
     states: Vec<State>,
+    /// The position pass's sets of joints: union-find parents, the joints
+    /// set by set, and where each set ends.
+    sets: Vec<u32>,
+    set_joints: Vec<u32>,
+    set_starts: Vec<u32>,
+    /// How many joints the sets were found for (`None`: find them again).
+    sets_for: Option<usize>,
 }
 
 impl PartialEq for Scratch {
@@ -250,8 +257,8 @@ impl World {
             body.v = state.v;
             body.w = state.w;
         }
+        self.project_joints(&mut scratch);
         self.scratch = scratch;
-        self.project_joints();
         for body in &mut self.bodies {
             body.force = Vec2::ZERO;
             body.torque = 0.0;
@@ -260,17 +267,73 @@ impl World {
     }
 
     /// Symmetric Gauss-Seidel sweeps (down each chain, then back up) of the
-    /// joint position pass, until the largest separation is negligible.
-    fn project_joints(&mut self) {
-        for _ in 0..JOINT_POSITION_ITERATIONS {
-            let mut largest: f32 = 0.0;
-            for joint in self.joints.iter().chain(self.joints.iter().rev()) {
-                largest = largest.max(joint.project_positions(&mut self.bodies, JOINT_POSITION_TOLERANCE));
-            }
-            if largest < JOINT_POSITION_TOLERANCE {
-                break;
+    /// joint position pass, until the largest separation is negligible: one
+    /// set of joints at a time, those that share moving bodies (a fighter).
+    /// Sets share no body the pass moves (the ground, which it leaves
+    /// exactly where it is, joins none), so each set's sweeps are the ones
+    /// a sweep over all joints would make of it, to the bit; but a crowd's
+    /// settled fighters stop sweeping while others go on.
+    fn project_joints(&mut self, scratch: &mut Scratch) {
+        if scratch.sets_for != Some(self.joints.len()) {
+            self.find_joint_sets(scratch);
+        }
+        let mut start = 0;
+        for &end in scratch.set_starts.iter() {
+            let set = &scratch.set_joints[start as usize..end as usize];
+            start = end;
+            for _ in 0..JOINT_POSITION_ITERATIONS {
+                let mut largest: f32 = 0.0;
+                for &j in set.iter().chain(set.iter().rev()) {
+                    let joint = &self.joints[j as usize];
+                    largest = largest.max(joint.project_positions(&mut self.bodies, JOINT_POSITION_TOLERANCE));
+                }
+                if largest < JOINT_POSITION_TOLERANCE {
+                    break;
+                }
             }
         }
+    }
+
+    /// The position pass's sets: made when the joints change (they are only
+    /// ever added, or all read anew from a snapshot).
+    fn find_joint_sets(&self, scratch: &mut Scratch) {
+        scratch.sets_for = Some(self.joints.len());
+        let Scratch { sets, set_joints, set_starts, .. } = scratch;
+        // Union-find over the joints' bodies, the ground left out.
+        sets.clear();
+        sets.extend(0..self.bodies.len() as u32);
+        let ground = World::GROUND.0;
+        for j in &self.joints {
+            let (a, b) = (j.def.body_a.0, j.def.body_b.0);
+            if a != ground && b != ground {
+                let (ra, rb) = (set_root(sets, a), set_root(sets, b));
+                sets[ra.max(rb) as usize] = ra.min(rb);
+            }
+        }
+        // Each joint under its set's root, in joint order (a counting sort).
+        set_starts.clear();
+        set_starts.resize(self.bodies.len() + 1, 0);
+        let key = |sets: &mut Vec<u32>, j: &Joint| {
+            let (a, b) = (j.def.body_a.0, j.def.body_b.0);
+            set_root(sets, if a != ground { a } else { b }) as usize
+        };
+        for j in &self.joints {
+            set_starts[key(sets, j) + 1] += 1;
+        }
+        for i in 1..set_starts.len() {
+            set_starts[i] += set_starts[i - 1];
+        }
+        set_joints.clear();
+        set_joints.resize(self.joints.len(), 0);
+        for (index, j) in self.joints.iter().enumerate() {
+            let at = &mut set_starts[key(sets, j)];
+            set_joints[*at as usize] = index as u32;
+            *at += 1;
+        }
+        // set_starts[k] now ends set k, which starts where set k − 1 ends;
+        // only the sets' ends are kept.
+        set_starts.retain(|&end| end > 0);
+        set_starts.dedup();
     }
 
     fn solve(
@@ -615,6 +678,7 @@ impl World {
             }
         };
         let joints = r.len(60)?;
+        world.scratch.sets_for = None;
         world.joints.clear();
         world.jointed.clear();
         world.joints.reserve_exact(joints);
@@ -687,6 +751,16 @@ impl World {
         world.steps = r.u64()?;
         Ok(())
     }
+}
+
+/// The root of `i`'s set, halving the path on the way.
+fn set_root(sets: &mut [u32], mut i: u32) -> u32 {
+    while sets[i as usize] != i {
+        let parent = sets[i as usize];
+        sets[i as usize] = sets[parent as usize];
+        i = parent;
+    }
+    i
 }
 
 fn write_shape(w: &mut Writer, shape: &Shape) {
