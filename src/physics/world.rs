@@ -61,6 +61,9 @@ struct Scratch {
     set_starts: Vec<u32>,
     /// How many joints the sets were found for (`None`: find them again).
     sets_for: Option<usize>,
+    /// Each body's ground contact, an index into the world's contacts
+    /// (`u32::MAX`: none); made from them whenever they are.
+    ground_contact: Vec<u32>,
 }
 
 impl PartialEq for Scratch {
@@ -174,11 +177,20 @@ impl World {
 
     /// Is any contact point between this body and the ground closer than `tolerance` (m)?
     pub fn touches_ground(&self, id: BodyId, tolerance: f32) -> bool {
-        self.contacts
-            .binary_search_by(|c| (c.a, c.b).cmp(&(World::GROUND, id)))
-            .ok()
-            .map(|i| &self.contacts[i])
+        self.scratch
+            .ground_contact
+            .get(id.0 as usize)
+            .and_then(|&i| self.contacts.get(i as usize))
             .is_some_and(|c| c.points().iter().any(|p| c.current_separation(p, &self.bodies) <= tolerance))
+    }
+
+    /// `ground_contact` made again from the contacts.
+    fn index_ground_contacts(&self, ground_contact: &mut Vec<u32>) {
+        ground_contact.clear();
+        ground_contact.resize(self.bodies.len(), u32::MAX);
+        for (i, c) in self.contacts.iter().enumerate().take_while(|(_, c)| c.a == World::GROUND) {
+            ground_contact[c.b.0 as usize] = i as u32;
+        }
     }
 
     /// Where bodies `a` and `b` touch (the mean of their contact points),
@@ -474,6 +486,7 @@ impl World {
             let matched = old.peek().filter(|c| (c.a, c.b) == (ida, idb)).copied();
             self.contacts.push(Contact::new(ida, idb, &manifold, &self.bodies, matched));
         }
+        self.index_ground_contacts(&mut scratch.ground_contact);
     }
 
     fn may_collide(&self, i: u32, j: u32) -> bool {
@@ -749,6 +762,9 @@ impl World {
             return Err(SnapshotError("contacts out of order".into()));
         }
         world.steps = r.u64()?;
+        let mut index = std::mem::take(&mut world.scratch.ground_contact);
+        world.index_ground_contacts(&mut index);
+        world.scratch.ground_contact = index;
         Ok(())
     }
 }
