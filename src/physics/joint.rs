@@ -133,12 +133,6 @@ impl Joint {
         wrap_angle(bodies[a].q.angle_to(bodies[b].q) - self.def.reference_angle)
     }
 
-    /// The child's angular velocity relative to the parent's, rad/s.
-    pub fn angular_speed(&self, bodies: &[Body]) -> f32 {
-        let (a, b) = self.ids();
-        bodies[b].w - bodies[a].w
-    }
-
     /// The joint's position in the world (its anchor on the parent).
     pub fn anchor(&self, bodies: &[Body]) -> Vec2 {
         bodies[self.def.body_a.0 as usize].transform().apply(self.def.local_anchor_a)
@@ -165,10 +159,9 @@ impl Joint {
             match m.model {
                 MotorModel::ExplicitPd => Servo::Explicit,
                 MotorModel::StablePd => {
-                    // k: the axial inverse inertia, 1/I_parent + 1/I_child.
-                    let k = bodies[a].inv_inertia + bodies[b].inv_inertia;
+                    // ia + ib: the axial inverse inertia, 1/I_parent + 1/I_child.
                     let d = m.kd + h * m.kp;
-                    Servo::Stable { d, denominator: 1.0 + h * k * d }
+                    Servo::Stable { d, denominator: 1.0 + h * (ia + ib) * d }
                 }
                 MotorModel::JointSpring => {
                     let damping = m.kd + h * m.kp;
@@ -269,8 +262,8 @@ impl Joint {
             wa -= ia * applied;
             wb += ib * applied;
             let applied = limit_row(&l, ctx, use_bias, l.upper - angle, -(wb - wa), &mut self.upper_impulse);
-            wa -= -ia * applied;
-            wb += -ib * applied;
+            wa += ia * applied;
+            wb -= ib * applied;
         }
 
         // Point constraint: the anchors move together. Solved rigid (no soft

@@ -163,12 +163,12 @@ impl Terrain {
         &self.points
     }
 
-    /// The polyline's features, as the ground collider walks them.
     /// The whole ground's bounds.
     pub(crate) fn bounds(&self) -> Bounds {
         self.bounds
     }
 
+    /// The polyline's features, as the ground collider walks them.
     pub(crate) fn features(&self) -> Features<'_> {
         Features { terrain: self, pts: &self.points }
     }

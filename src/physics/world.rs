@@ -184,15 +184,6 @@ impl World {
             .is_some_and(|c| c.points().iter().any(|p| c.current_separation(p, &self.bodies) <= tolerance))
     }
 
-    /// `ground_contact` made again from the contacts.
-    fn index_ground_contacts(&self, ground_contact: &mut Vec<u32>) {
-        ground_contact.clear();
-        ground_contact.resize(self.bodies.len(), u32::MAX);
-        for (i, c) in self.contacts.iter().enumerate().take_while(|(_, c)| c.a == World::GROUND) {
-            ground_contact[c.b.0 as usize] = i as u32;
-        }
-    }
-
     /// Where bodies `a` and `b` touch (the mean of their contact points),
     /// if they do.
     pub fn touch_point(&self, a: BodyId, b: BodyId) -> Option<Vec2> {
@@ -486,7 +477,7 @@ impl World {
             let matched = old.peek().filter(|c| (c.a, c.b) == (ida, idb)).copied();
             self.contacts.push(Contact::new(ida, idb, &manifold, &self.bodies, matched));
         }
-        self.index_ground_contacts(&mut scratch.ground_contact);
+        index_ground_contacts(&self.contacts, self.bodies.len(), &mut scratch.ground_contact);
     }
 
     fn may_collide(&self, i: u32, j: u32) -> bool {
@@ -762,10 +753,17 @@ impl World {
             return Err(SnapshotError("contacts out of order".into()));
         }
         world.steps = r.u64()?;
-        let mut index = std::mem::take(&mut world.scratch.ground_contact);
-        world.index_ground_contacts(&mut index);
-        world.scratch.ground_contact = index;
+        index_ground_contacts(&world.contacts, world.bodies.len(), &mut world.scratch.ground_contact);
         Ok(())
+    }
+}
+
+/// `Scratch::ground_contact` for `contacts` among `bodies` bodies.
+fn index_ground_contacts(contacts: &[Contact], bodies: usize, ground_contact: &mut Vec<u32>) {
+    ground_contact.clear();
+    ground_contact.resize(bodies, u32::MAX);
+    for (i, c) in contacts.iter().enumerate().take_while(|(_, c)| c.a == World::GROUND) {
+        ground_contact[c.b.0 as usize] = i as u32;
     }
 }
 
