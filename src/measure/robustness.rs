@@ -247,17 +247,21 @@ fn buttons(lab: &Lab) -> String {
 /// 2 m apart, out of each other's reach, the median time of a match's
 /// first fall, where the game ends it (60 s for a match without one), and
 /// how many first falls came with no blow in the 1.5 s before: the faller
-/// fell over by itself. (A blow is a touch between the fighters' bodies,
-/// fists, feet or any other part, that pushed with 8 N·s or more.)
+/// fell over by itself (a blow is a touch between the fighters' bodies,
+/// fists, feet or any other part, that pushed with 8 N·s or more); and how
+/// often a fighter on its feet stood with them crossed (the front foot 10 cm
+/// or more behind the rear) for over 1.5 s.
 /// The report plays seeds 0–39; `knockabout matches` more.
 pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
     const RUN: usize = 200;
     const TICKS: usize = 6000;
     const BLOW: f32 = 8.0;
     const BLOW_WINDOW: usize = 150;
+    const CROSSED: f32 = 0.1;
+    const CROSSED_TICKS: usize = 150;
     let (mut falls, mut ran, mut beside, mut down, mut apart, mut ticks) = (0, 0, 0, 0u64, 0u64, 0u64);
     let mut first_falls = Vec::new();
-    let mut unprovoked = 0;
+    let (mut unprovoked, mut crossed) = (0, 0);
     let count = seeds.end.saturating_sub(seeds.start);
     for seed in seeds {
         let mut game = Play::with_defs(Mode::Cpu, [lab.def.clone(), lab.def.clone()]).without_rules();
@@ -266,6 +270,7 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
         let mut seen = [0; 2];
         let mut xs: [Vec<f32>; 2] = [Vec::new(), Vec::new()];
         let mut first = TICKS;
+        let mut crossed_for = [0; 2];
         // The impulse of the touch under way, and the tick of the last blow.
         let (mut touch, mut blow) = (0.0, None);
         for tick in 0..TICKS {
@@ -280,6 +285,11 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
             for (i, f) in fighters.iter().enumerate() {
                 xs[i].push(f.center_of_mass(world).x);
                 down += f.fallen() as u64;
+                let foot = |l: usize| f.facing() * world.body(f.body(l)).position().x;
+                let standing = !f.fallen() && !f.controller().getting_up();
+                let order = standing && foot(link::FOOT_L) < foot(link::FOOT_R) - CROSSED;
+                crossed_for[i] = if order { crossed_for[i] + 1 } else { 0 };
+                crossed += (crossed_for[i] == CROSSED_TICKS) as u32;
                 if f.falls() > seen[i] {
                     seen[i] = f.falls();
                     falls += 1;
@@ -301,7 +311,7 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
     first_falls.sort_unstable();
     let median = first_falls.get(first_falls.len() / 2).map_or(0.0, |&t| t as f32 * DT);
     format!(
-        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s, {unprovoked} of them with no blow in the 1.5 s before\n",
+        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s, {unprovoked} of them with no blow in the 1.5 s before, {crossed} spells of crossed feet over 1.5 s\n",
         down as f32 * DT,
         100.0 * apart as f32 / ticks.max(1) as f32
     )

@@ -188,7 +188,11 @@ impl Controller {
             None
         } else if let Some((leg, by)) = self.pending.take_if(|_| !following) {
             self.following = true;
-            Some((leg, s.ankles[leg].x + by, None))
+            // Feet out of the guard's order (crossed): the step takes its foot
+            // past the other one by its length, as far as the leg reaches.
+            let (x, past) = (s.ankles[leg].x + by, s.ankles[1 - leg].x + by);
+            let crossed = (past - x) * by > 0.0;
+            Some((leg, if crossed { within_reach(s, past, tuning) } else { x }, None))
         } else {
             // Back to the guard's spread: the foot that did not just land
             // steps to its place relative to the one that did, unless it is
@@ -252,4 +256,52 @@ fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool, tuning: &Tuning) 
 /// A foot's x kept within the leg's reach of the hips (`Steps::max_step`).
 fn within_reach(s: &Senses, x: f32, tuning: &Tuning) -> f32 {
     x.clamp(s.hip.x - tuning.steps.max_step, s.hip.x + tuning.steps.max_step)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::character::BodyPlan;
+
+    /// Standing still on flat ground with the ankles at `front` and `rear`
+    /// (facing frame), the centre of mass midway.
+    fn standing(front: f32, rear: f32) -> Senses {
+        let mid = 0.5 * (front + rear);
+        Senses {
+            hip: Vec2::new(mid, 0.9),
+            ankles: [Vec2::new(front, 0.075), Vec2::new(rear, 0.075)],
+            torso_angle: 0.5 * PI,
+            com: Vec2::new(mid, 0.95),
+            com_velocity: Vec2::ZERO,
+            grounded: [true; 2],
+            down: false,
+            gravity: 9.81,
+        }
+    }
+
+    /// Where a step action's own foot is sent from feet at `front`, `rear`.
+    fn step_target(action: Action, front: f32, rear: f32) -> f32 {
+        let def = FighterDef::shared_default();
+        let geo = Geometry::of(&def.body, &BodyPlan::new(&def.body), &def.moves.poses);
+        let s = standing(front, rear);
+        let ankles = s.ankles;
+        let mut c = Controller::new(ankles, None, &def.moves.poses);
+        c.act(action, &def, 0);
+        c.update(&s, &|_| (0.0, 0.0), &geo, &def, 1);
+        match c.legs {
+            [Leg::Unloading { to, .. }, Leg::Planted] | [Leg::Planted, Leg::Unloading { to, .. }] => to.x,
+            legs => panic!("no step planned: {legs:?}"),
+        }
+    }
+
+    #[test]
+    fn a_step_from_crossed_feet_takes_its_foot_past_the_other() {
+        let length = FighterDef::shared_default().tuning.steps.length;
+        // In the guard's order the foot moves one step length.
+        assert!((step_target(Action::StepForward, 0.25, -0.25) - (0.25 + length)).abs() < 1e-5);
+        assert!((step_target(Action::StepBack, 0.25, -0.25) - (-0.25 - length)).abs() < 1e-5);
+        // Crossed by 0.2 m, it lands a step length past the other foot.
+        assert!((step_target(Action::StepForward, -0.1, 0.1) - (0.1 + length)).abs() < 1e-5);
+        assert!((step_target(Action::StepBack, -0.1, 0.1) - (-0.1 - length)).abs() < 1e-5);
+    }
 }
