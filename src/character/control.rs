@@ -555,7 +555,7 @@ fn takes_off(action: Action) -> bool {
 /// A swing as slow as a deliberate step's (`Steps::unloaded_time`): not a
 /// recovery step, a tidy-up, or a kick's landing.
 fn unhurried_swing(leg: Leg, tuning: &Tuning) -> bool {
-    matches!(leg, Leg::Swing { steps, .. } if steps >= (tuning.steps.unloaded_time / DT) as u64)
+    matches!(leg, Leg::Swing { steps, recovery: false, .. } if steps >= (tuning.steps.unloaded_time / DT) as u64)
 }
 
 /// The get-up's poses are for flat ground. On a slope the shanks lie along

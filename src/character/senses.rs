@@ -40,9 +40,26 @@ impl Senses {
     /// its velocity times the pendulum's time constant √(h/g), h being its
     /// height over the ankles plus `ankle_height` (the soles), at least 0.3 m.
     pub fn capture_point(&self, ankle_height: f32) -> f32 {
+        self.com.x + self.com_velocity.x * self.time_constant(ankle_height)
+    }
+
+    /// The pendulum's time constant √(h/g), s (h as in `capture_point`).
+    fn time_constant(&self, ankle_height: f32) -> f32 {
         let h =
             (self.com.y - 0.5 * (self.ankles[FRONT].y + self.ankles[REAR].y) + ankle_height).max(MIN_PENDULUM_HEIGHT);
-        self.com.x + self.com_velocity.x * (h / self.gravity).sqrt()
+        (h / self.gravity).sqrt()
+    }
+
+    /// The capture point's and the centre of mass's x `t` s on, the body a
+    /// linear inverted pendulum about `pivot` (ω = √(g/h)): the capture point
+    /// runs away from it, ξ(t) = p + (ξ − p)·e^{ωt}, and the centre of mass
+    /// x(t) = p + ½(ξ − p)·e^{ωt} + ½(x − v/ω − p)·e^{−ωt}.
+    pub fn capture_point_after(&self, ankle_height: f32, pivot: f32, t: f32) -> (f32, f32) {
+        let tau = self.time_constant(ankle_height);
+        let (grow, shrink) = (crate::math::exp(t / tau), crate::math::exp(-t / tau));
+        let diverging = self.capture_point(ankle_height) - pivot;
+        let converging = self.com.x - self.com_velocity.x * tau - pivot;
+        (pivot + diverging * grow, pivot + 0.5 * (diverging * grow + converging * shrink))
     }
 }
 

@@ -148,8 +148,26 @@ pub struct Steps {
     pub margin: f32,
     /// Furthest a foot is put from under the hips, m.
     pub max_step: f32,
-    /// A recovery step lands this far past the capture point, m.
+    /// A recovery step back (and a kick's landing) lands this far past the
+    /// capture point, m.
     pub overshoot: f32,
+    /// A recovery step forward lands this many times as far from the stance
+    /// sole as the capture point will be when it comes down (1/1; Coros et
+    /// al. use 1.1–1.3): the capture point now, or the body's travel on to
+    /// it, falls short, and the next step runs on.
+    pub capture_scale: f32,
+    /// A recovery swing forward longer than this (m) takes proportionally
+    /// longer than `recovery_time`: in 0.25 s the foot of a long swing
+    /// comes down well short of its target.
+    pub swing_reach: f32,
+    /// The most times `recovery_time` a recovery swing forward is given
+    /// (1/1, `swing_reach`): slower still, a body shoved into the other
+    /// fighter runs on after it in ever longer steps.
+    pub max_slowdown: f32,
+    /// A recovery step forward lands at most this far (m) ahead of the
+    /// stance foot: reach from where the hips will be allows more, and a
+    /// stance wider than that sinks to a knee.
+    pub max_stance: f32,
     /// A foot further than this from its place in the guard steps back to
     /// it, m.
     pub guard_tolerance: f32,
@@ -336,6 +354,10 @@ impl Default for Tuning {
                 margin: -0.03,
                 max_step: 0.55,
                 overshoot: 0.08,
+                capture_scale: 1.3,
+                swing_reach: 0.75,
+                max_slowdown: 1.6,
+                max_stance: 0.95,
                 guard_tolerance: 0.08,
                 tidy_up: 0.12,
                 tidy_reach: 0.3,

@@ -141,8 +141,9 @@ impl Controller {
             let level = ground(foot).1.abs() <= tuning.level;
             let forward = level && capture > foot + geo.toe + tuning.steps.margin && capture > to.x + geo.toe;
             if back || forward {
-                let to = ground_ankle(ground, geo, recovery_landing(s, geo, forward, tuning));
-                let steps = (tuning.steps.recovery_time / DT) as u64;
+                let (x, time) = recovery_step(s, geo, stance, forward, tuning);
+                let to = ground_ankle(ground, geo, x);
+                let steps = (time / DT) as u64;
                 self.legs[leg] = Leg::Swing { from: s.ankles[leg], to, start: now, steps, recovery: true };
                 self.following = false;
             }
@@ -165,14 +166,16 @@ impl Controller {
         let following = self.following;
         // A recovery step lands past the capture point, within the leg's reach.
         // (foot, where, how long its swing takes: none when it waits for the
-        // weight to leave it first)
+        // weight to leave it first; a recovery step?)
         let step = if capture > hi {
             // Falling forward: the trailing foot, already unloaded, swings through.
             self.following = false;
-            Some((behind, recovery_landing(s, geo, true, tuning), Some(t.recovery_time)))
+            let (x, time) = recovery_step(s, geo, ahead, true, tuning);
+            Some((behind, x, Some(time), true))
         } else if capture < lo {
             self.following = false;
-            Some((ahead, recovery_landing(s, geo, false, tuning), Some(t.recovery_time)))
+            let (x, time) = recovery_step(s, geo, behind, false, tuning);
+            Some((ahead, x, Some(time), true))
         } else if !(s.grounded[FRONT] && s.grounded[REAR]) || self.legs != [Leg::Planted; 2] {
             // Deliberate steps start from both feet down, one at a time.
             None
@@ -188,7 +191,7 @@ impl Controller {
             None
         } else if let Some((leg, by)) = self.pending.take_if(|_| !following) {
             self.following = true;
-            Some((leg, s.ankles[leg].x + by, None))
+            Some((leg, s.ankles[leg].x + by, None, false))
         } else {
             // Back to the guard's spread: the foot that did not just land
             // steps to its place relative to the one that did, unless it is
@@ -214,18 +217,15 @@ impl Controller {
                 let over = on_sole(geo, s.ankles[stay].x, capture);
                 let near = (capture - s.ankles[stay].x - geo.sole_offset()).abs() < t.tidy_reach;
                 let quick = !following && ((off >= t.tidy_up && near) || over || sloped);
-                (other, place, quick.then_some(t.deliberate_time))
+                (other, place, quick.then_some(t.deliberate_time), false)
             })
         };
-        if let Some((leg, x, time)) = step {
+        if let Some((leg, x, time, recovery)) = step {
             let to = ground_ankle(ground, geo, x);
             self.legs = [Leg::Planted; 2];
             self.legs[leg] = match time {
                 None => Leg::Unloading { to, since: now },
-                Some(time) => {
-                    let recovery = time == t.recovery_time;
-                    Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery }
-                }
+                Some(time) => Leg::Swing { from: s.ankles[leg], to, start: now, steps: (time / DT) as u64, recovery },
             };
         }
     }
@@ -242,8 +242,8 @@ fn landing(s: &Senses, geo: &Geometry, tuning: &Tuning) -> f32 {
     s.capture_point(geo.ankle_height) + s.com_velocity.x * tuning.steps.recovery_time
 }
 
-/// Where a recovery step forward or back lands: past the capture point by
-/// `Steps::overshoot`, within the leg's reach.
+/// Where a recovery step back (or a kick's landing) lands: past the
+/// capture point by `Steps::overshoot`, within the leg's reach.
 fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool, tuning: &Tuning) -> f32 {
     let overshoot = if forward { tuning.steps.overshoot } else { -tuning.steps.overshoot };
     within_reach(s, landing(s, geo, tuning) + overshoot, tuning)
@@ -252,4 +252,27 @@ fn recovery_landing(s: &Senses, geo: &Geometry, forward: bool, tuning: &Tuning) 
 /// A foot's x kept within the leg's reach of the hips (`Steps::max_step`).
 fn within_reach(s: &Senses, x: f32, tuning: &Tuning) -> f32 {
     x.clamp(s.hip.x - tuning.steps.max_step, s.hip.x + tuning.steps.max_step)
+}
+
+/// A recovery step off the foot `stance`: where it lands and how long its
+/// swing takes, s. Back, as `recovery_landing` has it. Forward, at
+/// `Steps::capture_scale` times as far from the stance sole as the capture
+/// point will be when the foot comes down (the body a pendulum over that
+/// sole), within the leg's reach of where the hips will be then and at most
+/// `Steps::max_stance` ahead of the stance foot; a swing longer than
+/// `Steps::swing_reach` takes longer in proportion, up to
+/// `Steps::max_slowdown` times: in the usual time the foot comes down short
+/// of such a target, where it catches nothing.
+fn recovery_step(s: &Senses, geo: &Geometry, stance: usize, forward: bool, tuning: &Tuning) -> (f32, f32) {
+    let t = &tuning.steps;
+    if !forward {
+        return (recovery_landing(s, geo, false, tuning), t.recovery_time);
+    }
+    let pivot = s.ankles[stance].x + geo.sole_offset();
+    let (capture, com) = s.capture_point_after(geo.ankle_height, pivot, t.recovery_time);
+    let hip = s.hip.x + (com - s.com.x);
+    let x = (pivot + t.capture_scale * (capture - pivot)).clamp(hip - t.max_step, hip + t.max_step);
+    let x = x.min(s.ankles[stance].x + t.max_stance);
+    let length = (x - s.ankles[1 - stance].x).abs();
+    (x, t.recovery_time * (length / t.swing_reach).clamp(1.0, t.max_slowdown))
 }
