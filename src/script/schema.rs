@@ -166,6 +166,10 @@ pub fn visit_def(d: &mut FighterDef, v: &mut dyn Visitor) {
             v.num("max_tidy_up", &mut s.max_tidy_up, 0.0, 1.0);
             v.num("still_enough", &mut s.still_enough, 0.0, 2.0);
             v.num("loaded_margin", &mut s.loaded_margin, 0.0, 0.5);
+            v.num("capture_scale", &mut s.capture_scale, 1.0, 2.0);
+            v.num("swing_reach", &mut s.swing_reach, 0.2, 2.0);
+            v.num("max_slowdown", &mut s.max_slowdown, 1.0, 3.0);
+            v.num("max_stance", &mut s.max_stance, 0.2, 2.0);
         });
         let k = &mut t.kick;
         v.table("kick", false, &mut |v| {
