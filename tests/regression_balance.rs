@@ -150,18 +150,13 @@ fn a_blow_in_mid_step_is_caught_by_the_swinging_foot() {
     // Blows of 30-60 N·s backward into a step forward and forward into a
     // step back, while a foot swings. Held to its target, the swinging foot
     // let the body fall off the other one: 12 and 16 of these 32 fell.
-    // Measured: 1 of 32 backward and 9 of 32 forward fell; tolerance 2 each
-    // (until 2026-12-24 the thresholds were 4 and 12). The forward figure is
-    // high, 28 % of these blows floor the fighter. It is a known weakness
-    // (forward stumbles run on: the recovery steps land under the centre of
-    // mass), not a goal.
+    // Forward, the movement issue's target: at most 2 of 32 (the recovery
+    // step aims at the capture point at its landing). Measured 1 of 32 each
+    // way; backward tolerance 2.
     let back = LAB.blows_in_step(Action::StepForward, -1.0);
     assert!(back <= 3, "{back} of 32 blows back in a step forward floored the fighter (measured 1; tolerance 2)");
     let forward = LAB.blows_in_step(Action::StepBack, 1.0);
-    assert!(
-        forward <= 11,
-        "{forward} of 32 blows forward in a step back floored the fighter (measured 9; tolerance 2)"
-    );
+    assert!(forward <= 2, "{forward} of 32 blows forward in a step back floored the fighter (measured 1; target 2)");
 }
 
 #[test]
