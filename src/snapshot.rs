@@ -8,8 +8,9 @@ use crate::math::{Rot, Vec2};
 use std::fmt;
 
 /// The snapshot layout's version. Bump it with any change to what a
-/// snapshot holds or in what order; `tests/golden/arena.snapshot` fails
-/// until the bump (and `make bless` rewrites it).
+/// snapshot holds or in what order (the default fighter's def hash too); the
+/// golden snapshots (`tests/golden/*.snapshot`) fail until the bump, and
+/// `make bless` rewrites them.
 pub const FORMAT_VERSION: u32 = 4;
 
 /// Why a snapshot was refused: truncated, of another kind or version, or
