@@ -122,14 +122,17 @@ row each:
   and 20 walks of 4 s at a standing opponent 1.0-2.9 m away: how many end
   with either falling;
 - **CPU against CPU**, 40 × 60 s (seeds 0–39): falls; how many came after
-  the faller had run 1.5 m in 2 s; how many while the other fighter was
-  down or getting up; fighter-seconds down; the share of the time the two
-  were over 2 m apart; the median time of a match's first fall, where the
-  game ends it (60 s for a match without one); and how many of those first
-  falls came with no blow in the 1.5 s before, the faller having fallen
-  over by itself. A blow is any touch between the two bodies, fist, foot or
-  shoulder, that pushes with 8 N·s or more, measured by the contact forces
-  between them (`Arena::contact_force`).
+  the faller had run 1.5 m in 2 s, and how many of those ran backward; how
+  many while the other fighter was down or getting up; fighter-seconds
+  down; the share of the time the two were over 2 m apart; the median time
+  of a match's first fall, where the game ends it (60 s for a match
+  without one); how many of those first falls came with no blow in the
+  1.5 s before, the faller having fallen over by itself, and how many of
+  those had a blow 1.5–3 s before (a stumble that took that long to end in
+  a fall); and spells of crossed feet (the front foot 10 cm or more behind
+  the rear for over 1.5 s). A blow is any touch between the two bodies,
+  fist, foot or shoulder, that pushes with 8 N·s or more, measured by the
+  contact forces between them (`Arena::contact_force`).
 
 A change to the controller should leave these counts no worse, and the walk
 no shorter. Read the slope families with their noise in mind: a

@@ -248,20 +248,24 @@ fn buttons(lab: &Lab) -> String {
 /// first fall, where the game ends it (60 s for a match without one), and
 /// how many first falls came with no blow in the 1.5 s before: the faller
 /// fell over by itself (a blow is a touch between the fighters' bodies,
-/// fists, feet or any other part, that pushed with 8 N·s or more); and how
-/// often a fighter on its feet stood with them crossed (the front foot 10 cm
-/// or more behind the rear) for over 1.5 s.
+/// fists, feet or any other part, that pushed with 8 N·s or more), and how
+/// many of those had one 1.5–3 s before (a stumble that took that long to
+/// fall); and how often a fighter on its feet stood with them crossed (the
+/// front foot 10 cm or more behind the rear) for over 1.5 s. The falls after
+/// running are split by the way the faller ran (backward: away from the way
+/// it faces).
 /// The report plays seeds 0–39; `knockabout matches` more.
 pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
     const RUN: usize = 200;
     const TICKS: usize = 6000;
     const BLOW: f32 = 8.0;
     const BLOW_WINDOW: usize = 150;
+    const LATE_BLOW: usize = 300;
     const CROSSED: f32 = 0.1;
     const CROSSED_TICKS: usize = 150;
-    let (mut falls, mut ran, mut beside, mut down, mut apart, mut ticks) = (0, 0, 0, 0u64, 0u64, 0u64);
+    let (mut falls, mut ran, mut ran_back, mut beside, mut down, mut apart, mut ticks) = (0, 0, 0, 0, 0u64, 0u64, 0u64);
     let mut first_falls = Vec::new();
-    let (mut unprovoked, mut crossed) = (0, 0);
+    let (mut unprovoked, mut late, mut crossed) = (0, 0, 0);
     let count = seeds.end.saturating_sub(seeds.start);
     for seed in seeds {
         let mut game = Play::with_defs(Mode::Cpu, [lab.def.clone(), lab.def.clone()]).without_rules();
@@ -295,10 +299,16 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
                     falls += 1;
                     if first == TICKS {
                         first = tick + 1;
-                        unprovoked += blow.is_none_or(|b| tick - b > BLOW_WINDOW) as u32;
+                        let since = blow.map(|b| tick - b);
+                        unprovoked += since.is_none_or(|t| t > BLOW_WINDOW) as u32;
+                        late += since.is_some_and(|t| t > BLOW_WINDOW && t <= LATE_BLOW) as u32;
                     }
                     let x = &xs[i];
-                    ran += ((x[x.len() - 1] - x[x.len().saturating_sub(RUN)]).abs() > 1.5) as u32;
+                    let run = x[x.len() - 1] - x[x.len().saturating_sub(RUN)];
+                    if run.abs() > 1.5 {
+                        ran += 1;
+                        ran_back += (run * f.facing() < 0.0) as u32;
+                    }
                     let other = &fighters[1 - i];
                     beside += (other.fallen() || other.controller().getting_up()) as u32;
                 }
@@ -311,7 +321,7 @@ pub fn matches(lab: &Lab, seeds: std::ops::Range<u64>) -> String {
     first_falls.sort_unstable();
     let median = first_falls.get(first_falls.len() / 2).map_or(0.0, |&t| t as f32 * DT);
     format!(
-        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s, {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s, {unprovoked} of them with no blow in the 1.5 s before, {crossed} spells of crossed feet over 1.5 s\n",
+        "CPU against CPU, {count} x 60 s  {falls} falls, {ran} after running 1.5 m in 2 s ({ran_back} of them backward), {beside} with the other down, {:.0} fighter-s down, {:.0}% of the time over 2 m apart, first fall at a median {median:.1} s, {unprovoked} of them with no blow in the 1.5 s before ({late} with one 1.5-3 s before), {crossed} spells of crossed feet over 1.5 s\n",
         down as f32 * DT,
         100.0 * apart as f32 / ticks.max(1) as f32
     )
