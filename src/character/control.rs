@@ -244,8 +244,8 @@ impl Controller {
             // A step still unloading its foot is dropped: that foot would
             // lift during the kick or the jump (a swing under way is waited
             // for, `Kick::take_off_wait`).
-            for leg in &mut self.legs {
-                if matches!(leg, Leg::Unloading { .. }) {
+            for (k, leg) in self.legs.iter_mut().enumerate() {
+                if matches!(leg, Leg::Unloading { .. }) && !(action == Action::Kick && k == REAR) {
                     *leg = Leg::Planted;
                 }
             }

@@ -80,6 +80,7 @@ impl Controller {
                 if self.action == Action::Kick
                     && self.elapsed(now) < tuning.kick.lift
                     && !self.kick_uphill(ground, tuning)
+                    && !matches!(self.legs[REAR], Leg::Unloading { .. } | Leg::Swing { .. })
                 {
                     // The front foot pushes the hips back before it lifts
                     // (facing up a slope the weight has been carried back).

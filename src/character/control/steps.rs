@@ -45,7 +45,8 @@ impl Controller {
         }
         if takes_off(self.action)
             && self.elapsed(now) < tuning.kick.take_off_wait
-            && self.legs.iter().any(|l| matches!(l, Leg::Swing { .. }))
+            && (self.legs.iter().any(|l| matches!(l, Leg::Swing { .. }))
+                || (self.action == Action::Kick && matches!(self.legs[REAR], Leg::Unloading { .. })))
         {
             self.started = now;
         }
