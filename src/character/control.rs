@@ -243,7 +243,11 @@ impl Controller {
         if takes_off(action) {
             // A step still unloading its foot is dropped: that foot would
             // lift during the kick or the jump (a swing under way is waited
-            // for, `Kick::take_off_wait`).
+            // for, `Kick::take_off_wait`). Not the rear foot's under a kick
+            // (a step back's own, a follow-up, a tidy-up): the kick stands on
+            // that foot and waits for it to land. Dropped, the same step was
+            // planned again at once as a quick swing of a foot still bearing
+            // weight, and the front foot slid on ahead under the hips.
             for (k, leg) in self.legs.iter_mut().enumerate() {
                 if matches!(leg, Leg::Unloading { .. }) && !(action == Action::Kick && k == REAR) {
                     *leg = Leg::Planted;

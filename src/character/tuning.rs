@@ -214,7 +214,9 @@ pub struct Kick {
     /// it waits at its start (for up to this long, s, into it) while a foot
     /// is in the air, and `begin` drops a step whose foot is still
     /// unloading; begun at once, the kicking foot leaves the ground with
-    /// the other still in the air.
+    /// the other still in the air. A kick keeps a rear foot's unloading and
+    /// waits for that step too (its push of the hips back onto the rear foot
+    /// waits with it).
     pub take_off_wait: f32,
     /// The kicking leg follows the kick's track this far (s) ahead: its
     /// servos lag their target by about that much on the way up.

@@ -83,7 +83,9 @@ impl Controller {
                     && !matches!(self.legs[REAR], Leg::Unloading { .. } | Leg::Swing { .. })
                 {
                     // The front foot pushes the hips back before it lifts
-                    // (facing up a slope the weight has been carried back).
+                    // (facing up a slope the weight has been carried back);
+                    // not while the rear foot is still to land (the kick
+                    // waits for it, `Kick::take_off_wait`).
                     center = sole(REAR);
                 }
                 let mut recovering = false;
