@@ -80,9 +80,12 @@ impl Controller {
                 if self.action == Action::Kick
                     && self.elapsed(now) < tuning.kick.lift
                     && !self.kick_uphill(ground, tuning)
+                    && !matches!(self.legs[REAR], Leg::Unloading { .. } | Leg::Swing { .. })
                 {
                     // The front foot pushes the hips back before it lifts
-                    // (facing up a slope the weight has been carried back).
+                    // (facing up a slope the weight has been carried back);
+                    // not while the rear foot is still to land (the kick
+                    // waits for it, `Kick::take_off_wait`).
                     center = sole(REAR);
                 }
                 let mut recovering = false;
