@@ -306,20 +306,25 @@ mod tests {
 
     #[test]
     fn the_cpu_strikes_no_fighter_that_is_down() {
-        // CPU against CPU for a minute: falls happen, and no strike begins
-        // at a fighter getting up.
-        let mut play = Play::new(Mode::Cpu);
-        let mut cpu = Cpu::new(1001);
-        let (mut last, mut downed, mut at_downed) = ([Action::Stand; 2], 0, 0);
-        for now in 0..6000 {
-            let p1 = cpu.buttons(play.arena(), 0, now);
-            play.tick([p1, 0]);
-            let f = play.arena().fighters();
-            for i in 0..2 {
-                let (action, foe_down) = (f[i].action(), f[1 - i].controller().getting_up());
-                downed += foe_down as u32;
-                at_downed += (action.is_strike() && action != last[i] && foe_down) as u32;
-                last[i] = action;
+        // CPU against CPU for four minutes (seeds of their own, since
+        // whether a given minute has a fall is chance): falls happen, and no
+        // strike begins at a fighter getting up.
+        let (mut downed, mut at_downed) = (0, 0);
+        for seed in 0..4 {
+            let mut play = Play::new(Mode::Cpu);
+            play.set_cpu_seed(seed);
+            let mut cpu = Cpu::new(1001 + seed);
+            let mut last = [Action::Stand; 2];
+            for now in 0..6000 {
+                let p1 = cpu.buttons(play.arena(), 0, now);
+                play.tick([p1, 0]);
+                let f = play.arena().fighters();
+                for i in 0..2 {
+                    let (action, foe_down) = (f[i].action(), f[1 - i].controller().getting_up());
+                    downed += foe_down as u32;
+                    at_downed += (action.is_strike() && action != last[i] && foe_down) as u32;
+                    last[i] = action;
+                }
             }
         }
         assert!(downed > 300, "hardly anyone went down ({downed} ticks)");
