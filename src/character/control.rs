@@ -362,6 +362,12 @@ impl Controller {
                         let ahead = poses::pose(&self.key_pose(moves, now + (tuning.kick.lead / DT).round() as u64).0);
                         out.joints[hip_j] = ahead.joints[hip_j];
                         out.joints[knee_j] = ahead.joints[knee_j];
+                        if self.from != moves.poses.stand {
+                            // Out of a step or a walk the stance hip leaves
+                            // the torso pitched as it is (below): the thigh
+                            // makes up part of the lean instead.
+                            out.joints[hip_j] += tuning.kick.thigh_lean * (torso - s.torso_angle);
+                        }
                     }
                     None
                 }
@@ -393,9 +399,16 @@ impl Controller {
                     // On one leg under a kick the hips cannot be carried over
                     // the foot in time, and trying to pitches the torso: the
                     // stance hip rights the torso only, measured from the leg
-                    // as it stands.
-                    let standing = leg_angles(s.hip, s.ankles[leg], torso, slope, geo)[0];
-                    out.joints[hip_j] = standing + tuning.kick.torso_gain * (s.torso_angle - torso);
+                    // as it stands. Only for a kick begun from the guard: one
+                    // out of a step or a walk starts with the torso pitched
+                    // well ahead of the kick's lean, and righting it swings
+                    // the lightly loaded stance foot off the ground or back
+                    // along it (issue #29). Its stance hip holds the torso
+                    // as it is, and the kicking thigh makes up the height
+                    // (`Kick::thigh_lean`).
+                    let aim = if self.from == moves.poses.stand { torso } else { s.torso_angle };
+                    let standing = leg_angles(s.hip, s.ankles[leg], aim, slope, geo)[0];
+                    out.joints[hip_j] = standing + tuning.kick.torso_gain * (s.torso_angle - aim);
                 }
             } else {
                 // Level for the leg about where it is: a kicking leg lags its

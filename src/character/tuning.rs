@@ -244,6 +244,12 @@ pub struct Kick {
     /// The kicking foot comes down in this long (s): quickly, the body is
     /// falling onto it.
     pub landing_time: f32,
+    /// A kick begun out of anything but the guard (a step, a walk) does not
+    /// right the torso on its stance hip: the kicking thigh rises by this
+    /// much (1/1) of the torso's shortfall from the kick's lean instead, so
+    /// the foot still rises high. All of it (1) raises the leg so quickly
+    /// that its reaction topples the body more often.
+    pub thigh_lean: f32,
 }
 
 /// Getting up: when a body is at rest, how long a rise may take, and when
@@ -376,6 +382,7 @@ impl Default for Tuning {
                 uphill: 0.025,
                 slope_lean: 0.5,
                 landing_time: 0.12,
+                thigh_lean: 0.75,
             },
             get_up: GettingUp {
                 rest_speed: 0.25,

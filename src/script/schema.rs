@@ -181,6 +181,7 @@ pub fn visit_def(d: &mut FighterDef, v: &mut dyn Visitor) {
             v.num("uphill", &mut k.uphill, 0.0, 0.5);
             v.num("slope_lean", &mut k.slope_lean, 0.0, 2.0);
             v.num("landing_time", &mut k.landing_time, 0.0, 1.0);
+            v.num("thigh_lean", &mut k.thigh_lean, 0.0, 2.0);
         });
         let g = &mut t.get_up;
         v.table("get_up", false, &mut |v| {
