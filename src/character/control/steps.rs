@@ -29,10 +29,17 @@ impl Controller {
                     // A kick's weight shift: the kick lifts this foot.
                     continue;
                 }
-                // Lift once the body could come to rest over the other foot.
-                if on_sole(geo, s.ankles[1 - leg].x, s.capture_point(geo.ankle_height))
-                    || now >= since + (tuning.steps.unload_max / DT) as u64
-                {
+                // Lift once the body could come to rest over the other foot,
+                // or at `unload_max` — unless the body is still nearer this
+                // foot than the other: it carries the body, and lifting it
+                // drops the body; the step is given up and the foot stays.
+                let capture = s.capture_point(geo.ankle_height);
+                let timed_out = now >= since + (tuning.steps.unload_max / DT) as u64;
+                if timed_out && (capture - s.ankles[leg].x).abs() < (capture - s.ankles[1 - leg].x).abs() {
+                    self.legs[leg] = Leg::Planted;
+                    continue;
+                }
+                if on_sole(geo, s.ankles[1 - leg].x, capture) || timed_out {
                     let time = if to.x < s.ankles[leg].x {
                         tuning.steps.unloaded_back_time
                     } else {
@@ -316,6 +323,34 @@ mod tests {
             [Leg::Unloading { to, .. }, Leg::Planted] | [Leg::Planted, Leg::Unloading { to, .. }] => to.x,
             legs => panic!("no step planned: {legs:?}"),
         }
+    }
+
+    /// A step forward from the guard's feet whose senses never change: the
+    /// legs after `ticks` ticks with the centre of mass at `com_x`.
+    fn unloading_held(com_x: f32, ticks: u64) -> [Leg; 2] {
+        let def = FighterDef::shared_default();
+        let geo = Geometry::of(&def.body, &BodyPlan::new(&def.body), &def.moves.poses);
+        let mut s = standing(0.25, -0.25);
+        s.com.x = com_x;
+        let mut c = Controller::new(s.ankles, None, &def.moves.poses);
+        c.act(Action::StepForward, &def, 0);
+        for now in 1..=ticks {
+            c.update(&s, &|_| (0.0, 0.0), &geo, &def, now);
+        }
+        c.legs
+    }
+
+    #[test]
+    fn an_unloading_foot_that_still_carries_the_body_is_not_lifted() {
+        let max = (FighterDef::shared_default().tuning.steps.unload_max / DT) as u64;
+        // The weight never leaves the front foot: past unload_max it stays
+        // planted (lifted, it would drop the body).
+        assert!(matches!(unloading_held(0.2, max - 5), [Leg::Unloading { .. }, Leg::Planted]));
+        assert_eq!(unloading_held(0.2, max + 5), [Leg::Planted; 2]);
+        // Over the rear foot's sole it lifts at once; nearer the rear foot
+        // than the front, at unload_max.
+        assert!(matches!(unloading_held(-0.22, 2), [Leg::Swing { .. }, Leg::Planted]));
+        assert!(matches!(unloading_held(-0.1, max + 5), [Leg::Swing { .. }, Leg::Planted]));
     }
 
     #[test]
