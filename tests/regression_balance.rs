@@ -641,3 +641,33 @@ fn a_fall_that_ends_on_the_feet_hands_over_to_the_balance_at_once() {
         ticks as f32 * 0.01
     );
 }
+
+/// Falls over the robustness report's nine timings of 16 × (a step
+/// forward, then `strike` 0.2–0.6 s later, the pairs 0.8–1.3 s apart), and
+/// strikes thrown.
+fn step_chain_falls(strike: Option<Action>) -> (u32, u32) {
+    let mut sum = (0, 0);
+    for delay in [0.2, 0.4, 0.6] {
+        for every in [0.8, 1.05, 1.3] {
+            let (falls, thrown) = LAB.strike_chain(strike, delay, every);
+            sum = (sum.0 + falls, sum.1 + thrown);
+        }
+    }
+    sum
+}
+
+#[test]
+fn kicks_chained_after_steps_seldom_floor_the_kicker() {
+    // The movement issue's chains: a kick thrown while the body still moves
+    // from the last step fell 20 times in these 144 pairs (16 with jab,
+    // uppercut and kick in turn) before a kick waited for the rear foot's
+    // step and held the torso as it was on its stance hip. Measured 7 and
+    // 2, with 134 and 139 strikes thrown; the counts move by 3-5 from
+    // last-bit changes, hence the tolerance (the target is none).
+    let (falls, thrown) = step_chain_falls(Some(Action::Kick));
+    assert!(falls <= 12, "step + kick: {falls} falls (measured 7, 20 before; tolerance 5)");
+    assert!(thrown >= 120, "step + kick: {thrown} of 144 kicks thrown (measured 134)");
+    let (falls, thrown) = step_chain_falls(None);
+    assert!(falls <= 7, "step + in turn: {falls} falls (measured 2, 16 before; tolerance 5)");
+    assert!(thrown >= 125, "step + in turn: {thrown} of 144 strikes thrown (measured 139)");
+}
