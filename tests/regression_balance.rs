@@ -647,8 +647,8 @@ fn a_fall_that_ends_on_the_feet_hands_over_to_the_balance_at_once() {
 /// strikes thrown.
 fn step_chain_falls(strike: Option<Action>) -> (u32, u32) {
     let mut sum = (0, 0);
-    for delay in [0.2, 0.4, 0.6] {
-        for every in [0.8, 1.05, 1.3] {
+    for delay in Lab::CHAIN_DELAYS {
+        for every in Lab::STEP_CHAIN_GAPS {
             let (falls, thrown) = LAB.strike_chain(strike, delay, every);
             sum = (sum.0 + falls, sum.1 + thrown);
         }

@@ -265,6 +265,12 @@ impl Controller {
         };
     }
 
+    /// The current action began from the guard, not out of a step, a walk
+    /// or another move (`Kick::thigh_lean`).
+    fn began_in_guard(&self, moves: &Moves) -> bool {
+        self.from == moves.poses.stand
+    }
+
     fn elapsed(&self, now: u64) -> f32 {
         now.saturating_sub(self.started) as f32 * DT
     }
@@ -362,7 +368,7 @@ impl Controller {
                         let ahead = poses::pose(&self.key_pose(moves, now + (tuning.kick.lead / DT).round() as u64).0);
                         out.joints[hip_j] = ahead.joints[hip_j];
                         out.joints[knee_j] = ahead.joints[knee_j];
-                        if self.from != moves.poses.stand {
+                        if !self.began_in_guard(moves) {
                             // Out of a step or a walk the stance hip leaves
                             // the torso pitched as it is (below): the thigh
                             // makes up part of the lean instead.
@@ -406,7 +412,7 @@ impl Controller {
                     // along it (issue #29). Its stance hip holds the torso
                     // as it is, and the kicking thigh makes up the height
                     // (`Kick::thigh_lean`).
-                    let aim = if self.from == moves.poses.stand { torso } else { s.torso_angle };
+                    let aim = if self.began_in_guard(moves) { torso } else { s.torso_angle };
                     let standing = leg_angles(s.hip, s.ankles[leg], aim, slope, geo)[0];
                     out.joints[hip_j] = standing + tuning.kick.torso_gain * (s.torso_angle - aim);
                 }

@@ -220,6 +220,14 @@ impl Lab {
         (3..=6).flat_map(|n| (5..=12).map(move |k| (n, k))).filter(|&(n, k)| fell(n, k)).count()
     }
 
+    /// The chains' timings (`strike_chain`, `walk_strike_chain`): the delays
+    /// from a step (or a walk's release) to its strike, s.
+    pub const CHAIN_DELAYS: [f32; 3] = [0.2, 0.4, 0.6];
+    /// How far apart `strike_chain`'s pairs are, s.
+    pub const STEP_CHAIN_GAPS: [f32; 3] = [0.8, 1.05, 1.3];
+    /// How far apart `walk_strike_chain`'s pairs are, s.
+    pub const WALK_CHAIN_GAPS: [f32; 3] = [1.0, 1.15, 1.3];
+
     /// A lone fighter's 16 steps forward, each followed `delay` s later by
     /// `strike` (None: jab, upper and kick in turn), the pairs `every` s
     /// apart from 1 s on flat ground: how many falls (watched 3 s past the

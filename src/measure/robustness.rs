@@ -96,12 +96,12 @@ pub fn chains(lab: &Lab) -> String {
     let mut out = String::new();
     type Chain = fn(&Lab, Option<Action>, f32, f32) -> (u32, u32);
     let families: [(&str, [f32; 3], Chain); 2] =
-        [("step", [0.8, 1.05, 1.3], Lab::strike_chain), ("walk", [1.0, 1.15, 1.3], Lab::walk_strike_chain)];
+        [("step", Lab::STEP_CHAIN_GAPS, Lab::strike_chain), ("walk", Lab::WALK_CHAIN_GAPS, Lab::walk_strike_chain)];
     for (what, gaps, chain) in families {
         for (name, strike) in strikes {
             let mut row = format!("{what} + {name:<8} falls in 16 pairs, by delay/every:");
             let (mut total, mut thrown) = (0, 0);
-            for delay in [0.2, 0.4, 0.6] {
+            for delay in Lab::CHAIN_DELAYS {
                 for every in gaps {
                     let (falls, strikes) = chain(lab, strike, delay, every);
                     total += falls;
