@@ -300,6 +300,7 @@ impl Controller {
 
     /// The eased key pose of the moment, with idle noise and no feedback at
     /// all (the kinematic drive), ending timed moves as `update` does.
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     pub fn key_pose_now(&mut self, def: &FighterDef, now: u64) -> Pose {
         let (moves, tuning) = (&def.moves, &def.tuning);
         let (key, finished) = self.key_pose(moves, now);
@@ -322,6 +323,7 @@ impl Controller {
 
     /// One tick: returns the target pose (radians, facing frame) and which
     /// legs bear weight (their ankles get full stiffness).
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     pub fn update(
         &mut self,
         s: &Senses,
@@ -431,6 +433,7 @@ impl Controller {
     /// While down: the get-up's pose, every leg following it. Once the feet
     /// are under the body they are planted, the balance controller raises
     /// it in a crouch, and the guard eases back in.
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn get_up(&mut self, s: &Senses, ground: Ground, geo: &Geometry, def: &FighterDef, now: u64) -> Option<Pose> {
         let tuning = &def.tuning;
         if self.get_up.is_none() {

@@ -494,6 +494,7 @@ fn clip_polygons(
 /// Contacts between two shapes, reporting every point whose separation is
 /// below `margin` (speculative contacts; margin ~ 0.02 m). Normals point
 /// from A to B.
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 pub fn collide_shapes(a: &Shape, xa: Transform, b: &Shape, xb: Transform, margin: f32) -> Manifold {
     // Work relative to A so precision follows shape size, not world position.
     let origin = xa.p;
@@ -701,6 +702,7 @@ pub fn may_touch_ground(ground: &Terrain, bounds: &Aabb, margin: f32) -> bool {
 
 /// Contacts between the ground (shape A, static) and shape B; normals point
 /// from the ground to B (upward-ish) and may differ per point on bumps.
+#[cfg_attr(target_arch = "wasm32", inline(never))]
 pub fn collide_ground(ground: &Terrain, b: &Shape, xb: Transform, margin: f32) -> Manifold {
     let core = Core::new(b, xb, Vec2::ZERO);
     let reach = core.radius + margin.max(0.0);

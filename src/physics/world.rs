@@ -242,18 +242,10 @@ impl World {
         states.extend(self.bodies.iter().map(State::of));
         for _ in 0..self.config.substeps.max(1) {
             self.integrate_velocities(&ctx, states, forces, torques, prepared, angles);
-            for ((joint, p), f) in self.joints.iter().zip(prepared).zip(frames.iter()) {
-                joint.warm_start(p, states, f);
-            }
-            for contact in &self.contacts {
-                contact.warm_start(states);
-            }
+            self.warm_start(states, prepared, frames);
             self.solve(&ctx, states, prepared, angles, frames, true);
             self.integrate_positions(&ctx, states);
-            for (((angle, f), joint), p) in angles.iter_mut().zip(frames.iter_mut()).zip(&self.joints).zip(prepared) {
-                *angle = joint.turned(p, states, *angle, ctx.h);
-                *f = joint.frame(&self.bodies, p);
-            }
+            self.turn_joints(ctx.h, states, prepared, angles, frames);
             self.solve(&ctx, states, prepared, angles, frames, false);
         }
         for (body, state) in self.bodies.iter_mut().zip(states.iter()) {
@@ -276,6 +268,7 @@ impl World {
     /// exactly where it is, joins none), so each set's sweeps are the ones
     /// a sweep over all joints would make of it, to the bit; but a crowd's
     /// settled fighters stop sweeping while others go on.
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn project_joints(&mut self, scratch: &mut Scratch) {
         if scratch.sets_for != Some(self.joints.len()) {
             self.find_joint_sets(scratch);
@@ -339,6 +332,25 @@ impl World {
         set_starts.dedup();
     }
 
+    /// Applies last substep's joint and contact impulses again.
+    fn warm_start(&self, states: &mut [State], prepared: &[Prepared], frames: &[Frame]) {
+        for ((joint, p), f) in self.joints.iter().zip(prepared).zip(frames) {
+            joint.warm_start(p, states, f);
+        }
+        for contact in &self.contacts {
+            contact.warm_start(states);
+        }
+    }
+
+    /// Carries each joint's angle and frame through a position update.
+    fn turn_joints(&self, h: f32, states: &[State], prepared: &[Prepared], angles: &mut [f32], frames: &mut [Frame]) {
+        for (((angle, f), joint), p) in angles.iter_mut().zip(frames.iter_mut()).zip(&self.joints).zip(prepared) {
+            *angle = joint.turned(p, states, *angle, h);
+            *f = joint.frame(&self.bodies, p);
+        }
+    }
+
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn solve(
         &mut self,
         ctx: &StepContext,
@@ -403,6 +415,7 @@ impl World {
 
     /// Broad phase (sort and sweep on x), narrow phase, and warm-start
     /// matching against the previous contacts by (pair, feature id).
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     fn update_contacts(&mut self, scratch: &mut Scratch) {
         let Scratch { reach, aabbs, pairs, order, previous, .. } = scratch;
         // Each body reaches ahead by what it can travel this step, so fast

@@ -39,13 +39,16 @@ for (const run of runs) {
 // µs per step of each block of ten steps, each step its own call into the
 // wasm as the page makes it: V8 swaps in a function's optimised code only
 // between calls, so a loop inside one call would time the baseline code.
-function blocks(fighters, steps) {
+// With `mark`, a line "@@ step N" every 100 steps, for warmup.mjs to place
+// V8's compilation trace.
+function blocks(fighters, steps, mark = false) {
     const crowd = new Crowd(fighters);
     const out = [];
     for (let done = 0; done < steps; done += 10) {
         const start = performance.now();
         for (let i = 0; i < 10; i++) crowd.step();
         out.push(((performance.now() - start) * 1000) / 10);
+        if (mark && (done + 10) % 100 === 0) console.log(`@@ step ${done + 10}`);
     }
     crowd.free();
     return out;
@@ -63,6 +66,6 @@ function timeSteps(fighters, steps) {
 }
 
 function warmup(fighters) {
-    const times = blocks(fighters, 16_000);
+    const times = blocks(fighters, 16_000, process.env.KNOCKABOUT_MARK_STEPS === '1');
     return { fighters, us_first_1000: median(times.slice(0, 100)), us_12000_16000: median(times.slice(1200, 1600)) };
 }

@@ -39,6 +39,7 @@ impl Controller {
     }
 
     /// Where the hips should go: over the support, at the pose's height.
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     pub(super) fn hip_target(
         &self,
         s: &Senses,

@@ -9,6 +9,7 @@ impl Controller {
     /// One tick of the legs: swings that are done land, unloaded feet lift,
     /// the kick's and the jump's legs leave and meet the ground, and with
     /// both feet down the next step is planned.
+    #[cfg_attr(target_arch = "wasm32", inline(never))]
     pub(super) fn update_legs(&mut self, s: &Senses, ground: Ground, geo: &Geometry, def: &FighterDef, now: u64) {
         let (moves, tuning) = (&def.moves, &def.tuning);
         // Swings end when their time is up and the foot has landed.
