@@ -27,8 +27,7 @@ for (const [name, r] of [["native", n], ["wasm", w]])
 '
 # How soon V8's optimised code runs the step: ten fresh processes against
 # the native step over as many steps (16 000).
-native2=$(target/release/knockabout bench --fighters 2 --seconds 160 | node -e 'let s = ""; process.stdin.on("data", (d) => (s += d)).on("end", () => console.log(JSON.parse(s).us_per_step))')
-node tests/wasm/warmup.mjs 10 "$native2"
+node tests/wasm/warmup.mjs 10 target/release/knockabout
 # The step's instruction count, stable where wall-clock times are not.
 if command -v valgrind >/dev/null; then
     # Two runs, 5 s and 10 s: their difference is 500 steps without the

@@ -1,9 +1,11 @@
 // How soon V8 runs the wasm step at full speed: `bench.mjs warmup:2` in
 // PROCESSES fresh Node processes (default 10), each process's median step
-// over its first 1000 steps and over steps 12 000-16 000, against the
-// native median NATIVE_US (µs) when given. One line of JSON per process
-// goes to out/bench/warmup.jsonl; the spread goes to stdout.
-// Usage: node tests/wasm/warmup.mjs [PROCESSES] [NATIVE_US]
+// over its first 1000 steps and over steps 12 000-16 000. With NATIVE, the
+// native runner, each process is paired with a native run of the same
+// 16 000 steps just before it: this machine's speed drifts by half within
+// minutes, so only neighbours compare. One line of JSON per process goes
+// to out/bench/warmup.jsonl; the spread goes to stdout.
+// Usage: node tests/wasm/warmup.mjs [PROCESSES] [NATIVE]
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -11,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const processes = Number(process.argv[2] ?? 10);
-const native = Number(process.argv[3] ?? NaN);
+const native = process.argv[3];
 const runs = [];
 // Each child runs with V8's compilation trace, bench.mjs marking every
 // 100th step: the step by which the module's largest function (the one
@@ -20,6 +22,9 @@ const runs = [];
 const env = { ...process.env, KNOCKABOUT_MARK_STEPS: '1' };
 const args = ['--trace-wasm-compilation-times', path.join(here, 'bench.mjs'), 'warmup:2'];
 for (let i = 0; i < processes; i++) {
+    const native_us = native
+        ? JSON.parse(execFileSync(native, ['bench', '--fighters', '2', '--seconds', '160'], { encoding: 'utf8' })).us_per_step
+        : NaN;
     const out = execFileSync(process.execPath, args, { encoding: 'utf8', env, maxBuffer: 64 << 20 });
     let step = 0;
     let largest = null;
@@ -32,7 +37,7 @@ for (let i = 0; i < processes; i++) {
             largest = { bytes: Number(turbo[2]), ms: Number(turbo[1]), by_step: step + 100 };
         else if (line.startsWith('{')) result = JSON.parse(line);
     }
-    runs.push({ ...result, largest_optimised: largest });
+    runs.push({ ...result, native_us, largest_optimised: largest });
 }
 fs.mkdirSync(path.join(here, '../../out/bench'), { recursive: true });
 fs.writeFileSync(path.join(here, '../../out/bench/warmup.jsonl'), runs.map((r) => JSON.stringify(r)).join('\n') + '\n');
@@ -52,7 +57,11 @@ if (traced.length === runs.length) {
             `, TurboFan taking ${ms[0]} / ${ms[ms.length >> 1]} / ${ms[ms.length - 1]} ms`,
     );
 }
-if (Number.isFinite(native)) {
-    const within = runs.filter((r) => r.us_12000_16000 <= 1.2 * native).length;
-    console.log(`  within 1.2x of native (${native.toFixed(1)} µs) by step 12 000: ${within} of ${processes}`);
+if (native) {
+    const ratios = runs.map((r) => r.us_12000_16000 / r.native_us).sort((a, b) => a - b);
+    const within = ratios.filter((x) => x <= 1.2).length;
+    console.log(
+        `  steps 12 000-16 000 over the native run beside it: ${ratios[0].toFixed(2)} / ${ratios[ratios.length >> 1].toFixed(2)} / ${ratios[ratios.length - 1].toFixed(2)}×` +
+            `, within 1.2× in ${within} of ${processes}`,
+    );
 }
