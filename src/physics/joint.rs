@@ -196,6 +196,7 @@ impl Joint {
 
     /// The joint's anchors and point-constraint mass at the bodies' current
     /// poses: valid until they next move.
+    #[inline]
     pub(crate) fn frame(&self, bodies: &[Body], p: &Prepared) -> Frame {
         let ra = bodies[p.a].q.rotate(self.def.local_anchor_a);
         let rb = bodies[p.b].q.rotate(self.def.local_anchor_b);

@@ -462,7 +462,7 @@ impl World {
                 if box_j.min.x > box_i.max.x {
                     break;
                 }
-                if box_i.overlaps(box_j) && self.may_collide(i, j) {
+                if self.may_collide(i, j) && box_i.overlaps(box_j) {
                     pairs.push((i.min(j), i.max(j)));
                 }
             }
