@@ -11,7 +11,7 @@ use std::fmt;
 /// snapshot holds or in what order (the default fighter's def hash too); the
 /// golden snapshots (`tests/golden/*.snapshot`) fail until the bump, and
 /// `make bless` rewrites them.
-pub const FORMAT_VERSION: u32 = 5;
+pub const FORMAT_VERSION: u32 = 6;
 
 /// Why a snapshot was refused: truncated, of another kind or version, or
 /// holding a value no state can have.

@@ -380,6 +380,39 @@ fn stepping_back_on_slopes_moves_back_and_stops() {
 }
 
 #[test]
+fn walking_back_up_8_degrees_moves_back() {
+    // Facing down 8°, back held 4 s: each rear foot unloading for its step
+    // back eased the hips forward over the front foot, which bore none of
+    // the weight yet, and its leg reaching from the hips' target dragged it
+    // down the slope (0.1 m a step, 0.76 m in one swing); the walk went
+    // +0.38 m, the wrong way. Reaching from the hips as they are in
+    // proportion to the load it lacks (`tuning.balance.bearing_share`), it
+    // goes back. Measured, held from 1.0-2.0 s: -0.09 to -0.12 m, no fall
+    // (threshold -0.05 m: 0.04 m of room).
+    use knockabout::play::button;
+    use knockabout::scenario::{Event, EventKind};
+    for at in [1.0, 1.25, 1.5, 1.75, 2.0] {
+        let press = |t: f32, buttons| Event {
+            step: (t * 100.0).round() as u64,
+            fighter: 0,
+            link: link::TORSO,
+            kind: EventKind::Buttons(buttons),
+        };
+        let events = vec![press(at, button::LEFT), press(at + 4.0, 0)];
+        let mut start = 0.0;
+        let run = eval::play(LAB.solo(TerrainKind::Slope { degrees: -8.0 }, at + 4.0, events), |w, f, t| {
+            if (t - at).abs() < 0.005 {
+                start = f.center_of_mass(w).x;
+            }
+        });
+        let f = &run.arena.fighters()[0];
+        let moved = f.center_of_mass(run.arena.world()).x - start;
+        assert_eq!(f.falls(), 0, "held from {at} s: fell");
+        assert!(moved < -0.05, "held from {at} s: moved {moved:+.2} m (measured -0.09 to -0.12 m)");
+    }
+}
+
+#[test]
 fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthens_back_walks() {
     // The swinging hip pitched the torso back while the body moved back,
     // and 12 of 41 steps back facing down 4° were still moving 4 s on;

@@ -385,7 +385,13 @@ impl Controller {
                 // from the torso as it should be, so its servos move the body and
                 // right the torso (SIMBICON's stance hip). A leg in the air reaches
                 // from the hips and torso as they are, so its foot goes where aimed.
-                let (root, reference) = if loaded { (hip, torso) } else { (s.hip, s.torso_angle) };
+                // A planted foot bearing little of the load reaches partly from
+                // the body as it is (`bearing`).
+                let (root, reference) = match (loaded, self.bearing(s, ground, leg, tuning)) {
+                    (false, _) => (s.hip, s.torso_angle),
+                    (true, None) => (hip, torso),
+                    (true, Some(w)) => (s.hip + (hip - s.hip) * w, s.torso_angle + (torso - s.torso_angle) * w),
+                };
                 let (_, slope) = ground(ankle.x);
                 [out.joints[hip_j], out.joints[knee_j], out.joints[ankle_j]] =
                     leg_angles(root, ankle, reference, slope, geo);
@@ -426,6 +432,24 @@ impl Controller {
             }
         }
         (out, support)
+    }
+
+    /// How much of its reach from where the hips and torso should be a
+    /// planted leg keeps, 0–1 (`Balance::bearing_share`); none when the
+    /// rule does not apply or the foot bears its share. Only on a slope,
+    /// while the other foot unloads for a step back: applied on level
+    /// ground too, back walks slowed (a median 0.37 → 0.25 m in 4 s), and
+    /// for steps forward too, steps down slopes ran on.
+    fn bearing(&self, s: &Senses, ground: Ground, leg: usize, tuning: &Tuning) -> Option<f32> {
+        let other = 1 - leg;
+        let stepping_back = matches!(self.legs[other], Leg::Unloading { to, .. } if to.x < self.planted_at[other].x);
+        let sloped = ground(s.ankles[leg].x).1.abs() > tuning.level;
+        let share = tuning.balance.bearing_share;
+        if self.legs[leg] != Leg::Planted || !stepping_back || !sloped || share <= 0.0 {
+            return None;
+        }
+        let w = s.load_share(leg) / share;
+        (w < 1.0).then_some(w)
     }
 
     /// While down: the get-up's pose, every leg following it. Once the feet

@@ -282,6 +282,7 @@ impl Fighter {
             com_velocity: f(self.center_of_mass_velocity(world)),
             grounded: [link::FOOT_L, link::FOOT_R]
                 .map(|l| world.touches_ground(self.bodies[l], self.def.tuning.contact.touch_tolerance)),
+            load: [link::FOOT_L, link::FOOT_R].map(|l| world.ground_load(self.bodies[l])),
             down: self.fallen,
             gravity: -world.config().gravity.y,
         }
@@ -476,6 +477,7 @@ mod tests {
             com: Vec2::new(com_x, 0.9),
             com_velocity: Vec2::ZERO,
             grounded: [true; 2],
+            load: [300.0; 2],
             down: false,
             gravity: 9.81,
         }

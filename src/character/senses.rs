@@ -28,6 +28,8 @@ pub struct Senses {
     pub com_velocity: Vec2,
     /// Is each foot on the ground?
     pub grounded: [bool; 2],
+    /// How hard the ground pushes on each foot, N (`World::ground_load`).
+    pub load: [f32; 2],
     /// Is the fighter down (`Fighter::fallen`)?
     pub down: bool,
     /// The world's gravity, downward, m/s² (`WorldConfig::gravity`).
@@ -41,6 +43,17 @@ impl Senses {
     /// height over the ankles plus `ankle_height` (the soles), at least 0.3 m.
     pub fn capture_point(&self, ankle_height: f32) -> f32 {
         self.com.x + self.com_velocity.x * self.time_constant(ankle_height)
+    }
+
+    /// The share of the feet's load on foot `leg`, 0–1 (both unloaded: 1,
+    /// nothing being known of it).
+    pub fn load_share(&self, leg: usize) -> f32 {
+        let total = self.load[FRONT] + self.load[REAR];
+        if total > 0.0 {
+            self.load[leg] / total
+        } else {
+            1.0
+        }
     }
 
     /// The pendulum's time constant √(h/g), s (h as in `capture_point`).

@@ -44,6 +44,14 @@ pub struct Balance {
     /// Steepest a weight-bearing leg may lean from the ground's normal,
     /// rad: the feet's friction cone (μ 0.8, 38.7°) less 5°.
     pub friction_angle: f32,
+    /// A planted foot on a slope (`Tuning::level`) that carries under this
+    /// share of the feet's load (1/1) while the other foot unloads for a
+    /// step back reaches from the hips and the torso as they are, in
+    /// proportion to the share it lacks, rather than from where they should
+    /// be: bearing little, it cannot push the body there, and reaching
+    /// from the hips' target drags it along the ground (walking back
+    /// facing down 8°, 0.1 m a step and 0.73 m in one walk). 0 turns it off.
+    pub bearing_share: f32,
     /// Planted legs stretch to at most this fraction of their length (1/1).
     pub knee_slack: f32,
     /// On a slope steeper than `Tuning::level`, a loaded leg's hip also
@@ -340,6 +348,7 @@ impl Default for Tuning {
                 com_gain: 1.0,
                 com_damping: 0.25,
                 friction_angle: 0.59,
+                bearing_share: 0.1,
                 knee_slack: 0.998,
                 torso_gain: 0.35,
                 torso_band: 0.2094,

@@ -184,6 +184,17 @@ impl World {
             .is_some_and(|c| c.points().iter().any(|p| c.current_separation(p, &self.bodies) <= tolerance))
     }
 
+    /// How hard the ground pushes on this body along its contact normals,
+    /// N (the last substep's normal impulses over its length; 0 off the ground).
+    pub fn ground_load(&self, id: BodyId) -> f32 {
+        let substep = self.substep();
+        self.scratch
+            .ground_contact
+            .get(id.0 as usize)
+            .and_then(|&i| self.contacts.get(i as usize))
+            .map_or(0.0, |c| normal_force(c, substep))
+    }
+
     /// Where bodies `a` and `b` touch (the mean of their contact points),
     /// if they do.
     pub fn touch_point(&self, a: BodyId, b: BodyId) -> Option<Vec2> {
@@ -215,10 +226,13 @@ impl World {
     /// apart in the last substep, N (its normal impulses over the
     /// substep's length).
     pub fn contact_forces(&self) -> impl Iterator<Item = (BodyId, BodyId, f32)> + '_ {
-        let substep = self.config.dt / self.config.substeps.max(1) as f32;
-        self.contacts
-            .iter()
-            .map(move |c| (c.a, c.b, c.points().iter().map(|p| p.normal_impulse).sum::<f32>() / substep))
+        let substep = self.substep();
+        self.contacts.iter().map(move |c| (c.a, c.b, normal_force(c, substep)))
+    }
+
+    /// A substep's length, s.
+    fn substep(&self) -> f32 {
+        self.config.dt / self.config.substeps.max(1) as f32
     }
 
     /// Advances the world by one step of `config().dt`, in `config().substeps` substeps.
@@ -756,6 +770,12 @@ impl World {
         index_ground_contacts(&world.contacts, world.bodies.len(), &mut world.scratch.ground_contact);
         Ok(())
     }
+}
+
+/// How hard a contact pushed its bodies apart in the last substep, N: its
+/// normal impulses over the substep's length `substep`.
+fn normal_force(c: &Contact, substep: f32) -> f32 {
+    c.points().iter().map(|p| p.normal_impulse).sum::<f32>() / substep
 }
 
 /// `Scratch::ground_contact` for `contacts` among `bodies` bodies.

@@ -130,6 +130,7 @@ pub fn visit_def(d: &mut FighterDef, v: &mut dyn Visitor) {
             v.num("com_gain", &mut b.com_gain, 0.0, 3.0);
             v.num("com_damping", &mut b.com_damping, 0.0, 1.0);
             v.num("friction_angle", &mut b.friction_angle, 0.1, 1.2);
+            v.num("bearing_share", &mut b.bearing_share, 0.0, 1.0);
             v.num("knee_slack", &mut b.knee_slack, 0.9, 1.0);
             v.num("torso_gain", &mut b.torso_gain, 0.0, 2.0);
             v.num("torso_band", &mut b.torso_band, 0.0, 1.0);

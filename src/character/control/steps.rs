@@ -305,6 +305,7 @@ mod tests {
             com: Vec2::new(mid, 0.95),
             com_velocity: Vec2::ZERO,
             grounded: [true; 2],
+            load: [300.0; 2],
             down: false,
             gravity: 9.81,
         }
