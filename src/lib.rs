@@ -9,7 +9,7 @@
 //! The step's phases and the controller's parts carry
 //! `#[cfg_attr(target_arch = "wasm32", inline(never))]`: V8 runs a wasm
 //! function on baseline code until TurboFan has compiled all of it, and
-//! inlined into one 28 KB step they took it 0.1–0.2 s, 3 000–5 000 steps
+//! inlined into one 28 KB step they took it 0.1–0.2 s, 2 700–5 000 steps
 //! in (`make bench`'s warm-up line). Apart, the largest is 11 KB and all
 //! are optimised within the first 1 000 steps. Natively they still inline.
 
