@@ -116,8 +116,10 @@ row each:
   issue asks for no fall);
 - **taps, walks**: the game's step buttons tapped (12 lengths each way) and
   held 0.5–4 s (36 lengths, walks either way started 0, 0.5 and 1 s after
-  the spawn): how many take one step, or stop when let go; how far a 4 s
-  walk goes each way, its mean speed and when it first reaches 90 % of it;
+  the spawn): how many take one step, or stop when let go (within 0.4 m,
+  under 0.15 m/s 4 s on), and how many stop as the movement issue asks
+  (under 0.1 m/s for good within 0.6 s and 0.3 m of the release); how far
+  a 4 s walk goes each way, its mean speed and when it first reaches 90 % of it;
   the same walks on slopes of -8° and +8° (+x uphill) and on 4 cm bumps;
   and 20 walks of 4 s at a standing opponent 1.0-2.9 m away: how many end
   with either falling;

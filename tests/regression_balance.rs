@@ -432,7 +432,7 @@ fn a_torso_righted_while_stepping_back_steadies_steps_down_4_degrees_and_lengthe
     // 0.20-0.42 m); threshold 0.31 m (0.06 m, about 15 %, of room).
     use knockabout::{measure::robustness::press, play::button};
     let mut walked: Vec<f32> =
-        (0..20).map(|k| press(&LAB, button::LEFT, 60 + 7 * k, 400)).map(|(all, after, _)| after - all).collect();
+        (0..20).map(|k| press(&LAB, button::LEFT, 60 + 7 * k, 400)).map(|p| p.after - p.moved).collect();
     walked.sort_by(f32::total_cmp);
     assert!(walked[10] >= 0.31, "a median back walk of {:.2} m in 4 s (measured 0.37 m): {walked:.2?}", walked[10]);
 }

@@ -163,10 +163,31 @@ fn kicks(lab: &Lab) -> String {
     )
 }
 
+/// What `press` measures of a held step button.
+#[derive(Clone, Copy, Debug)]
+pub struct Pressed {
+    /// Metres the centre of mass moved in all.
+    pub moved: f32,
+    /// Metres it moved after the release.
+    pub after: f32,
+    /// Standing at the end, under 0.15 m/s.
+    pub still: bool,
+    /// When, after the release, the centre of mass went under 0.1 m/s for
+    /// the rest of the run (s), and how far it had moved since the
+    /// release by then (m); none if it still moved at the end.
+    pub settled: Option<(f32, f32)>,
+}
+
+impl Pressed {
+    /// The movement issue's stop: still within 0.6 s and 0.3 m of the release.
+    pub fn stopped_promptly(&self) -> bool {
+        self.still && self.settled.is_some_and(|(t, d)| t <= 0.6 && d.abs() <= 0.3)
+    }
+}
+
 /// The game's step buttons, player 1 after `settle` ticks: held `hold`
-/// ticks, then 4 s let go. Metres moved in all and after letting go, and
-/// whether it ended standing still.
-pub fn press(lab: &Lab, key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
+/// ticks, then 4 s let go.
+pub fn press(lab: &Lab, key: u32, settle: u32, hold: u32) -> Pressed {
     let mut game = Play::with_defs(Mode::Versus, [lab.def.clone(), lab.def.clone()]).without_rules();
     let x = |game: &Play| game.arena().fighters()[0].center_of_mass(game.arena().world()).x;
     for _ in 0..settle {
@@ -174,14 +195,29 @@ pub fn press(lab: &Lab, key: u32, settle: u32, hold: u32) -> (f32, f32, bool) {
     }
     let start = x(&game);
     let mut released = start;
+    let mut settled = None;
     for t in 0..hold + 400 {
         if t == hold {
             released = x(&game);
         }
         game.tick([if t < hold { key } else { 0 }, 0]);
+        if t >= hold {
+            let (world, f) = (game.arena().world(), &game.arena().fighters()[0]);
+            let moving = f.center_of_mass_velocity(world).length() >= 0.1;
+            settled = match (moving, settled) {
+                (true, _) => None,
+                (false, None) => Some(((t + 1 - hold) as f32 * DT, x(&game) - released)),
+                (false, kept) => kept,
+            };
+        }
     }
     let (world, f) = (game.arena().world(), &game.arena().fighters()[0]);
-    (x(&game) - start, x(&game) - released, f.falls() == 0 && f.center_of_mass_velocity(world).length() < 0.15)
+    Pressed {
+        moved: x(&game) - start,
+        after: x(&game) - released,
+        still: f.falls() == 0 && f.center_of_mass_velocity(world).length() < 0.15,
+        settled,
+    }
 }
 
 /// Taps of 0.05–1.2 s (one step each), walks held 0.5–4 s either way,
@@ -194,19 +230,21 @@ fn buttons(lab: &Lab) -> String {
     for (name, key, sign) in ways {
         let good = taps
             .iter()
-            .filter(|&&hold| matches!(press(lab, key, 100, hold), (d, _, true) if (0.1..=0.3).contains(&(sign * d))))
+            .filter(|&&hold| {
+                let p = press(lab, key, 100, hold);
+                p.still && (0.1..=0.3).contains(&(sign * p.moved))
+            })
             .count();
         out += &format!("taps {name:<8} {good} of {} one step, then still\n", taps.len());
     }
     for (name, key, sign) in ways {
         for settle in [0, 50, 100] {
             let holds: Vec<u32> = (50..=400).step_by(10).collect();
-            let good = holds
-                .iter()
-                .filter(|&&hold| matches!(press(lab, key, settle, hold), (_, after, true) if sign * after < 0.4))
-                .count();
+            let pressed: Vec<Pressed> = holds.iter().map(|&hold| press(lab, key, settle, hold)).collect();
+            let good = pressed.iter().filter(|p| p.still && sign * p.after < 0.4).count();
+            let prompt = pressed.iter().filter(|p| p.stopped_promptly()).count();
             out += &format!(
-                "walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go\n",
+                "walks {name:<7} held 0.5-4 s from {:.1} s  {good} of {} stop when let go, {prompt} still within 0.6 s and 0.3 m\n",
                 settle as f32 * DT,
                 holds.len()
             );
@@ -216,7 +254,7 @@ fn buttons(lab: &Lab) -> String {
     // and on 4 cm bumps (the movement issue's: 0.8 m/s forward, 0.5 back,
     // 90 % of it within 0.6 s; off the flat 60 % of it, no fall).
     for (name, key, _) in ways {
-        let (moved, ..) = press(lab, key, 100, 400);
+        let moved = press(lab, key, 100, 400).moved;
         // The speed while held, and when it first reaches 90 % of that.
         let (held, t90, _) = lab.walk(TerrainKind::Flat, key, 4.0);
         let t90 = t90.map_or("never".into(), |t| format!("{t:.2} s"));
