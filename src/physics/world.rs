@@ -175,24 +175,21 @@ impl World {
         body.w = body.q.angle_to(target.q) / dt;
     }
 
+    /// This body's contact with the ground, if it has one.
+    fn ground_contact(&self, id: BodyId) -> Option<&Contact> {
+        self.scratch.ground_contact.get(id.0 as usize).and_then(|&i| self.contacts.get(i as usize))
+    }
+
     /// Is any contact point between this body and the ground closer than `tolerance` (m)?
     pub fn touches_ground(&self, id: BodyId, tolerance: f32) -> bool {
-        self.scratch
-            .ground_contact
-            .get(id.0 as usize)
-            .and_then(|&i| self.contacts.get(i as usize))
+        self.ground_contact(id)
             .is_some_and(|c| c.points().iter().any(|p| c.current_separation(p, &self.bodies) <= tolerance))
     }
 
     /// How hard the ground pushes on this body along its contact normals,
     /// N (the last substep's normal impulses over its length; 0 off the ground).
     pub fn ground_load(&self, id: BodyId) -> f32 {
-        let substep = self.substep();
-        self.scratch
-            .ground_contact
-            .get(id.0 as usize)
-            .and_then(|&i| self.contacts.get(i as usize))
-            .map_or(0.0, |c| normal_force(c, substep))
+        self.ground_contact(id).map_or(0.0, |c| normal_force(c, self.substep()))
     }
 
     /// Where bodies `a` and `b` touch (the mean of their contact points),

@@ -41,27 +41,25 @@ for (let i = 0; i < processes; i++) {
 }
 fs.mkdirSync(path.join(here, '../../out/bench'), { recursive: true });
 fs.writeFileSync(path.join(here, '../../out/bench/warmup.jsonl'), runs.map((r) => JSON.stringify(r)).join('\n') + '\n');
-const spread = (key) => {
-    const xs = runs.map((r) => r[key]).sort((a, b) => a - b);
-    return `${xs[0].toFixed(1)} / ${xs[xs.length >> 1].toFixed(1)} / ${xs[xs.length - 1].toFixed(1)} µs (min / median / max)`;
+// "min / median / max" of `values`, each with `digits` decimals.
+const spread = (values, digits) => {
+    const xs = [...values].sort((a, b) => a - b);
+    return [xs[0], xs[xs.length >> 1], xs[xs.length - 1]].map((x) => x.toFixed(digits)).join(' / ');
 };
 console.log(`wasm warm-up, 2 fighters, ${processes} fresh processes, one call a step:`);
-console.log(`  first 1000 steps:      ${spread('us_first_1000')}`);
-console.log(`  steps 12 000-16 000:   ${spread('us_12000_16000')}`);
+console.log(`  first 1000 steps:      ${spread(runs.map((r) => r.us_first_1000), 1)} µs (min / median / max)`);
+console.log(`  steps 12 000-16 000:   ${spread(runs.map((r) => r.us_12000_16000), 1)} µs (min / median / max)`);
 const traced = runs.map((r) => r.largest_optimised).filter(Boolean);
 if (traced.length === runs.length) {
-    const steps = traced.map((t) => t.by_step).sort((a, b) => a - b);
-    const ms = traced.map((t) => t.ms).sort((a, b) => a - b);
     console.log(
-        `  largest function (${traced[0].bytes} bytes) optimised by step ${steps[0]} / ${steps[steps.length >> 1]} / ${steps[steps.length - 1]}` +
-            `, TurboFan taking ${ms[0]} / ${ms[ms.length >> 1]} / ${ms[ms.length - 1]} ms`,
+        `  largest function (${traced[0].bytes} bytes) optimised by step ${spread(traced.map((t) => t.by_step), 0)}` +
+            `, TurboFan taking ${spread(traced.map((t) => t.ms), 0)} ms`,
     );
 }
 if (native) {
-    const ratios = runs.map((r) => r.us_12000_16000 / r.native_us).sort((a, b) => a - b);
+    const ratios = runs.map((r) => r.us_12000_16000 / r.native_us);
     const within = ratios.filter((x) => x <= 1.2).length;
     console.log(
-        `  steps 12 000-16 000 over the native run beside it: ${ratios[0].toFixed(2)} / ${ratios[ratios.length >> 1].toFixed(2)} / ${ratios[ratios.length - 1].toFixed(2)}×` +
-            `, within 1.2× in ${within} of ${processes}`,
+        `  steps 12 000-16 000 over the native run beside it: ${spread(ratios, 2)}×, within 1.2× in ${within} of ${processes}`,
     );
 }
